@@ -1,0 +1,52 @@
+cmake_minimum_required(VERSION 3.25)
+project(RigScope VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Inspect rigged characters: bone mapping, live bounds, keyframe reduction")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+option(RIGSCOPE_BUILD_GUI "Build the Qt Widgets application (needs Qt6 Gui/Widgets/OpenGL)" ON)
+option(RIGSCOPE_BUILD_TESTS "Build the Qt Test suites" ON)
+option(RIGSCOPE_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(RIGSCOPE_WERROR "Treat warnings in RigScope's own code as errors" OFF)
+
+# Warnings apply to our targets only (through this interface library), never to third-party headers,
+# which are included as SYSTEM by their imported targets.
+add_library(rigscope_warnings INTERFACE)
+target_compile_options(rigscope_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor)
+if(RIGSCOPE_WERROR)
+  target_compile_options(rigscope_warnings INTERFACE -Werror)
+endif()
+
+# core/ may see QtCore only: Gui and Widgets are not even looked up here.
+find_package(Qt6 6.4 REQUIRED COMPONENTS Core)
+find_package(TinyGLTF REQUIRED)
+find_package(glm REQUIRED)
+set(CMAKE_AUTOMOC ON)
+
+set(RIGSCOPE_SAMPLE_CHARACTER "${CMAKE_SOURCE_DIR}/resources/sample/rigscope_sample.glb")
+
+add_subdirectory(core)
+add_subdirectory(app/cli)
+
+if(RIGSCOPE_BUILD_GUI)
+  find_package(Qt6 6.4 REQUIRED COMPONENTS Gui Widgets OpenGL OpenGLWidgets)
+  add_subdirectory(ui)
+  add_subdirectory(app/gui)
+endif()
+
+if(RIGSCOPE_BUILD_TESTS)
+  enable_testing()
+  find_package(Qt6 6.4 REQUIRED COMPONENTS Test)
+  add_subdirectory(tests)
+endif()
+
+if(RIGSCOPE_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(tests/benchmarks)
+endif()

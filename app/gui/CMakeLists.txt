@@ -1,0 +1,1 @@
+# app/gui: the rigscope GUI executable (owned by the GUI work).

@@ -1,0 +1,40 @@
+#pragma once
+// Reading and writing glTF 2.0 files (.gltf with external or data-URI buffers, .glb) through tinygltf,
+// with every hazard of Debian's tinygltf 2.7.0 handled before or around the call (see gltf_document.cpp).
+// A GltfDocument is the file as tinygltf parsed it, kept so that exporters (optimized clips, mapping
+// extras) can write back everything they did not change. tinygltf is only forward-declared here so
+// that includers do not pay for its JSON headers.
+
+#include "core/common/result.h"
+
+#include <cstdint>
+#include <memory>
+#include <string>
+
+namespace tinygltf {
+class Model;
+}
+
+namespace rigscope {
+
+struct ReadOptions {
+    // External buffer URIs with "../" or absolute paths escape the model's folder; refused unless allowed.
+    bool allowPathsOutsideFolder = false;
+    std::uint64_t maxFileBytes = 2ull << 30;     // any single file read (the model or an external buffer)
+    std::uint32_t maxJsonDepth = 512;            // deeper JSON nesting is refused before parsing
+};
+
+struct GltfDocument {
+    std::string path;                        // as given by the caller
+    std::shared_ptr<tinygltf::Model> model;  // never null in a successful Result
+};
+
+// Reads and structurally checks a file (GLB chunk lengths, JSON depth, URIs, accessor/bufferView ranges).
+// Never decodes images. Errors name the file and the place (e.g. "accessors[12]: range ends past bufferViews[3]").
+Result<GltfDocument> readGltfDocument(const std::string& path, const ReadOptions& options = {});
+
+// Writes the document atomically (QSaveFile): binary when `path` ends in .glb, else JSON .gltf with
+// embedded (data-URI) buffers. Images are written as they were read (never re-encoded).
+Result<void> writeGltfDocument(const GltfDocument& document, const std::string& path);
+
+} // namespace rigscope

@@ -1,0 +1,48 @@
+#pragma once
+// 4-influence linear blend skinning over flat arrays, written for the machine: one pre-built 4x3 matrix
+// per joint, no allocation, call or type branch per vertex. Output is in world space by the glTF rule
+// (the transform of the node instancing the mesh does not apply to a skinned mesh).
+
+#include "core/bounds/aabb.h"
+#include "core/rig/character.h"
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+namespace rigscope {
+
+// A joint's skinning matrix (jointWorld * inverseBind), its top three rows stored row-major:
+// row r = (m[0][r], m[1][r], m[2][r], m[3][r]) so the inner loop reads 12 contiguous floats.
+struct JointMatrix4x3 {
+    float rows[3][4];
+};
+
+// The compact evaluation data of one skinned mesh (all skinned primitives of one node concatenated),
+// built once from the rig model.
+struct SkinnedMeshData {
+    int node = -1;  // the node instancing the mesh
+    int mesh = -1;
+    int skin = -1;
+    std::vector<float> positions;        // 3 per vertex
+    std::vector<float> normals;          // 3 per vertex, or empty
+    std::vector<std::uint16_t> joints;   // 4 per vertex (indices into the skin's joints)
+    std::vector<float> weights;          // 4 per vertex
+    std::vector<std::uint32_t> indices;  // triangle list into the concatenated vertices
+
+    std::size_t vertexCount() const { return positions.size() / 3; }
+};
+
+// One SkinnedMeshData per node that instances a skinned mesh, in node order.
+std::vector<SkinnedMeshData> buildSkinnedMeshData(const Character& character);
+
+// out[j] = world[skin.joints[j]] * skin.inverseBindMatrices[j], as JointMatrix4x3. out.size() == joints.
+void buildJointMatrices(const Skin& skin, std::span<const glm::mat4> worldMatrices, std::span<JointMatrix4x3> out);
+
+// Skins every vertex of `mesh` into outPositions (3 floats per vertex). When outNormals is non-empty the
+// normals are skinned too (by the same matrices; renormalised). Returns the box of the skinned positions,
+// computed in the same pass.
+Aabb computeSkinnedVertices(const SkinnedMeshData& mesh, std::span<const JointMatrix4x3> jointMatrices,
+                            std::span<float> outPositions, std::span<float> outNormals = {});
+
+} // namespace rigscope

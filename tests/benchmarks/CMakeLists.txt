@@ -1,0 +1,1 @@
+# tests/benchmarks: Google Benchmark programs, never part of the test run.

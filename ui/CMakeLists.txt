@@ -1,0 +1,1 @@
+# ui/: Qt Widgets over core (owned by the GUI work).
