@@ -32,6 +32,9 @@ set(CMAKE_AUTOMOC ON)
 set(RIGSCOPE_SAMPLE_CHARACTER "${CMAKE_SOURCE_DIR}/resources/sample/rigscope_sample.glb")
 
 add_subdirectory(core)
+if(EXISTS ${CMAKE_SOURCE_DIR}/resources/CMakeLists.txt)
+  add_subdirectory(resources) # the sample generator (off by default: the .glb is committed)
+endif()
 add_subdirectory(app/cli)
 
 if(RIGSCOPE_BUILD_GUI)

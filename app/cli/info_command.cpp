@@ -1,13 +1,147 @@
-// SCAFFOLD: replaced by the helper that owns 'rigscope-cli info'.
+// rigscope-cli info FILE [--json]: what a character file contains, counted as the file has it (one entry
+// per glTF node, skin, mesh and animation), plus what the import had to warn about.
 #include "app/cli/cli_command.h"
 #include "app/cli/cli_output.h"
 
+#include "core/io/character_import.h"
+
+#include <QJsonArray>
+#include <QJsonObject>
+
 namespace rigscope::cli {
 
-int runInfo(const QStringList&)
+namespace {
+
+std::size_t keyCount(const Clip& clip)
 {
-    printError(QStringLiteral("info: not built yet"));
-    return ExitFailure;
+    std::size_t keys = 0;
+    for (const Channel& channel : clip.channels)
+        keys += channel.keyCount();
+    return keys;
+}
+
+QJsonObject toJson(const Character& c, const QString& file)
+{
+    QJsonArray nodes;
+    for (int i = 0; i < int(c.nodes.size()); ++i)
+        nodes.append(QJsonObject{{QStringLiteral("index"), i},
+                                 {QStringLiteral("name"), QString::fromStdString(c.nodes[std::size_t(i)].name)},
+                                 {QStringLiteral("parent"), c.nodes[std::size_t(i)].parent}});
+    QJsonArray skins;
+    for (const Skin& skin : c.skins) {
+        QJsonArray joints;
+        for (int joint : skin.joints)
+            joints.append(joint);
+        skins.append(QJsonObject{{QStringLiteral("name"), QString::fromStdString(skin.name)},
+                                 {QStringLiteral("joints"), joints},
+                                 {QStringLiteral("skeleton"), skin.skeleton}});
+    }
+    QJsonArray meshes;
+    for (const Mesh& mesh : c.meshes) {
+        QJsonArray primitives;
+        for (const Primitive& p : mesh.primitives)
+            primitives.append(QJsonObject{{QStringLiteral("vertices"), qint64(p.vertexCount())},
+                                          {QStringLiteral("triangles"), qint64(p.triangleCount())},
+                                          {QStringLiteral("influences"), p.influences}});
+        meshes.append(QJsonObject{{QStringLiteral("name"), QString::fromStdString(mesh.name)},
+                                  {QStringLiteral("primitives"), primitives}});
+    }
+    QJsonArray clips;
+    for (const Clip& clip : c.clips)
+        clips.append(QJsonObject{{QStringLiteral("name"), QString::fromStdString(clip.name)},
+                                 {QStringLiteral("duration"), double(clip.duration())},
+                                 {QStringLiteral("channels"), qint64(clip.channels.size())},
+                                 {QStringLiteral("keys"), qint64(keyCount(clip))}});
+    QJsonArray warnings;
+    for (const std::string& w : c.warnings)
+        warnings.append(QString::fromStdString(w));
+    return QJsonObject{{QStringLiteral("file"), file},     {QStringLiteral("nodes"), nodes},
+                       {QStringLiteral("skins"), skins},   {QStringLiteral("meshes"), meshes},
+                       {QStringLiteral("clips"), clips},   {QStringLiteral("warnings"), warnings}};
+}
+
+QString summary(const Character& c, const QString& file)
+{
+    QString out;
+    out += file + QLatin1Char('\n');
+    out += QStringLiteral("  nodes:  %1 (%2 roots in the scene)\n").arg(c.nodes.size()).arg(c.sceneRoots.size());
+    out += QStringLiteral("  skins:  %1\n").arg(c.skins.size());
+    for (std::size_t i = 0; i < c.skins.size(); ++i) {
+        const Skin& s = c.skins[i];
+        const QString name = s.name.empty() ? QStringLiteral("skins[%1]").arg(i) : QString::fromStdString(s.name);
+        out += QStringLiteral("    %1: %2 joints").arg(name).arg(s.joints.size());
+        if (s.skeleton >= 0)
+            out += QStringLiteral(", skeleton '%1'").arg(QString::fromStdString(c.nodes[std::size_t(s.skeleton)].name));
+        out += QLatin1Char('\n');
+    }
+    out += QStringLiteral("  meshes: %1\n").arg(c.meshes.size());
+    for (std::size_t i = 0; i < c.meshes.size(); ++i) {
+        const Mesh& m = c.meshes[i];
+        const QString name = m.name.empty() ? QStringLiteral("meshes[%1]").arg(i) : QString::fromStdString(m.name);
+        std::size_t vertices = 0, triangles = 0;
+        int influences = 0;
+        for (const Primitive& p : m.primitives) {
+            vertices += p.vertexCount();
+            triangles += p.triangleCount();
+            influences = std::max(influences, p.influences);
+        }
+        out += QStringLiteral("    %1: %2 primitive(s), %3 vertices, %4 triangles, %5 influences per vertex\n")
+                   .arg(name)
+                   .arg(m.primitives.size())
+                   .arg(vertices)
+                   .arg(triangles)
+                   .arg(influences);
+    }
+    out += QStringLiteral("  clips:  %1\n").arg(c.clips.size());
+    for (std::size_t i = 0; i < c.clips.size(); ++i) {
+        const Clip& clip = c.clips[i];
+        const QString name =
+            clip.name.empty() ? QStringLiteral("animations[%1]").arg(i) : QString::fromStdString(clip.name);
+        out += QStringLiteral("    %1: %2 s, %3 channels, %4 keys\n")
+                   .arg(name)
+                   .arg(double(clip.duration()), 0, 'f', 3)
+                   .arg(clip.channels.size())
+                   .arg(keyCount(clip));
+    }
+    if (c.warnings.empty()) {
+        out += QStringLiteral("  warnings: none\n");
+    } else {
+        out += QStringLiteral("  warnings: %1\n").arg(c.warnings.size());
+        for (const std::string& w : c.warnings)
+            out += QStringLiteral("    %1\n").arg(QString::fromStdString(w));
+    }
+    return out;
+}
+
+} // namespace
+
+int runInfo(const QStringList& arguments)
+{
+    QCommandLineParser parser;
+    parser.setApplicationDescription(
+        QStringLiteral("Summary of a rigged glTF character: nodes, skins, meshes, clips and import warnings."));
+    const QCommandLineOption json(QStringLiteral("json"), QStringLiteral("Print one JSON object instead of text."));
+    parser.addOption(json);
+    parser.addPositionalArgument(QStringLiteral("FILE"), QStringLiteral("A .gltf or .glb file."));
+    if (const int code = parseArguments(parser, QStringLiteral("info"), arguments); code >= 0)
+        return code;
+    const QStringList files = parser.positionalArguments();
+    if (files.size() != 1) {
+        printError(files.isEmpty() ? QStringLiteral("info: missing FILE (try 'rigscope-cli info --help')")
+                                   : QStringLiteral("info: expected one FILE, got %1").arg(files.size()));
+        return ExitUsage;
+    }
+    const QString file = files.front();
+    Result<Character> character = loadCharacter(file.toStdString());
+    if (!character) {
+        printError(character.error());
+        return ExitInvalidInput;
+    }
+    if (parser.isSet(json))
+        printJson(toJson(*character, file));
+    else
+        printOut(summary(*character, file));
+    return ExitOk;
 }
 
 } // namespace rigscope::cli

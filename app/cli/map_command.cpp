@@ -1,13 +1,287 @@
-// SCAFFOLD: replaced by the helper that owns 'rigscope-cli map'.
+// rigscope-cli map: maps the first skin's joints onto the humanoid taxonomy, optionally applies a mapping
+// profile, exports one, or writes the mapping into a copy of the model as node extras.
+
 #include "app/cli/cli_command.h"
 #include "app/cli/cli_output.h"
 
+#include "core/io/character_import.h"
+#include "core/io/gltf_document.h"
+#include "core/mapping/bone_mapping.h"
+#include "core/profile/mapping_extras.h"
+#include "core/profile/mapping_profile.h"
+#include "core/profile/profile_apply.h"
+#include "core/profile/profile_json.h"
+
+#include <QFileInfo>
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+
 namespace rigscope::cli {
 
-int runMap(const QStringList&)
+namespace {
+
+QString qs(std::string_view text)
 {
-    printError(QStringLiteral("map: not built yet"));
-    return ExitFailure;
+    return QString::fromUtf8(text.data(), static_cast<qsizetype>(text.size()));
+}
+
+// Paths compared after resolving symlinks and "..": an existing output that is the input under another
+// spelling must still be refused.
+bool samePath(const QString& a, const QString& b)
+{
+    const QFileInfo fa(a), fb(b);
+    if (fa.exists() && fb.exists())
+        return fa.canonicalFilePath() == fb.canonicalFilePath();
+    return fa.absoluteFilePath() == fb.absoluteFilePath();
+}
+
+double roundedConfidence(float confidence)
+{
+    // Three decimals: enough to rank bones, and stable across compilers in the printed JSON.
+    return std::round(double(confidence) * 1000.0) / 1000.0;
+}
+
+Error namingFile(Error error, const std::string& path)
+{
+    if (error.file.empty())
+        error.file = path;
+    return error;
+}
+
+struct MapRun {
+    Character character;
+    BoneMapping mapping;
+    std::optional<ProfileApplyReport> profileReport;
+    std::vector<std::string> findings; // the mapper's, then the profile's, then the export's
+};
+
+QJsonObject toJson(const MapRun& run, const QString& file, const QString& profilePath)
+{
+    QJsonArray bones;
+    const std::vector<int> noJoints;
+    const std::vector<int>& joints =
+        run.character.skins.empty() ? noJoints : run.character.skins[std::size_t(run.mapping.skin)].joints;
+    for (std::size_t i = 0; i < run.mapping.bones.size(); ++i) {
+        const BoneAssignment& bone = run.mapping.bones[i];
+        const int node = joints[i];
+        QJsonObject entry;
+        entry.insert(QStringLiteral("index"), int(i));
+        entry.insert(QStringLiteral("node"), node);
+        entry.insert(QStringLiteral("name"), qs(run.character.nodes[std::size_t(node)].name));
+        entry.insert(QStringLiteral("type"), bone.type ? QJsonValue(qs(toString(*bone.type))) : QJsonValue());
+        entry.insert(QStringLiteral("confidence"), roundedConfidence(bone.confidence));
+        entry.insert(QStringLiteral("setByHand"), bone.setByHand);
+        bones.append(entry);
+    }
+    QJsonArray missing;
+    for (HumanoidBoneType type : run.mapping.missingTypes())
+        missing.append(qs(toString(type)));
+    QJsonArray findings;
+    for (const std::string& finding : run.findings)
+        findings.append(qs(finding));
+
+    QJsonObject root;
+    root.insert(QStringLiteral("file"), file);
+    root.insert(QStringLiteral("algorithm"), QLatin1String(toString(run.mapping.algorithm)));
+    root.insert(QStringLiteral("skin"), run.character.skins.empty() ? QJsonValue() : QJsonValue(run.mapping.skin));
+    root.insert(QStringLiteral("bones"), bones);
+    root.insert(QStringLiteral("missing"), missing);
+    root.insert(QStringLiteral("findings"), findings);
+    if (run.profileReport) {
+        const ProfileApplyReport& report = *run.profileReport;
+        QJsonArray unmatched, conflicts;
+        for (const std::string& name : report.unmatched)
+            unmatched.append(qs(name));
+        for (const std::string& conflict : report.conflicts)
+            conflicts.append(qs(conflict));
+        QJsonObject profile;
+        profile.insert(QStringLiteral("file"), profilePath);
+        profile.insert(QStringLiteral("applied"), int(report.applied.size()));
+        profile.insert(QStringLiteral("unmatched"), unmatched);
+        profile.insert(QStringLiteral("conflicts"), conflicts);
+        profile.insert(QStringLiteral("sameRig"), report.sameRig);
+        root.insert(QStringLiteral("profile"), profile);
+    }
+    return root;
+}
+
+QString toTable(const MapRun& run, const QString& file)
+{
+    QString out;
+    const std::vector<int> noJoints;
+    const std::vector<int>& joints =
+        run.character.skins.empty() ? noJoints : run.character.skins[std::size_t(run.mapping.skin)].joints;
+    if (run.character.skins.empty()) {
+        out += QStringLiteral("%1: no skin, nothing to map\n").arg(file);
+    } else {
+        out += QStringLiteral("%1: skin %2, %3 joints, algorithm %4\n")
+                   .arg(file)
+                   .arg(run.mapping.skin)
+                   .arg(joints.size())
+                   .arg(QLatin1String(toString(run.mapping.algorithm)));
+    }
+    int nameWidth = 4;
+    for (int node : joints)
+        nameWidth = std::max(nameWidth, int(qs(run.character.nodes[std::size_t(node)].name).size()));
+    if (!joints.empty())
+        out += QStringLiteral("%1  %2  %3  %4\n")
+                   .arg(QStringLiteral("#"), 4)
+                   .arg(QStringLiteral("bone"), -nameWidth)
+                   .arg(QStringLiteral("type"), -14)
+                   .arg(QStringLiteral("confidence"));
+    for (std::size_t i = 0; i < run.mapping.bones.size(); ++i) {
+        const BoneAssignment& bone = run.mapping.bones[i];
+        const QString type = bone.type ? qs(toString(*bone.type)) : QStringLiteral("-");
+        const QString confidence = bone.type ? QString::number(roundedConfidence(bone.confidence), 'f', 3) +
+                                                   (bone.setByHand ? QStringLiteral(" (by hand)") : QString())
+                                             : QString();
+        out += QStringLiteral("%1  %2  %3  %4\n")
+                   .arg(int(i), 4)
+                   .arg(qs(run.character.nodes[std::size_t(joints[i])].name), -nameWidth)
+                   .arg(type, -14)
+                   .arg(confidence)
+                   .trimmed() +
+               QLatin1Char('\n');
+    }
+    QStringList missing;
+    for (HumanoidBoneType type : run.mapping.missingTypes())
+        missing << qs(toString(type));
+    out += QStringLiteral("missing: %1\n")
+               .arg(missing.isEmpty() ? QStringLiteral("none") : missing.join(QStringLiteral(", ")));
+    for (const std::string& finding : run.findings)
+        out += QStringLiteral("finding: %1\n").arg(qs(finding));
+    return out;
+}
+
+} // namespace
+
+int runMap(const QStringList& arguments)
+{
+    QCommandLineParser parser;
+    parser.setApplicationDescription(
+        QStringLiteral("Map the bones of FILE's first skin onto the 21 humanoid bone types.\n"
+                       "Exit codes: 0 success, 1 an output could not be written, 2 bad usage, 3 unreadable or "
+                       "invalid model or profile."));
+    parser.addPositionalArgument(QStringLiteral("FILE"), QStringLiteral("The glTF 2.0 model (.gltf or .glb)."));
+    const QCommandLineOption algorithmOption(QStringLiteral("algorithm"),
+                                             QStringLiteral("Mapper: smart (default) or meep (the seed engine's)."),
+                                             QStringLiteral("name"), QStringLiteral("smart"));
+    const QCommandLineOption profileOption(QStringLiteral("profile"),
+                                           QStringLiteral("Apply this mapping profile after mapping."),
+                                           QStringLiteral("IN.json"));
+    const QCommandLineOption exportOption(QStringLiteral("export-profile"),
+                                          QStringLiteral("Write the resulting mapping as a profile."),
+                                          QStringLiteral("OUT.json"));
+    const QCommandLineOption extrasOption(
+        QStringLiteral("write-extras"),
+        QStringLiteral("Write a copy of FILE with node extras {\"boneType\": ...} on the mapped joints."),
+        QStringLiteral("OUT.glb"));
+    const QCommandLineOption jsonOption(QStringLiteral("json"), QStringLiteral("Print JSON instead of a table."));
+    parser.addOptions({algorithmOption, profileOption, exportOption, extrasOption, jsonOption});
+    if (const int code = parseArguments(parser, QStringLiteral("map"), arguments); code >= 0)
+        return code;
+
+    const QStringList positional = parser.positionalArguments();
+    if (positional.size() != 1) {
+        printError(QStringLiteral("map: expected exactly one FILE, got %1 (see 'rigscope-cli map --help')")
+                       .arg(positional.size()));
+        return ExitUsage;
+    }
+    const QString file = positional.front();
+    const QString algorithmName = parser.value(algorithmOption);
+    const std::optional<MappingAlgorithm> algorithm = parseMappingAlgorithm(algorithmName.toStdString());
+    if (!algorithm) {
+        printError(QStringLiteral("map: unknown algorithm '%1' (expected smart or meep)").arg(algorithmName));
+        return ExitUsage;
+    }
+    const QString profilePath = parser.value(profileOption);
+    const QString exportPath = parser.value(exportOption);
+    const QString extrasPath = parser.value(extrasOption);
+    for (const QCommandLineOption* option : {&profileOption, &exportOption, &extrasOption}) {
+        const QString name = option->names().front();
+        if (parser.isSet(*option) && parser.value(*option).isEmpty()) {
+            printError(QStringLiteral("map: --%1 needs a file name").arg(name));
+            return ExitUsage;
+        }
+        if (option != &profileOption && parser.isSet(*option) && samePath(parser.value(*option), file)) {
+            printError(QStringLiteral("map: --%1 '%2' is the input file; write to another file")
+                           .arg(name, parser.value(*option)));
+            return ExitUsage;
+        }
+    }
+    if (!exportPath.isEmpty() && !extrasPath.isEmpty() && samePath(exportPath, extrasPath)) {
+        printError(QStringLiteral("map: --export-profile and --write-extras name the same file '%1'").arg(exportPath));
+        return ExitUsage;
+    }
+
+    const std::string path = file.toStdString();
+    Result<GltfDocument> document = readGltfDocument(path);
+    if (!document) {
+        printError(namingFile(document.error(), path));
+        return ExitInvalidInput;
+    }
+    Result<Character> character = importCharacter(*document);
+    if (!character) {
+        printError(namingFile(character.error(), path));
+        return ExitInvalidInput;
+    }
+    std::optional<MappingProfile> profile;
+    if (!profilePath.isEmpty()) {
+        Result<MappingProfile> imported = importMappingProfile(profilePath.toStdString());
+        if (!imported) {
+            printError(namingFile(imported.error(), profilePath.toStdString()));
+            return ExitInvalidInput;
+        }
+        profile = std::move(*imported);
+    }
+
+    MapRun run;
+    run.character = std::move(*character);
+    run.mapping = mapBones(run.character, *algorithm, 0);
+    run.findings = run.mapping.findings;
+    if (profile) {
+        run.profileReport = applyMappingProfile(*profile, run.character, run.mapping);
+        for (std::string& line : run.profileReport->findings())
+            run.findings.push_back(std::move(line));
+    }
+
+    // Extras first checked on a copy in memory: a problem with the model's content is invalid input (3),
+    // only a failure to write the file is a write failure (1).
+    if (!extrasPath.isEmpty()) {
+        if (run.character.skins.empty()) {
+            printError(QStringLiteral("%1: no skin to write a mapping onto").arg(file));
+            return ExitInvalidInput;
+        }
+        Result<GltfDocument> copy = withMappingExtras(*document, run.mapping);
+        if (!copy) {
+            printError(namingFile(copy.error(), path));
+            return ExitInvalidInput;
+        }
+        if (Result<void> written = writeGltfDocument(*copy, extrasPath.toStdString()); !written) {
+            printError(namingFile(written.error(), extrasPath.toStdString()));
+            return ExitFailure;
+        }
+    }
+    if (!exportPath.isEmpty()) {
+        std::vector<int> skipped;
+        const MappingProfile exported =
+            makeMappingProfile(run.character, run.mapping, QFileInfo(file).fileName().toStdString(), &skipped);
+        if (!skipped.empty())
+            run.findings.push_back("exported profile: " + std::to_string(skipped.size()) +
+                                   " joints without a unique name were left out");
+        if (Result<void> written = exportMappingProfile(exported, exportPath.toStdString()); !written) {
+            printError(namingFile(written.error(), exportPath.toStdString()));
+            return ExitFailure;
+        }
+    }
+
+    if (parser.isSet(jsonOption))
+        printJson(toJson(run, file, profilePath));
+    else
+        printOut(toTable(run, file));
+    return ExitOk;
 }
 
 } // namespace rigscope::cli

@@ -1,13 +1,271 @@
-// SCAFFOLD: replaced by the helper that owns 'rigscope-cli optimize'.
+// rigscope-cli optimize FILE [--mode meep|lossless|lossy] [--tolerance T] [--tolerance-rotation DEG]
+//                      [--error-distance D] [-o OUT] [--force] [--json]
+// Keyframe reduction statistics per track, clip and file; with -o, an optimized copy of the file.
 #include "app/cli/cli_command.h"
 #include "app/cli/cli_output.h"
 
+#include "core/io/character_import.h"
+#include "core/io/gltf_document.h"
+#include "core/optimize/keyframe_optimizer.h"
+#include "core/optimize/optimized_export.h"
+
+#include <QFileInfo>
+#include <QJsonArray>
+#include <QJsonObject>
+
+#include <cmath>
+#include <numbers>
+
 namespace rigscope::cli {
 
-int runOptimize(const QStringList&)
+namespace {
+
+const char* const kCommand = "optimize";
+
+QString nodeLabel(const TrackStats& track)
 {
-    printError(QStringLiteral("optimize: not built yet"));
-    return ExitFailure;
+    // Names are what artists recognise; an unnamed node is named by its place in the file.
+    return track.nodeName.empty() ? QStringLiteral("nodes[%1]").arg(track.node) : QString::fromStdString(track.nodeName);
+}
+
+QJsonObject toJson(const ReductionTotals& t)
+{
+    return QJsonObject{{QStringLiteral("tracks"), qint64(t.tracks)},
+                       {QStringLiteral("keysBefore"), qint64(t.keysBefore)},
+                       {QStringLiteral("keysAfter"), qint64(t.keysAfter)},
+                       {QStringLiteral("removedSameTime"), qint64(t.removedSameTime)},
+                       {QStringLiteral("removedConstant"), qint64(t.removedConstant)},
+                       {QStringLiteral("removedByTolerance"), qint64(t.removedByTolerance)},
+                       {QStringLiteral("bytesBefore"), qint64(t.bytesBefore)},
+                       {QStringLiteral("bytesAfter"), qint64(t.bytesAfter)},
+                       {QStringLiteral("maxError"), t.maxError},
+                       {QStringLiteral("percentKeysSaved"), t.percentKeysSaved()},
+                       {QStringLiteral("percentSaved"), t.percentBytesSaved()}};
+}
+
+QJsonObject toJson(const TrackStats& t)
+{
+    return QJsonObject{{QStringLiteral("node"), nodeLabel(t)},
+                       {QStringLiteral("path"), QString::fromLatin1(toString(t.path))},
+                       {QStringLiteral("interpolation"), QString::fromLatin1(toString(t.interpolation))},
+                       {QStringLiteral("keysBefore"), qint64(t.keysBefore)},
+                       {QStringLiteral("keysAfter"), qint64(t.keysAfter)},
+                       {QStringLiteral("removedSameTime"), qint64(t.removedSameTime)},
+                       {QStringLiteral("removedConstant"), qint64(t.removedConstant)},
+                       {QStringLiteral("removedByTolerance"), qint64(t.removedByTolerance)},
+                       {QStringLiteral("bytesBefore"), qint64(t.bytesBefore)},
+                       {QStringLiteral("bytesAfter"), qint64(t.bytesAfter)},
+                       {QStringLiteral("maxError"), t.maxError}};
+}
+
+QJsonObject toJson(const FileStats& stats, const QString& file, OptimizeMode mode)
+{
+    QJsonArray clips;
+    for (const ClipStats& clip : stats.clips) {
+        QJsonArray tracks;
+        for (const TrackStats& track : clip.tracks)
+            tracks.append(toJson(track));
+        clips.append(QJsonObject{{QStringLiteral("name"), QString::fromStdString(clip.name)},
+                                 {QStringLiteral("tracks"), tracks},
+                                 {QStringLiteral("totals"), toJson(clip.totals)}});
+    }
+    return QJsonObject{{QStringLiteral("file"), file},
+                       {QStringLiteral("mode"), QString::fromLatin1(toString(mode))},
+                       {QStringLiteral("clips"), clips},
+                       {QStringLiteral("totals"), toJson(stats.totals)}};
+}
+
+QString totalsLine(const QString& label, const ReductionTotals& t)
+{
+    return QStringLiteral("  %1: %2 tracks, keys %3 -> %4 (%5% fewer), bytes %6 -> %7 (%8% saved), max error %9\n")
+        .arg(label)
+        .arg(t.tracks)
+        .arg(t.keysBefore)
+        .arg(t.keysAfter)
+        .arg(t.percentKeysSaved(), 0, 'f', 1)
+        .arg(t.bytesBefore)
+        .arg(t.bytesAfter)
+        .arg(t.percentBytesSaved(), 0, 'f', 1)
+        .arg(t.maxError, 0, 'g', 4);
+}
+
+QString table(const FileStats& stats, const QString& file, OptimizeMode mode)
+{
+    QString out = QStringLiteral("%1 (mode %2)\n").arg(file, QString::fromLatin1(toString(mode)));
+    for (std::size_t c = 0; c < stats.clips.size(); ++c) {
+        const ClipStats& clip = stats.clips[c];
+        const QString name = clip.name.empty() ? QStringLiteral("animations[%1]").arg(c) : QString::fromStdString(clip.name);
+        out += QStringLiteral("clip '%1'\n").arg(name);
+        out += QStringLiteral("  %1 %2 %3 %4 %5 %6 %7 %8 %9 %10\n")
+                   .arg(QStringLiteral("node"), -28)
+                   .arg(QStringLiteral("path"), -11)
+                   .arg(QStringLiteral("interp"), -11)
+                   .arg(QStringLiteral("before"), 7)
+                   .arg(QStringLiteral("after"), 7)
+                   .arg(QStringLiteral("sameT"), 6)
+                   .arg(QStringLiteral("const"), 6)
+                   .arg(QStringLiteral("toler"), 6)
+                   .arg(QStringLiteral("bytes"), 17)
+                   .arg(QStringLiteral("maxError"), 10);
+        for (const TrackStats& t : clip.tracks) {
+            out += QStringLiteral("  %1 %2 %3 %4 %5 %6 %7 %8 %9 %10\n")
+                       .arg(nodeLabel(t).left(28), -28)
+                       .arg(QString::fromLatin1(toString(t.path)), -11)
+                       .arg(QString::fromLatin1(toString(t.interpolation)), -11)
+                       .arg(t.keysBefore, 7)
+                       .arg(t.keysAfter, 7)
+                       .arg(t.removedSameTime, 6)
+                       .arg(t.removedConstant, 6)
+                       .arg(t.removedByTolerance, 6)
+                       .arg(QStringLiteral("%1->%2").arg(t.bytesBefore).arg(t.bytesAfter), 17)
+                       .arg(t.maxError, 10, 'g', 4);
+        }
+        out += totalsLine(QStringLiteral("clip total"), clip.totals);
+    }
+    out += totalsLine(QStringLiteral("file total"), stats.totals);
+    return out;
+}
+
+// A finite number >= 0 (or > 0 when `positive`); false with a message otherwise.
+bool parseTolerance(const QCommandLineParser& parser, const QString& option, bool positive, double& value)
+{
+    bool ok = false;
+    value = parser.value(option).toDouble(&ok);
+    if (!ok || !std::isfinite(value) || value < 0.0 || (positive && value == 0.0)) {
+        printError(QStringLiteral("%1: --%2 must be a finite number %3 0, not '%4'")
+                       .arg(QLatin1String(kCommand), option, positive ? QStringLiteral(">") : QStringLiteral(">="),
+                            parser.value(option)));
+        return false;
+    }
+    return true;
+}
+
+} // namespace
+
+int runOptimize(const QStringList& arguments)
+{
+    QCommandLineParser parser;
+    parser.setApplicationDescription(QStringLiteral(
+        "Keyframe reduction: per track, clip and file, keys and bytes before/after and the error introduced.\n"
+        "Modes: meep (three.js KeyframeTrack.optimize rules), lossless (default; the curve does not change),\n"
+        "lossy (keys interpolation reproduces within a tolerance; the error is measured against the input).\n"
+        "--tolerance T sets translation, scale and weights tolerances to T (file units) and the rotation\n"
+        "tolerance to the angle whose chord at unit distance is T, 2*asin(T/2); with --error-distance D the\n"
+        "rotation error is the displacement 2*D*sin(angle/2) of a point at distance D, and its tolerance is T.\n"
+        "--tolerance-rotation DEG overrides the rotation tolerance (an angle). Defaults: T = 0.0001.\n"
+        "maxError is in the path's unit: file units (translation), scale factor, radians (rotation; file\n"
+        "units with --error-distance), morph weight. 'node' is the node's name, or nodes[i] when unnamed.\n"
+        "-o writes the optimized copy (.glb or .gltf); it never overwrites FILE unless --force is given."));
+    parser.addPositionalArgument(QStringLiteral("FILE"), QStringLiteral("The glTF 2.0 character (.glb or .gltf)."));
+    const QCommandLineOption modeOption(QStringLiteral("mode"), QStringLiteral("meep, lossless or lossy."),
+                                        QStringLiteral("mode"), QStringLiteral("lossless"));
+    const QCommandLineOption toleranceOption(QStringLiteral("tolerance"),
+                                             QStringLiteral("Lossy tolerance in file units (see above)."),
+                                             QStringLiteral("T"));
+    const QCommandLineOption rotationOption(QStringLiteral("tolerance-rotation"),
+                                            QStringLiteral("Lossy rotation tolerance in degrees."),
+                                            QStringLiteral("DEG"));
+    const QCommandLineOption distanceOption(QStringLiteral("error-distance"),
+                                            QStringLiteral("Measure rotation error as displacement at D file units."),
+                                            QStringLiteral("D"));
+    const QCommandLineOption outputOption(QStringList{QStringLiteral("o"), QStringLiteral("output")},
+                                          QStringLiteral("Write the optimized file here."), QStringLiteral("OUT"));
+    const QCommandLineOption forceOption(QStringLiteral("force"), QStringLiteral("Allow -o to name FILE itself."));
+    const QCommandLineOption jsonOption(QStringLiteral("json"), QStringLiteral("Print JSON instead of a table."));
+    for (const QCommandLineOption* option :
+         {&modeOption, &toleranceOption, &rotationOption, &distanceOption, &outputOption, &forceOption, &jsonOption})
+        parser.addOption(*option);
+    if (const int code = parseArguments(parser, QLatin1String(kCommand), arguments); code >= 0)
+        return code;
+
+    const QStringList positional = parser.positionalArguments();
+    if (positional.size() != 1) {
+        printError(QStringLiteral("%1: expected one FILE, got %2 (try --help)").arg(QLatin1String(kCommand)).arg(positional.size()));
+        return ExitUsage;
+    }
+    const QString file = positional.front();
+    const std::optional<OptimizeMode> mode = parseOptimizeMode(parser.value(modeOption).toStdString());
+    if (!mode) {
+        printError(QStringLiteral("%1: unknown --mode '%2' (meep, lossless or lossy)")
+                       .arg(QLatin1String(kCommand), parser.value(modeOption)));
+        return ExitUsage;
+    }
+    const bool anyTolerance = parser.isSet(toleranceOption) || parser.isSet(rotationOption) || parser.isSet(distanceOption);
+    if (anyTolerance && *mode != OptimizeMode::Lossy) {
+        printError(QStringLiteral("%1: --tolerance, --tolerance-rotation and --error-distance need --mode lossy")
+                       .arg(QLatin1String(kCommand)));
+        return ExitUsage;
+    }
+    OptimizeOptions options;
+    options.mode = *mode;
+    double distance = 0.0;
+    if (parser.isSet(distanceOption) && !parseTolerance(parser, QStringLiteral("error-distance"), true, distance))
+        return ExitUsage;
+    double linear = 1e-4;
+    if (parser.isSet(toleranceOption) && !parseTolerance(parser, QStringLiteral("tolerance"), false, linear))
+        return ExitUsage;
+    options.tolerances = OptimizeTolerances::fromLinear(linear, distance);
+    if (parser.isSet(rotationOption)) {
+        double degrees = 0.0;
+        if (!parseTolerance(parser, QStringLiteral("tolerance-rotation"), false, degrees))
+            return ExitUsage;
+        if (degrees > 180.0) {
+            printError(QStringLiteral("%1: --tolerance-rotation must be at most 180 degrees, not %2")
+                           .arg(QLatin1String(kCommand))
+                           .arg(degrees));
+            return ExitUsage;
+        }
+        options.tolerances.rotation = OptimizeTolerances::rotationFromAngle(degrees * std::numbers::pi / 180.0, distance);
+    }
+
+    const QString output = parser.value(outputOption);
+    if (parser.isSet(outputOption)) {
+        const QString suffix = QFileInfo(output).suffix().toLower();
+        if (suffix != QLatin1String("glb") && suffix != QLatin1String("gltf")) {
+            printError(QStringLiteral("%1: -o %2: the output must end in .glb or .gltf").arg(QLatin1String(kCommand), output));
+            return ExitUsage;
+        }
+        const QFileInfo in(file);
+        const QFileInfo out(output);
+        const bool same = out.exists() && in.exists() && in.canonicalFilePath() == out.canonicalFilePath();
+        if (same && !parser.isSet(forceOption)) {
+            printError(QStringLiteral("%1: -o %2 is the input file; refusing to overwrite it (add --force to allow)")
+                           .arg(QLatin1String(kCommand), output));
+            return ExitUsage;
+        }
+    }
+
+    Result<GltfDocument> document = readGltfDocument(file.toStdString());
+    if (!document) {
+        printError(document.error());
+        return ExitInvalidInput;
+    }
+    Result<Character> character = importCharacter(*document);
+    if (!character) {
+        printError(character.error());
+        return ExitInvalidInput;
+    }
+    const std::vector<std::vector<int>> componentBytes = outputComponentBytes(*document, *character);
+    KeyframeOptimizer optimizer(options);
+    const FileStats stats = optimizer.optimizeCharacter(*character, componentBytes);
+
+    if (parser.isSet(outputOption)) {
+        ExportOptions exportOptions;
+        exportOptions.allowOverwritingSource = parser.isSet(forceOption);
+        if (Result<void> written = exportOptimizedDocument(*document, *character, output.toStdString(), exportOptions);
+            !written) {
+            Error error = written.error();
+            if (error.file.empty())
+                error.file = output.toStdString();
+            printError(error);
+            return ExitFailure;
+        }
+    }
+    if (parser.isSet(jsonOption))
+        printJson(toJson(stats, file, *mode));
+    else
+        printOut(table(stats, file, *mode));
+    return ExitOk;
 }
 
 } // namespace rigscope::cli

@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace tinygltf {
 class Model;
@@ -27,10 +28,12 @@ struct ReadOptions {
 struct GltfDocument {
     std::string path;                        // as given by the caller
     std::shared_ptr<tinygltf::Model> model;  // never null in a successful Result
+    std::vector<std::string> warnings;       // what tinygltf warned about (e.g. an external image not found)
 };
 
 // Reads and structurally checks a file (GLB chunk lengths, JSON depth, URIs, accessor/bufferView ranges).
-// Never decodes images. Errors name the file and the place (e.g. "accessors[12]: range ends past bufferViews[3]").
+// Never decodes images: see core/io/image_passthrough.h for what Image::image holds. Never throws: every
+// tinygltf call is wrapped, and running out of memory is reported as an Error. Errors name the file and the place (e.g. "accessors[12]: range ends past bufferViews[3]").
 Result<GltfDocument> readGltfDocument(const std::string& path, const ReadOptions& options = {});
 
 // Writes the document atomically (QSaveFile): binary when `path` ends in .glb, else JSON .gltf with

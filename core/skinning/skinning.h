@@ -20,29 +20,45 @@ struct JointMatrix4x3 {
 
 // The compact evaluation data of one skinned mesh (all skinned primitives of one node concatenated),
 // built once from the rig model.
+//
+// Influences are stored sorted by decreasing weight; a zero weight's joint index repeats the vertex's
+// first joint, so every index is valid and the inner loop can stop at the first zero weight.
 struct SkinnedMeshData {
     int node = -1;  // the node instancing the mesh
     int mesh = -1;
     int skin = -1;
-    std::vector<float> positions;        // 3 per vertex
-    std::vector<float> normals;          // 3 per vertex, or empty
+    std::vector<float> positions;        // 3 per vertex, bind shape as in the file
+    std::vector<float> normals;          // 3 per vertex, or empty (when any skinned primitive lacks normals)
     std::vector<std::uint16_t> joints;   // 4 per vertex (indices into the skin's joints)
-    std::vector<float> weights;          // 4 per vertex
-    std::vector<std::uint32_t> indices;  // triangle list into the concatenated vertices
+    std::vector<float> weights;          // 4 per vertex, decreasing, summing to 1 as imported
+    std::vector<std::uint32_t> indices;  // triangle list into the concatenated vertices (triangle primitives only)
+    std::uint16_t jointCount = 0;        // skin.joints.size(): the size of the joint matrix span to pass
 
     std::size_t vertexCount() const { return positions.size() / 3; }
 };
 
-// One SkinnedMeshData per node that instances a skinned mesh, in node order.
+// One SkinnedMeshData per node that instances a skinned mesh, in node order. Primitives of such a mesh
+// that carry no JOINTS_0/WEIGHTS_0 are left out (the glTF rule requires them on every primitive).
 std::vector<SkinnedMeshData> buildSkinnedMeshData(const Character& character);
 
-// out[j] = world[skin.joints[j]] * skin.inverseBindMatrices[j], as JointMatrix4x3. out.size() == joints.
+// out[j] = world[skin.joints[j]] * skin.inverseBindMatrices[j], as JointMatrix4x3. out.size() == joints;
+// world holds one matrix per node of the character (as PoseEvaluator::computeWorldMatrices writes them).
 void buildJointMatrices(const Skin& skin, std::span<const glm::mat4> worldMatrices, std::span<JointMatrix4x3> out);
 
 // Skins every vertex of `mesh` into outPositions (3 floats per vertex). When outNormals is non-empty the
-// normals are skinned too (by the same matrices; renormalised). Returns the box of the skinned positions,
-// computed in the same pass.
+// normals are skinned too (by the upper 3x3 of the same matrices; renormalised; a zero result stays zero).
+// Returns the box of the skinned positions, computed in the same pass (empty for an empty mesh).
+// Preconditions (asserted): jointMatrices.size() >= mesh.jointCount, outPositions.size() == 3 * vertices,
+// outNormals empty or 3 * vertices with mesh.normals present. Uses AVX2/FMA when the CPU has them
+// (chosen once at run time), SSE2 otherwise; both give the same results up to float rounding.
 Aabb computeSkinnedVertices(const SkinnedMeshData& mesh, std::span<const JointMatrix4x3> jointMatrices,
                             std::span<float> outPositions, std::span<float> outNormals = {});
+
+// The portable kernel behind computeSkinnedVertices, exposed so tests and benchmarks can compare both.
+Aabb computeSkinnedVerticesPortable(const SkinnedMeshData& mesh, std::span<const JointMatrix4x3> jointMatrices,
+                                    std::span<float> outPositions, std::span<float> outNormals = {});
+
+// True when computeSkinnedVertices runs the AVX2/FMA kernel on this CPU.
+bool skinningUsesAvx2();
 
 } // namespace rigscope

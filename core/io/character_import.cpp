@@ -1,0 +1,410 @@
+#include "core/io/character_import.h"
+
+#include "core/io/accessor_reader.h"
+#include "core/rig/validate.h"
+
+#include <glm/gtc/type_ptr.hpp>
+#include <glm/gtx/matrix_decompose.hpp>
+
+#include <tiny_gltf.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <new>
+
+namespace rigscope {
+
+namespace {
+
+// Extensions that change how geometry is stored; without them the accessors mean nothing.
+bool isUnsupportedRequiredExtension(const std::string& name)
+{
+    return name == "KHR_draco_mesh_compression" || name == "EXT_meshopt_compression";
+}
+
+std::string primitivePlace(std::size_t mesh, std::size_t primitive)
+{
+    return "meshes[" + std::to_string(mesh) + "].primitives[" + std::to_string(primitive) + "]";
+}
+
+struct Importer {
+    const tinygltf::Model& m;
+    Character c;
+
+    Result<void> nodes()
+    {
+        c.nodes.resize(m.nodes.size());
+        for (std::size_t i = 0; i < m.nodes.size(); ++i) {
+            const tinygltf::Node& src = m.nodes[i];
+            Node& dst = c.nodes[i];
+            dst.name = src.name;
+            dst.mesh = src.mesh;
+            dst.skin = src.skin;
+            dst.children = src.children;
+            if (src.matrix.size() == 16) {
+                float values[16];
+                for (int k = 0; k < 16; ++k)
+                    values[k] = float(src.matrix[std::size_t(k)]);
+                dst.hasMatrix = true;
+                dst.restMatrix = glm::make_mat4(values); // glTF matrices are column-major, as glm's
+                glm::vec3 skew;
+                glm::vec4 perspective;
+                if (!glm::decompose(dst.restMatrix, dst.rest.scale, dst.rest.rotation, dst.rest.translation, skew,
+                                    perspective))
+                    return makeError("nodes[" + std::to_string(i) + "]", "matrix cannot be decomposed into TRS");
+            } else {
+                if (src.translation.size() == 3)
+                    dst.rest.translation = glm::vec3(src.translation[0], src.translation[1], src.translation[2]);
+                if (src.rotation.size() == 4)
+                    dst.rest.rotation = glm::quat(float(src.rotation[3]), float(src.rotation[0]),
+                                                  float(src.rotation[1]), float(src.rotation[2]));
+                if (src.scale.size() == 3)
+                    dst.rest.scale = glm::vec3(src.scale[0], src.scale[1], src.scale[2]);
+                dst.restMatrix = dst.rest.toMatrix();
+            }
+        }
+        for (std::size_t i = 0; i < m.nodes.size(); ++i)
+            for (int child : m.nodes[i].children)
+                c.nodes[std::size_t(child)].parent = int(i);
+
+        const int scene = m.defaultScene >= 0 ? m.defaultScene : (m.scenes.empty() ? -1 : 0);
+        if (scene >= 0) {
+            for (int root : m.scenes[std::size_t(scene)].nodes)
+                if (c.nodes[std::size_t(root)].parent == -1)
+                    c.sceneRoots.push_back(root);
+        } else {
+            for (int i = 0; i < int(c.nodes.size()); ++i)
+                if (c.nodes[std::size_t(i)].parent == -1)
+                    c.sceneRoots.push_back(i);
+        }
+        return {};
+    }
+
+    Result<void> skins()
+    {
+        for (std::size_t i = 0; i < m.skins.size(); ++i) {
+            const tinygltf::Skin& src = m.skins[i];
+            Skin dst;
+            dst.name = src.name;
+            dst.joints = src.joints;
+            dst.skeleton = src.skeleton;
+            if (src.inverseBindMatrices >= 0) {
+                Result<std::vector<float>> values = io::readAccessorAsFloats(m, src.inverseBindMatrices);
+                if (!values)
+                    return values.error();
+                dst.inverseBindMatrices.resize(src.joints.size());
+                for (std::size_t j = 0; j < src.joints.size(); ++j) {
+                    const float* v = values->data() + j * 16;
+                    if (!std::all_of(v, v + 16, [](float x) { return std::isfinite(x); }))
+                        return makeError("skins[" + std::to_string(i) + "]",
+                                         "inverse bind matrix " + std::to_string(j) + " of " +
+                                             io::accessorPlace(src.inverseBindMatrices) + " is not finite");
+                    dst.inverseBindMatrices[j] = glm::make_mat4(v);
+                }
+            } else {
+                dst.inverseBindMatrices.assign(src.joints.size(), glm::mat4(1.0f));
+            }
+            c.skins.push_back(std::move(dst));
+        }
+        return {};
+    }
+
+    // The fewest joints among the skins applied to mesh `mesh` (joint indices must be below it), or 0
+    // when no node skins this mesh.
+    std::size_t jointLimit(int mesh) const
+    {
+        std::size_t limit = 0;
+        bool any = false;
+        for (const tinygltf::Node& node : m.nodes) {
+            if (node.mesh != mesh || node.skin < 0)
+                continue;
+            const std::size_t joints = m.skins[std::size_t(node.skin)].joints.size();
+            limit = any ? std::min(limit, joints) : joints;
+            any = true;
+        }
+        return limit;
+    }
+
+    Result<std::vector<float>> attribute(const tinygltf::Primitive& prim, const std::string& name,
+                                         const std::string& place, int type, std::size_t vertices)
+    {
+        const int index = prim.attributes.at(name);
+        const tinygltf::Accessor& a = m.accessors[std::size_t(index)];
+        if (a.type != type)
+            return makeError(place + ".attributes." + name, io::accessorPlace(index) + " has the wrong type");
+        if (vertices != 0 && a.count != vertices)
+            return makeError(place + ".attributes." + name, io::accessorPlace(index) + " has " +
+                                                                 std::to_string(a.count) + " elements for " +
+                                                                 std::to_string(vertices) + " vertices");
+        return io::readAccessorAsFloats(m, index);
+    }
+
+    Result<void> skinWeights(const tinygltf::Primitive& prim, const std::string& place, std::size_t jointCount,
+                             Primitive& out)
+    {
+        int sets = 0;
+        while (prim.attributes.count("JOINTS_" + std::to_string(sets)) &&
+               prim.attributes.count("WEIGHTS_" + std::to_string(sets)))
+            ++sets;
+        if (sets == 0) {
+            if (prim.attributes.count("JOINTS_0") || prim.attributes.count("WEIGHTS_0"))
+                return makeError(place, "has only one of JOINTS_0 and WEIGHTS_0");
+            return {};
+        }
+        const std::size_t vertices = out.positions.size();
+        std::vector<std::vector<std::uint32_t>> joints(static_cast<std::size_t>(sets));
+        std::vector<std::vector<float>> weights(static_cast<std::size_t>(sets));
+        for (int s = 0; s < sets; ++s) {
+            const std::string jn = "JOINTS_" + std::to_string(s), wn = "WEIGHTS_" + std::to_string(s);
+            const int ji = prim.attributes.at(jn), wi = prim.attributes.at(wn);
+            const tinygltf::Accessor& ja = m.accessors[std::size_t(ji)];
+            const tinygltf::Accessor& wa = m.accessors[std::size_t(wi)];
+            if (ja.type != TINYGLTF_TYPE_VEC4 || (ja.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE &&
+                                                  ja.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT))
+                return makeError(place + ".attributes." + jn,
+                                 io::accessorPlace(ji) + " is not VEC4 of unsigned byte/short");
+            if (wa.type != TINYGLTF_TYPE_VEC4 ||
+                !(wa.componentType == TINYGLTF_COMPONENT_TYPE_FLOAT ||
+                  (wa.normalized && (wa.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE ||
+                                     wa.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT))))
+                return makeError(place + ".attributes." + wn,
+                                 io::accessorPlace(wi) + " is not VEC4 of float or normalized unsigned byte/short");
+            if (ja.count != vertices || wa.count != vertices)
+                return makeError(place, jn + "/" + wn + " counts differ from the vertex count " +
+                                            std::to_string(vertices));
+            Result<std::vector<std::uint32_t>> j = io::readAccessorAsUints(m, ji);
+            if (!j)
+                return j.error();
+            Result<std::vector<float>> w = io::readAccessorAsFloats(m, wi);
+            if (!w)
+                return w.error();
+            if (jointCount > 0)
+                for (std::size_t k = 0; k < j->size(); ++k)
+                    if ((*j)[k] >= jointCount)
+                        return makeError(place + ".attributes." + jn,
+                                         "joint index " + std::to_string((*j)[k]) + " at vertex " +
+                                             std::to_string(k / 4) + " is not below the skin's joint count " +
+                                             std::to_string(jointCount));
+            for (std::size_t k = 0; k < w->size(); ++k)
+                if (!std::isfinite((*w)[k]) || (*w)[k] < 0.0f)
+                    return makeError(place + ".attributes." + wn, "weight at vertex " + std::to_string(k / 4) +
+                                                                      " is negative or not finite");
+            joints[std::size_t(s)] = std::move(*j);
+            weights[std::size_t(s)] = std::move(*w);
+        }
+
+        out.influences = 4 * sets;
+        out.joints.resize(vertices);
+        out.weights.resize(vertices);
+        std::uint32_t unweighted = 0;
+        std::vector<std::pair<float, std::uint32_t>> influences(static_cast<std::size_t>(4 * sets));
+        for (std::size_t v = 0; v < vertices; ++v) {
+            std::size_t nonZero = 0;
+            for (int s = 0; s < sets; ++s)
+                for (int k = 0; k < 4; ++k) {
+                    const float w = weights[std::size_t(s)][v * 4 + std::size_t(k)];
+                    influences[std::size_t(s * 4 + k)] = {w, joints[std::size_t(s)][v * 4 + std::size_t(k)]};
+                    nonZero += w > 0.0f ? 1 : 0;
+                }
+            if (sets > 1) {
+                // Largest weights first; ties keep file order so the result is deterministic.
+                std::stable_sort(influences.begin(), influences.end(),
+                                 [](const auto& a, const auto& b) { return a.first > b.first; });
+                if (nonZero > 4)
+                    ++out.truncatedVertices;
+            }
+            float sum = 0.0f;
+            for (int k = 0; k < 4; ++k)
+                sum += influences[std::size_t(k)].first;
+            glm::vec4 w(0.0f);
+            glm::u16vec4 j(0);
+            for (int k = 0; k < 4; ++k) {
+                w[k] = sum > 0.0f ? influences[std::size_t(k)].first / sum : 0.0f;
+                j[k] = std::uint16_t(influences[std::size_t(k)].second);
+            }
+            if (sum <= 0.0f)
+                ++unweighted;
+            out.joints[v] = j;
+            out.weights[v] = w;
+        }
+        if (out.truncatedVertices > 0)
+            c.warnings.push_back(place + ": " + std::to_string(out.truncatedVertices) +
+                                 " vertices have more than 4 influences; kept the 4 largest, renormalised");
+        if (unweighted > 0)
+            c.warnings.push_back(place + ": " + std::to_string(unweighted) + " vertices have all weights zero");
+        return {};
+    }
+
+    Result<void> primitive(std::size_t meshIndex, std::size_t primIndex, std::size_t jointCount, Primitive& out)
+    {
+        const tinygltf::Primitive& prim = m.meshes[meshIndex].primitives[primIndex];
+        const std::string place = primitivePlace(meshIndex, primIndex);
+        out.mode = prim.mode;
+        out.material = prim.material;
+        if (!prim.attributes.count("POSITION"))
+            return makeError(place, "has no POSITION attribute");
+        Result<std::vector<float>> positions = attribute(prim, "POSITION", place, TINYGLTF_TYPE_VEC3, 0);
+        if (!positions)
+            return positions.error();
+        const std::size_t vertices = positions->size() / 3;
+        if (vertices > std::size_t(std::numeric_limits<std::uint32_t>::max()))
+            return makeError(place, "more vertices than 32-bit indices can address");
+        out.positions.resize(vertices);
+        for (std::size_t v = 0; v < vertices; ++v) {
+            out.positions[v] = glm::vec3((*positions)[v * 3], (*positions)[v * 3 + 1], (*positions)[v * 3 + 2]);
+            if (!std::isfinite(out.positions[v].x) || !std::isfinite(out.positions[v].y) ||
+                !std::isfinite(out.positions[v].z))
+                return makeError(place + ".attributes.POSITION", "vertex " + std::to_string(v) + " is not finite");
+        }
+        if (prim.attributes.count("NORMAL")) {
+            Result<std::vector<float>> normals = attribute(prim, "NORMAL", place, TINYGLTF_TYPE_VEC3, vertices);
+            if (!normals)
+                return normals.error();
+            out.normals.resize(vertices);
+            for (std::size_t v = 0; v < vertices; ++v)
+                out.normals[v] = glm::vec3((*normals)[v * 3], (*normals)[v * 3 + 1], (*normals)[v * 3 + 2]);
+        }
+        if (Result<void> r = skinWeights(prim, place, jointCount, out); !r)
+            return r;
+
+        if (prim.indices >= 0) {
+            const tinygltf::Accessor& a = m.accessors[std::size_t(prim.indices)];
+            if (a.type != TINYGLTF_TYPE_SCALAR)
+                return makeError(place + ".indices", io::accessorPlace(prim.indices) + " is not SCALAR");
+            Result<std::vector<std::uint32_t>> indices = io::readAccessorAsUints(m, prim.indices);
+            if (!indices)
+                return indices.error();
+            for (std::size_t k = 0; k < indices->size(); ++k)
+                if ((*indices)[k] >= vertices)
+                    return makeError(place + ".indices", "index " + std::to_string((*indices)[k]) + " at position " +
+                                                             std::to_string(k) + " is not below the vertex count " +
+                                                             std::to_string(vertices));
+            out.indices = std::move(*indices);
+        } else {
+            out.indices.resize(vertices);
+            for (std::size_t v = 0; v < vertices; ++v)
+                out.indices[v] = std::uint32_t(v);
+        }
+        return {};
+    }
+
+    Result<void> meshes()
+    {
+        c.meshes.resize(m.meshes.size());
+        for (std::size_t i = 0; i < m.meshes.size(); ++i) {
+            c.meshes[i].name = m.meshes[i].name;
+            const std::size_t jointCount = jointLimit(int(i));
+            c.meshes[i].primitives.resize(m.meshes[i].primitives.size());
+            for (std::size_t p = 0; p < m.meshes[i].primitives.size(); ++p)
+                if (Result<void> r = primitive(i, p, jointCount, c.meshes[i].primitives[p]); !r)
+                    return r;
+        }
+        return {};
+    }
+
+    Result<void> clips()
+    {
+        for (std::size_t a = 0; a < m.animations.size(); ++a) {
+            const tinygltf::Animation& anim = m.animations[a];
+            const std::string place = "animations[" + std::to_string(a) + "]";
+            Clip clip;
+            clip.name = anim.name;
+            for (std::size_t ci = 0; ci < anim.channels.size(); ++ci) {
+                const tinygltf::AnimationChannel& src = anim.channels[ci];
+                if (src.target_node < 0) {
+                    c.warnings.push_back(place + ".channels[" + std::to_string(ci) +
+                                         "]: no target node; channel ignored");
+                    continue;
+                }
+                const tinygltf::AnimationSampler& sampler = anim.samplers[std::size_t(src.sampler)];
+                const std::string sp = place + ".samplers[" + std::to_string(src.sampler) + "]";
+                Channel ch;
+                ch.targetNode = src.target_node;
+                ch.sourceSampler = src.sampler;
+                if (src.target_path == "translation") {
+                    ch.path = AnimationPath::Translation;
+                    ch.components = 3;
+                } else if (src.target_path == "rotation") {
+                    ch.path = AnimationPath::Rotation;
+                    ch.components = 4;
+                } else if (src.target_path == "scale") {
+                    ch.path = AnimationPath::Scale;
+                    ch.components = 3;
+                } else {
+                    ch.path = AnimationPath::Weights;
+                    const int mesh = m.nodes[std::size_t(src.target_node)].mesh;
+                    ch.components = int(m.meshes[std::size_t(mesh)].primitives.front().targets.size());
+                }
+                ch.interpolation = sampler.interpolation == "STEP"          ? Interpolation::Step
+                                   : sampler.interpolation == "CUBICSPLINE" ? Interpolation::CubicSpline
+                                                                            : Interpolation::Linear;
+                Result<std::vector<float>> times = io::readAccessorAsFloats(m, sampler.input);
+                if (!times)
+                    return times.error();
+                for (std::size_t k = 0; k < times->size(); ++k) {
+                    const float t = (*times)[k];
+                    if (!std::isfinite(t))
+                        return makeError(sp + ".input", "key time " + std::to_string(k) + " of " +
+                                                            io::accessorPlace(sampler.input) + " is not finite");
+                    if (k > 0 && !(t > (*times)[k - 1]))
+                        return makeError(sp + ".input", "key times of " + io::accessorPlace(sampler.input) +
+                                                            " are not strictly increasing at key " +
+                                                            std::to_string(k) + " (" + std::to_string((*times)[k - 1]) +
+                                                            " then " + std::to_string(t) + ")");
+                }
+                Result<std::vector<float>> values = io::readAccessorAsFloats(m, sampler.output);
+                if (!values)
+                    return values.error();
+                for (std::size_t k = 0; k < values->size(); ++k)
+                    if (!std::isfinite((*values)[k]))
+                        return makeError(sp + ".output", "value " + std::to_string(k) + " of " +
+                                                             io::accessorPlace(sampler.output) + " is not finite");
+                ch.times = std::move(*times);
+                ch.values = std::move(*values);
+                clip.channels.push_back(std::move(ch));
+            }
+            c.clips.push_back(std::move(clip));
+        }
+        return {};
+    }
+};
+
+} // namespace
+
+Result<Character> importCharacter(const GltfDocument& document)
+{
+    assert(document.model);
+    const tinygltf::Model& model = *document.model;
+    const auto withFile = [&](Error e) {
+        e.file = document.path;
+        return e;
+    };
+    for (const std::string& ext : model.extensionsRequired)
+        if (isUnsupportedRequiredExtension(ext))
+            return withFile(makeError("extensionsRequired", "requires " + ext + ", which RigScope does not read"));
+    try {
+        Importer importer{model, {}};
+        importer.c.sourcePath = document.path;
+        importer.c.warnings = document.warnings;
+        for (auto step : {&Importer::nodes, &Importer::skins, &Importer::meshes, &Importer::clips})
+            if (Result<void> r = (importer.*step)(); !r)
+                return withFile(r.error());
+        if (Result<void> r = validate(importer.c); !r)
+            return withFile(r.error());
+        return std::move(importer.c);
+    } catch (const std::bad_alloc&) {
+        return Error{document.path, {}, "out of memory while importing"};
+    }
+}
+
+Result<Character> loadCharacter(const std::string& path, const ReadOptions& options)
+{
+    Result<GltfDocument> document = readGltfDocument(path, options);
+    if (!document)
+        return document.error();
+    return importCharacter(*document);
+}
+
+} // namespace rigscope

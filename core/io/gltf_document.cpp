@@ -1,0 +1,211 @@
+#include "core/io/gltf_document.h"
+
+#include "core/io/glb_container.h"
+#include "core/io/image_passthrough.h"
+#include "core/io/json_guard.h"
+#include "core/io/json_preflight.h"
+#include "core/io/safe_fs.h"
+#include "core/io/structural_validation.h"
+
+#include <QDir>
+#include <QFile>
+#include <QFileInfo>
+#include <QSaveFile>
+
+#include <tiny_gltf.h>
+
+#include <new>
+#include <sstream>
+
+namespace rigscope {
+
+namespace {
+
+Error fileError(const std::string& path, std::string place, std::string message)
+{
+    return Error{path, std::move(place), std::move(message)};
+}
+
+// tinygltf's messages are multi-line and end in newlines; keep the first line, trimmed.
+std::string firstLine(const std::string& text)
+{
+    std::string line = text.substr(0, text.find('\n'));
+    while (!line.empty() && (line.back() == '\r' || line.back() == ' ' || line.back() == '.'))
+        line.pop_back();
+    return line.empty() ? std::string("tinygltf could not parse the file") : line;
+}
+
+std::vector<std::string> splitLines(const std::string& text)
+{
+    std::vector<std::string> lines;
+    std::istringstream stream(text);
+    for (std::string line; std::getline(stream, line);)
+        if (!line.empty())
+            lines.push_back(line);
+    return lines;
+}
+
+Result<std::vector<unsigned char>> readModelFile(const std::string& path, const ReadOptions& options)
+{
+    const QFileInfo info(QString::fromStdString(path));
+    if (path.find('\0') != std::string::npos)
+        return fileError(path, {}, "file name contains a NUL byte");
+    if (!info.exists())
+        return fileError(path, {}, "no such file");
+    if (info.isDir())
+        return fileError(path, {}, "is a directory, not a glTF file");
+    if (!info.isFile())
+        return fileError(path, {}, "is not a regular file");
+    if (std::uint64_t(info.size()) > options.maxFileBytes)
+        return fileError(path, {}, "file of " + std::to_string(info.size()) + " bytes is larger than the limit of " +
+                                       std::to_string(options.maxFileBytes));
+    if (info.size() == 0)
+        return fileError(path, {}, "file is empty");
+    QFile file(info.filePath());
+    if (!file.open(QIODevice::ReadOnly))
+        return fileError(path, {}, "cannot open: " + file.errorString().toStdString());
+    std::vector<unsigned char> bytes(std::size_t(info.size()));
+    if (file.read(reinterpret_cast<char*>(bytes.data()), qint64(bytes.size())) != qint64(bytes.size()))
+        return fileError(path, {}, "cannot read: " + file.errorString().toStdString());
+    return bytes;
+}
+
+bool startsLikeJson(const unsigned char* data, std::size_t size)
+{
+    for (std::size_t i = 0; i < size; ++i) {
+        const unsigned char c = data[i];
+        if (c == ' ' || c == '\t' || c == '\r' || c == '\n')
+            continue;
+        if (i + 2 < size && c == 0xEF && data[i + 1] == 0xBB && data[i + 2] == 0xBF) {
+            i += 2; // UTF-8 byte order mark
+            continue;
+        }
+        return c == '{';
+    }
+    return false;
+}
+
+Result<GltfDocument> parse(const std::string& path, const std::vector<unsigned char>& bytes,
+                           const ReadOptions& options)
+{
+    const bool binary = io::hasGlbMagic(bytes.data(), bytes.size());
+    std::string_view json;
+    std::uint32_t glbLength = 0;
+    if (binary) {
+        Result<io::GlbLayout> layout = io::parseGlbLayout(bytes.data(), bytes.size());
+        if (!layout)
+            return fileError(path, layout.error().place, layout.error().message);
+        glbLength = layout->declaredLength;
+        json = std::string_view(reinterpret_cast<const char*>(bytes.data()) + layout->jsonOffset, layout->jsonLength);
+    } else {
+        if (!startsLikeJson(bytes.data(), bytes.size()))
+            return fileError(path, {}, "not a glTF file (neither GLB nor JSON)");
+        if (bytes.size() > 0xFFFFFFFFull)
+            return fileError(path, {}, "JSON text larger than 4 GiB");
+        json = std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size());
+    }
+
+    if (Result<void> r = io::checkJsonNesting(json, options.maxJsonDepth); !r)
+        return fileError(path, r.error().place, r.error().message);
+    if (Result<void> r = io::preflightGltfJson(json, {options.allowPathsOutsideFolder}); !r)
+        return fileError(path, r.error().place, r.error().message);
+
+    const QFileInfo info(QString::fromStdString(path));
+    io::SafeFsContext fs;
+    fs.folder = info.absoluteDir().canonicalPath().toStdString();
+    fs.allowOutside = options.allowPathsOutsideFolder;
+    fs.maxBytes = options.maxFileBytes;
+
+    tinygltf::TinyGLTF loader;
+    loader.SetFsCallbacks(io::makeSafeFsCallbacks(&fs));
+    loader.SetImageLoader(&io::keepEncodedImage, nullptr);
+
+    GltfDocument document;
+    document.path = path;
+    document.model = std::make_shared<tinygltf::Model>();
+    std::string err, warn;
+    bool ok = false;
+    try {
+        if (binary)
+            ok = loader.LoadBinaryFromMemory(document.model.get(), &err, &warn, bytes.data(), glbLength, fs.folder);
+        else
+            ok = loader.LoadASCIIFromString(document.model.get(), &err, &warn, json.data(),
+                                            static_cast<unsigned int>(json.size()), fs.folder);
+    } catch (const std::bad_alloc&) {
+        return fileError(path, {}, "out of memory while parsing");
+    } catch (const std::exception& e) {
+        return fileError(path, {}, std::string("parser failed: ") + e.what());
+    } catch (...) {
+        return fileError(path, {}, "parser failed");
+    }
+    if (!ok) {
+        std::string message = firstLine(err);
+        if (!fs.lastRefusal.empty())
+            message += " (" + fs.lastRefusal + ")";
+        return fileError(path, {}, message);
+    }
+    document.warnings = splitLines(warn);
+    if (Result<void> r = io::validateGltfStructure(*document.model); !r)
+        return fileError(path, r.error().place, r.error().message);
+    return document;
+}
+
+} // namespace
+
+Result<GltfDocument> readGltfDocument(const std::string& path, const ReadOptions& options)
+{
+    try {
+        Result<std::vector<unsigned char>> bytes = readModelFile(path, options);
+        if (!bytes)
+            return bytes.error();
+        return parse(path, *bytes, options);
+    } catch (const std::bad_alloc&) {
+        return fileError(path, {}, "out of memory");
+    } catch (const std::exception& e) {
+        return fileError(path, {}, std::string("unexpected failure: ") + e.what());
+    }
+}
+
+Result<void> writeGltfDocument(const GltfDocument& document, const std::string& path)
+{
+    assert(document.model);
+    const QString qpath = QString::fromStdString(path);
+    const bool binary = qpath.endsWith(QLatin1String(".glb"), Qt::CaseInsensitive);
+    std::string bytes;
+    try {
+        tinygltf::TinyGLTF writer;
+        writer.SetImageWriter(&io::writeImageAsRead, nullptr);
+        std::ostringstream stream;
+        bool ok = false;
+        const tinygltf::Model& model = *document.model;
+        if (binary && !model.buffers.empty() && !model.buffers[0].uri.empty()) {
+            // tinygltf puts buffer 0 into the BIN chunk only when it has no uri; a buffer read from an
+            // external .bin or a data URI would otherwise be embedded as base64 inside the GLB.
+            tinygltf::Model copy = model;
+            copy.buffers[0].uri.clear();
+            ok = writer.WriteGltfSceneToStream(&copy, stream, false, true);
+        } else {
+            ok = writer.WriteGltfSceneToStream(&model, stream, !binary, binary);
+        }
+        if (!ok)
+            return Error{path, {}, "tinygltf could not serialise the document"};
+        bytes = stream.str();
+    } catch (const std::bad_alloc&) {
+        return Error{path, {}, "out of memory while serialising"};
+    } catch (const std::exception& e) {
+        return Error{path, {}, std::string("serialising failed: ") + e.what()};
+    }
+
+    QSaveFile file(qpath);
+    if (!file.open(QIODevice::WriteOnly))
+        return Error{path, {}, "cannot write: " + file.errorString().toStdString()};
+    if (file.write(bytes.data(), qint64(bytes.size())) != qint64(bytes.size())) {
+        file.cancelWriting();
+        return Error{path, {}, "cannot write: " + file.errorString().toStdString()};
+    }
+    if (!file.commit())
+        return Error{path, {}, "cannot write: " + file.errorString().toStdString()};
+    return {};
+}
+
+} // namespace rigscope

@@ -1,0 +1,263 @@
+#include "core/io/json_preflight.h"
+
+#include <nlohmann/json.hpp>
+
+#include <climits>
+#include <cstdint>
+#include <string>
+
+namespace rigscope::io {
+
+namespace {
+
+using Json = nlohmann::json;
+
+// Properties that tinygltf reads into an int: glTF ids and enums. All are >= 0 in the spec.
+bool isIntProperty(std::string_view key)
+{
+    static constexpr std::string_view kKeys[] = {
+        "bufferView", "buffer",   "indices", "material", "mesh",      "skin",      "camera",
+        "skeleton",   "inverseBindMatrices", "sampler",  "input",     "output",    "node",
+        "source",     "index",    "texCoord", "scene",   "byteStride", "mode",     "componentType",
+        "magFilter",  "minFilter", "wrapS",   "wrapT",   "width",     "height",    "target"};
+    for (std::string_view k : kKeys)
+        if (k == key)
+            return true;
+    return false;
+}
+
+// Arrays whose elements are glTF ids.
+bool isIdArray(std::string_view key)
+{
+    return key == "children" || key == "joints" || key == "nodes";
+}
+
+struct Walker {
+    std::string error; // empty while everything is fine
+    std::string place;
+
+    bool fail(std::string at, std::string message)
+    {
+        place = std::move(at);
+        error = std::move(message);
+        return false;
+    }
+
+    // Checks one number that must be an integer in [0, limit].
+    bool checkInteger(const Json& v, const std::string& at, std::uint64_t limit, const char* limitName)
+    {
+        if (v.is_number_unsigned()) {
+            const std::uint64_t u = v.get<std::uint64_t>();
+            if (u > limit)
+                return fail(at, "value " + std::to_string(u) + " exceeds " + limitName);
+            return true;
+        }
+        if (v.is_number_integer()) {
+            const std::int64_t i = v.get<std::int64_t>();
+            if (i < 0)
+                return fail(at, "value " + std::to_string(i) + " is negative");
+            if (std::uint64_t(i) > limit)
+                return fail(at, "value " + std::to_string(i) + " exceeds " + limitName);
+            return true;
+        }
+        if (v.is_number_float())
+            return fail(at, "value " + v.dump() + " is not an integer");
+        return true; // other types are tinygltf's to reject
+    }
+
+    bool walk(const Json& v, const std::string& at, bool inSparse, bool idValues)
+    {
+        if (v.is_object()) {
+            for (auto it = v.begin(); it != v.end(); ++it) {
+                const std::string& key = it.key();
+                if (key == "extras" || key == "extensions")
+                    continue; // free-form data: depth is bounded already, values are not ours to judge
+                const std::string child = at.empty() ? key : at + "." + key;
+                const Json& value = it.value();
+                if (value.is_number()) {
+                    bool ok = true;
+                    if (idValues || isIntProperty(key))
+                        ok = checkInteger(value, child, INT_MAX, "INT_MAX");
+                    else if (key == "count" || key == "byteOffset")
+                        ok = inSparse ? checkInteger(value, child, INT_MAX, "INT_MAX")
+                                      : checkInteger(value, child, std::uint64_t(1) << 53, "2^53");
+                    else if (key == "byteLength")
+                        ok = checkInteger(value, child, std::uint64_t(1) << 53, "2^53");
+                    if (!ok)
+                        return false;
+                    continue;
+                }
+                const bool attributeMap = key == "attributes";
+                const bool targetsArray = key == "targets" && value.is_array();
+                if (!walk(value, child, inSparse || key == "sparse", attributeMap))
+                    return false;
+                if (targetsArray) {
+                    // morph targets: an array of attribute maps
+                    for (std::size_t i = 0; i < value.size(); ++i)
+                        if (!walk(value[i], child + "[" + std::to_string(i) + "]", inSparse, true))
+                            return false;
+                }
+                if (isIdArray(key) && value.is_array()) {
+                    for (std::size_t i = 0; i < value.size(); ++i)
+                        if (value[i].is_number() &&
+                            !checkInteger(value[i], child + "[" + std::to_string(i) + "]", INT_MAX, "INT_MAX"))
+                            return false;
+                }
+            }
+        } else if (v.is_array()) {
+            for (std::size_t i = 0; i < v.size(); ++i)
+                if (!walk(v[i], at + "[" + std::to_string(i) + "]", inSparse, false))
+                    return false;
+        }
+        return true;
+    }
+};
+
+int hexValue(char c)
+{
+    if (c >= '0' && c <= '9')
+        return c - '0';
+    if (c >= 'a' && c <= 'f')
+        return c - 'a' + 10;
+    if (c >= 'A' && c <= 'F')
+        return c - 'A' + 10;
+    return -1;
+}
+
+bool isDataUri(std::string_view uri)
+{
+    return uri.substr(0, 5) == "data:";
+}
+
+// Why an external URI is refused, or empty when it may be opened.
+std::string uriProblem(std::string_view uri, const PreflightOptions& options)
+{
+    const std::string decoded = decodeUriPercent(uri);
+    for (unsigned char c : decoded)
+        if (c < 0x20 || c == 0x7f)
+            return "uri '" + std::string(uri) + "' decodes to a control byte";
+    if (decoded.empty())
+        return "uri is empty";
+    const std::size_t colon = decoded.find(':');
+    const std::size_t slash = decoded.find_first_of("/\\");
+    if (colon != std::string::npos && (slash == std::string::npos || colon < slash))
+        return "uri '" + std::string(uri) + "' has a scheme; only relative file names and data: URIs are read";
+    if (options.allowPathsOutsideFolder)
+        return {};
+    if (decoded.front() == '/' || decoded.front() == '\\')
+        return "uri '" + std::string(uri) + "' is an absolute path outside the model's folder";
+    std::size_t start = 0;
+    while (start <= decoded.size()) {
+        const std::size_t end = std::min(decoded.find_first_of("/\\", start), decoded.size());
+        if (decoded.compare(start, end - start, "..") == 0 && end - start == 2)
+            return "uri '" + std::string(uri) + "' leaves the model's folder";
+        start = end + 1;
+    }
+    return {};
+}
+
+std::uint64_t unsignedOr(const Json& object, const char* key, std::uint64_t fallback)
+{
+    const auto it = object.find(key);
+    if (it == object.end() || !it->is_number_unsigned())
+        return fallback;
+    return it->get<std::uint64_t>();
+}
+
+Result<void> checkUris(const Json& root, const char* arrayName, const PreflightOptions& options)
+{
+    const auto array = root.find(arrayName);
+    if (array == root.end() || !array->is_array())
+        return {};
+    for (std::size_t i = 0; i < array->size(); ++i) {
+        const Json& item = (*array)[i];
+        if (!item.is_object())
+            continue;
+        const auto uri = item.find("uri");
+        if (uri == item.end() || !uri->is_string())
+            continue;
+        const std::string& text = uri->get_ref<const std::string&>();
+        if (isDataUri(text))
+            continue;
+        const std::string problem = uriProblem(text, options);
+        if (!problem.empty())
+            return makeError(std::string(arrayName) + "[" + std::to_string(i) + "].uri", problem);
+    }
+    return {};
+}
+
+Result<void> checkImageBufferViews(const Json& root)
+{
+    const auto images = root.find("images");
+    if (images == root.end() || !images->is_array())
+        return {};
+    const auto views = root.find("bufferViews");
+    const auto buffers = root.find("buffers");
+    for (std::size_t i = 0; i < images->size(); ++i) {
+        const Json& image = (*images)[i];
+        if (!image.is_object() || !image.contains("bufferView"))
+            continue;
+        const std::string place = "images[" + std::to_string(i) + "]";
+        const std::uint64_t viewIndex = unsignedOr(image, "bufferView", UINT64_MAX);
+        if (views == root.end() || !views->is_array() || viewIndex >= views->size())
+            return makeError(place, "bufferView is not a valid bufferViews index");
+        const Json& view = (*views)[viewIndex];
+        const std::string viewName = "bufferViews[" + std::to_string(viewIndex) + "]";
+        if (!view.is_object())
+            return makeError(place, viewName + " is not an object");
+        const std::uint64_t bufferIndex = unsignedOr(view, "buffer", UINT64_MAX);
+        if (buffers == root.end() || !buffers->is_array() || bufferIndex >= buffers->size())
+            return makeError(viewName, "buffer is not a valid buffers index");
+        const std::uint64_t bufferLength = unsignedOr((*buffers)[bufferIndex], "byteLength", 0);
+        const std::uint64_t offset = unsignedOr(view, "byteOffset", 0);
+        const std::uint64_t length = unsignedOr(view, "byteLength", UINT64_MAX);
+        // Both are below 2^53 after the walk, so the sum cannot wrap.
+        if (length == UINT64_MAX || offset + length > bufferLength)
+            return makeError(place, viewName + " range (offset " + std::to_string(offset) + ", length " +
+                                        std::to_string(length) + ") ends past buffers[" +
+                                        std::to_string(bufferIndex) + "] (" + std::to_string(bufferLength) +
+                                        " bytes)");
+    }
+    return {};
+}
+
+} // namespace
+
+std::string decodeUriPercent(std::string_view uri)
+{
+    std::string out;
+    out.reserve(uri.size());
+    for (std::size_t i = 0; i < uri.size(); ++i) {
+        if (uri[i] == '%' && i + 2 < uri.size()) {
+            const int hi = hexValue(uri[i + 1]);
+            const int lo = hexValue(uri[i + 2]);
+            if (hi >= 0 && lo >= 0) {
+                out.push_back(char(hi * 16 + lo));
+                i += 2;
+                continue;
+            }
+        }
+        out.push_back(uri[i]);
+    }
+    return out;
+}
+
+Result<void> preflightGltfJson(std::string_view json, const PreflightOptions& options)
+{
+    const Json root = Json::parse(json.begin(), json.end(), nullptr, /*allow_exceptions=*/false);
+    if (root.is_discarded())
+        return makeError("JSON", "not valid JSON");
+    if (!root.is_object())
+        return makeError("JSON", "top level is not an object");
+
+    Walker walker;
+    if (!walker.walk(root, {}, false, false))
+        return makeError(walker.place, walker.error);
+    if (Result<void> r = checkUris(root, "buffers", options); !r)
+        return r;
+    if (Result<void> r = checkUris(root, "images", options); !r)
+        return r;
+    return checkImageBufferViews(root);
+}
+
+} // namespace rigscope::io

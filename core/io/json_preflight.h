@@ -1,0 +1,29 @@
+#pragma once
+// Checks on the glTF JSON that must happen before tinygltf parses it, because tinygltf would act on the
+// bad value before anyone could look at the parsed model:
+// - integer properties (indices into arrays, enums, sparse counts) outside 0..INT_MAX: tinygltf casts
+//   them to int and they wrap silently into valid-looking indices;
+// - image bufferView ranges: tinygltf hands &buffer[byteOffset] with byteLength to the image decoder
+//   without checking either against the buffer;
+// - external URIs that leave the model's folder ("../", absolute paths, schemes) or decode to control
+//   bytes such as "%00" (tinygltf then opens the folder itself and allocates its "size").
+// Call after checkJsonNesting: the walk recurses once per nesting level.
+
+#include "core/common/result.h"
+
+#include <string_view>
+
+namespace rigscope::io {
+
+struct PreflightOptions {
+    bool allowPathsOutsideFolder = false;
+};
+
+// Fails with the place of the first offending value (e.g. "meshes[0].primitives[0].indices",
+// "images[1]", "buffers[0].uri") or with place "JSON" when the text is not a JSON object.
+Result<void> preflightGltfJson(std::string_view json, const PreflightOptions& options);
+
+// Percent-decodes a URI the way tinygltf does before opening it (exposed for tests).
+std::string decodeUriPercent(std::string_view uri);
+
+} // namespace rigscope::io

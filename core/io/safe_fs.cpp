@@ -1,0 +1,95 @@
+#include "core/io/safe_fs.h"
+
+#include <QFile>
+#include <QFileInfo>
+
+#include <new>
+
+namespace rigscope::io {
+
+namespace {
+
+bool fileExists(const std::string& path, void* user)
+{
+    auto* context = static_cast<SafeFsContext*>(user);
+    const std::string reason = refuseReason(*context, path);
+    if (!reason.empty())
+        context->lastRefusal = reason;
+    return reason.empty();
+}
+
+std::string expandFilePath(const std::string& path, void*)
+{
+    return path; // no ~ or $VAR expansion: URIs are file names, not shell words
+}
+
+bool readWholeFile(std::vector<unsigned char>* out, std::string* err, const std::string& path, void* user)
+{
+    auto* context = static_cast<SafeFsContext*>(user);
+    const std::string reason = refuseReason(*context, path);
+    if (!reason.empty()) {
+        context->lastRefusal = reason;
+        if (err)
+            *err += reason;
+        return false;
+    }
+    QFile file(QString::fromStdString(path));
+    if (!file.open(QIODevice::ReadOnly)) {
+        if (err)
+            *err += "cannot open: " + file.errorString().toStdString();
+        return false;
+    }
+    try {
+        out->resize(std::size_t(file.size()));
+    } catch (const std::bad_alloc&) {
+        if (err)
+            *err += "out of memory";
+        return false;
+    }
+    const qint64 got = out->empty() ? 0 : file.read(reinterpret_cast<char*>(out->data()), qint64(out->size()));
+    if (got != qint64(out->size())) {
+        if (err)
+            *err += "short read";
+        return false;
+    }
+    return true;
+}
+
+bool writeWholeFile(std::string* err, const std::string&, const std::vector<unsigned char>&, void*)
+{
+    if (err)
+        *err += "tinygltf may not write files";
+    return false;
+}
+
+} // namespace
+
+std::string refuseReason(const SafeFsContext& context, const std::string& path)
+{
+    if (path.find('\0') != std::string::npos)
+        return "file name contains a NUL byte";
+    const QFileInfo info(QString::fromStdString(path));
+    if (!info.exists())
+        return "'" + path + "' does not exist";
+    if (!info.isFile())
+        return "'" + path + "' is not a regular file";
+    const std::string canonical = info.canonicalFilePath().toStdString();
+    if (!context.allowOutside && canonical.compare(0, context.folder.size() + 1, context.folder + "/") != 0)
+        return "'" + path + "' is outside the model's folder";
+    if (std::uint64_t(info.size()) > context.maxBytes)
+        return "'" + path + "' is larger than the limit of " + std::to_string(context.maxBytes) + " bytes";
+    return {};
+}
+
+tinygltf::FsCallbacks makeSafeFsCallbacks(SafeFsContext* context)
+{
+    tinygltf::FsCallbacks callbacks{};
+    callbacks.FileExists = &fileExists;
+    callbacks.ExpandFilePath = &expandFilePath;
+    callbacks.ReadWholeFile = &readWholeFile;
+    callbacks.WriteWholeFile = &writeWholeFile;
+    callbacks.user_data = context;
+    return callbacks;
+}
+
+} // namespace rigscope::io

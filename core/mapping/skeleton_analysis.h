@@ -1,0 +1,32 @@
+#pragma once
+// The facts about one skin's skeleton the smart mapper decides from: names, the joint hierarchy (joints
+// only: a joint's parent is its nearest ancestor node that is also a joint of the skin), rest-pose world
+// positions and which joints carry skin weights.
+
+#include "core/rig/character.h"
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace rigscope {
+
+struct SkeletonView {
+    std::vector<std::string> names;     // per joint, in the skin's joints order
+    std::vector<int> parent;            // joint index of the nearest joint ancestor, -1 for a root
+    std::vector<glm::vec3> restWorld;   // rest-pose world position (file units)
+    std::vector<std::uint8_t> weighted; // 1 when some vertex of a mesh skinned by this skin weights the joint
+    bool hasWeights = false;            // false when no mesh primitive uses the skin: `weighted` is all 1 then
+
+    std::size_t size() const { return names.size(); }
+};
+
+// Rest world positions of all nodes: every node's rest transform (or file matrix) composed from its
+// scene root. Iterative, parent before child; a node on a parent cycle (rejected by import, but the model is
+// plain data) is placed by its own local transform.
+std::vector<glm::mat4> restWorldMatrices(const Character& character);
+
+// The view of character.skins[skin]. `skin` must be a valid index (asserted).
+SkeletonView buildSkeletonView(const Character& character, int skin);
+
+} // namespace rigscope

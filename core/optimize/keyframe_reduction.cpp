@@ -1,0 +1,182 @@
+#include "core/optimize/keyframe_reduction.h"
+
+#include <cassert>
+
+namespace rigscope {
+
+namespace {
+
+// A fixed stride lets the compiler unroll the per-key compare and copy; 0 means "use the runtime one".
+template <std::size_t FixedStride>
+inline std::size_t strideOf(std::size_t runtime)
+{
+    return FixedStride != 0 ? FixedStride : runtime;
+}
+
+inline void copyRecord(float* dst, const float* src, std::size_t n)
+{
+    for (std::size_t j = 0; j < n; ++j)
+        dst[j] = src[j];
+}
+
+inline bool equalFloats(const float* a, const float* b, std::size_t n)
+{
+    for (std::size_t j = 0; j < n; ++j)
+        if (a[j] != b[j])
+            return false;
+    return true;
+}
+
+inline bool allZero(const float* a, std::size_t n)
+{
+    for (std::size_t j = 0; j < n; ++j)
+        if (a[j] != 0.0f)
+            return false;
+    return true;
+}
+
+template <std::size_t FixedStride>
+std::size_t meepImpl(float* times, float* values, std::size_t count, std::size_t runtimeStride, bool smooth,
+                     ReductionCounts& removed)
+{
+    const std::size_t stride = strideOf<FixedStride>(runtimeStride);
+    if (count <= 1)
+        return count;
+    const std::size_t last = count - 1;
+    std::size_t write = 1;
+    for (std::size_t i = 1; i < last; ++i) {
+        const float time = times[i];
+        bool keep = false;
+        if (time != times[i + 1] && (i != 1 || time != times[0])) {
+            if (smooth) {
+                keep = true;
+            } else {
+                // Slot i-1 still holds the original key i-1: compaction only ever writes slot `write` <= i,
+                // and slot i-1 is rewritten only with key i-1 itself.
+                const float* v = values + i * stride;
+                for (std::size_t j = 0; j < stride; ++j) {
+                    if (v[j] != v[j - stride] || v[j] != v[j + stride]) {
+                        keep = true;
+                        break;
+                    }
+                }
+                if (!keep)
+                    ++removed.constant;
+            }
+        } else {
+            ++removed.sameTime;
+        }
+        if (keep) {
+            if (i != write) {
+                times[write] = time;
+                copyRecord(values + write * stride, values + i * stride, stride);
+            }
+            ++write;
+        }
+    }
+    if (last != write) {
+        times[write] = times[last];
+        copyRecord(values + write * stride, values + last * stride, stride);
+    }
+    return write + 1;
+}
+
+template <std::size_t FixedComponents>
+std::size_t losslessImpl(float* times, float* values, std::size_t count, std::size_t runtimeComponents,
+                         Interpolation interpolation, ReductionCounts& removed)
+{
+    const std::size_t c = strideOf<FixedComponents>(runtimeComponents);
+    const bool cubic = interpolation == Interpolation::CubicSpline;
+    const std::size_t stride = cubic ? 3 * c : c;
+    const std::size_t valueAt = cubic ? c : 0; // offset of the value inside a record
+    const std::size_t outAt = 2 * c;            // offset of the out-tangent (CUBICSPLINE)
+    if (count <= 1)
+        return count;
+    const std::size_t last = count - 1;
+    std::size_t write = 1;
+    // Reads at step i touch original keys i-1, i, i+1 (slots below `write` are never read except the last
+    // kept key), writes touch slot `write` <= i or the last kept key's out-tangent: see the header's rules.
+    for (std::size_t i = 1; i < last; ++i) {
+        const float time = times[i];
+        float* key = values + i * stride;
+        const bool sameAsPrevious = time == times[i - 1];
+        const bool sameAsNext = time == times[i + 1];
+        bool drop = false;
+        if (sameAsPrevious && sameAsNext) {
+            drop = true; // strictly inside a run of equal times: no sample time reaches it
+            ++removed.sameTime;
+        } else if (sameAsPrevious) {
+            // The last kept key is the left key of this pair (it is at the same time, see header).
+            float* partner = values + (write - 1) * stride;
+            if (equalFloats(partner + valueAt, key + valueAt, c)) {
+                drop = true;
+                ++removed.sameTime;
+                if (cubic)
+                    copyRecord(partner + outAt, key + outAt, c);
+            }
+        } else if (!sameAsNext) {
+            const float* previous = key - stride;
+            const float* next = key + stride;
+            bool constant = equalFloats(key + valueAt, previous + valueAt, c);
+            if (constant && interpolation != Interpolation::Step)
+                constant = equalFloats(key + valueAt, next + valueAt, c);
+            if (constant && cubic)
+                constant = allZero(previous + outAt, c) && allZero(key, c) && allZero(key + outAt, c) &&
+                           allZero(next, c);
+            if (constant) {
+                drop = true;
+                ++removed.constant;
+            }
+        }
+        if (!drop) {
+            if (i != write) {
+                times[write] = time;
+                copyRecord(values + write * stride, key, stride);
+            }
+            ++write;
+        }
+    }
+    // The last key: dropped only as a true duplicate of the kept key at its time.
+    const float* lastKey = values + last * stride;
+    if (times[last] == times[last - 1] && equalFloats(values + (write - 1) * stride + valueAt, lastKey + valueAt, c)) {
+        ++removed.sameTime;
+        if (cubic)
+            copyRecord(values + (write - 1) * stride + outAt, lastKey + outAt, c);
+        return write;
+    }
+    if (last != write) {
+        times[write] = times[last];
+        copyRecord(values + write * stride, lastKey, stride);
+    }
+    return write + 1;
+}
+
+} // namespace
+
+std::size_t reduceMeep(float* times, float* values, std::size_t count, std::size_t stride, bool smooth,
+                       ReductionCounts& removed)
+{
+    assert(stride > 0);
+    assert(count == 0 || (times != nullptr && values != nullptr));
+    switch (stride) {
+    case 1: return meepImpl<1>(times, values, count, stride, smooth, removed);
+    case 3: return meepImpl<3>(times, values, count, stride, smooth, removed);
+    case 4: return meepImpl<4>(times, values, count, stride, smooth, removed);
+    default: return meepImpl<0>(times, values, count, stride, smooth, removed);
+    }
+}
+
+std::size_t reduceLossless(float* times, float* values, std::size_t count, std::size_t components,
+                           Interpolation interpolation, ReductionCounts& removed)
+{
+    assert(components > 0);
+    assert(count == 0 || (times != nullptr && values != nullptr));
+    switch (components) {
+    case 1: return losslessImpl<1>(times, values, count, components, interpolation, removed);
+    case 3: return losslessImpl<3>(times, values, count, components, interpolation, removed);
+    case 4: return losslessImpl<4>(times, values, count, components, interpolation, removed);
+    default: return losslessImpl<0>(times, values, count, components, interpolation, removed);
+    }
+}
+
+} // namespace rigscope

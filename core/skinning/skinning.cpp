@@ -1,0 +1,86 @@
+#include "core/skinning/skinning.h"
+
+#include <algorithm>
+#include <array>
+#include <cassert>
+
+namespace rigscope {
+
+namespace {
+
+void appendPrimitive(const Primitive& primitive, SkinnedMeshData& out, bool withNormals)
+{
+    const auto base = static_cast<std::uint32_t>(out.vertexCount());
+    for (std::size_t v = 0; v < primitive.vertexCount(); ++v) {
+        const glm::vec3& p = primitive.positions[v];
+        out.positions.insert(out.positions.end(), {p.x, p.y, p.z});
+        if (withNormals) {
+            const glm::vec3& n = primitive.normals[v];
+            out.normals.insert(out.normals.end(), {n.x, n.y, n.z});
+        }
+        // Sorting by decreasing weight lets the kernel stop at the first zero weight; a zero-weight slot
+        // repeats the first joint so that no index the kernel might read is ever out of range.
+        std::array<std::pair<float, std::uint16_t>, 4> influences;
+        for (int k = 0; k < 4; ++k)
+            influences[k] = {std::max(primitive.weights[v][k], 0.0f), primitive.joints[v][k]};
+        std::stable_sort(influences.begin(), influences.end(),
+                         [](const auto& a, const auto& b) { return a.first > b.first; });
+        for (int k = 0; k < 4; ++k) {
+            const bool used = influences[k].first > 0.0f;
+            out.joints.push_back(used ? influences[k].second : influences[0].second);
+            out.weights.push_back(used ? influences[k].first : 0.0f);
+        }
+    }
+    if (primitive.mode == 4)
+        for (std::uint32_t index : primitive.indices)
+            out.indices.push_back(base + index);
+}
+
+} // namespace
+
+std::vector<SkinnedMeshData> buildSkinnedMeshData(const Character& character)
+{
+    std::vector<SkinnedMeshData> result;
+    for (int nodeIndex : character.skinnedMeshNodes()) {
+        const Node& node = character.nodes[nodeIndex];
+        const Mesh& mesh = character.meshes[node.mesh];
+        SkinnedMeshData data;
+        data.node = nodeIndex;
+        data.mesh = node.mesh;
+        data.skin = node.skin;
+        data.jointCount = static_cast<std::uint16_t>(character.skins[node.skin].joints.size());
+        bool allNormals = true;
+        std::size_t vertices = 0;
+        for (const Primitive& primitive : mesh.primitives) {
+            if (!primitive.isSkinned())
+                continue;
+            vertices += primitive.vertexCount();
+            allNormals = allNormals && primitive.normals.size() == primitive.vertexCount();
+        }
+        data.positions.reserve(3 * vertices);
+        data.joints.reserve(4 * vertices);
+        data.weights.reserve(4 * vertices);
+        if (allNormals)
+            data.normals.reserve(3 * vertices);
+        for (const Primitive& primitive : mesh.primitives)
+            if (primitive.isSkinned())
+                appendPrimitive(primitive, data, allNormals);
+        result.push_back(std::move(data));
+    }
+    return result;
+}
+
+void buildJointMatrices(const Skin& skin, std::span<const glm::mat4> worldMatrices, std::span<JointMatrix4x3> out)
+{
+    assert(out.size() == skin.joints.size());
+    assert(skin.inverseBindMatrices.size() == skin.joints.size());
+    for (std::size_t j = 0; j < skin.joints.size(); ++j) {
+        assert(skin.joints[j] >= 0 && static_cast<std::size_t>(skin.joints[j]) < worldMatrices.size());
+        const glm::mat4 m = worldMatrices[skin.joints[j]] * skin.inverseBindMatrices[j];
+        for (int r = 0; r < 3; ++r)
+            for (int c = 0; c < 4; ++c)
+                out[j].rows[r][c] = m[c][r];
+    }
+}
+
+} // namespace rigscope

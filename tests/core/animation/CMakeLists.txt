@@ -1,0 +1,2 @@
+rigscope_add_test(NAME test_animation_sampling SOURCES test_animation_sampling.cpp)
+rigscope_add_test(NAME test_animation_pose SOURCES test_animation_pose.cpp)

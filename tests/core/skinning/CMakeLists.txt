@@ -1,0 +1,6 @@
+add_library(rigscope_random_rig STATIC random_rig.cpp random_rig.h)
+target_link_libraries(rigscope_random_rig PUBLIC rigscope_core PRIVATE rigscope_warnings)
+set_target_properties(rigscope_random_rig PROPERTIES AUTOMOC OFF)
+
+rigscope_add_test(NAME test_skinning_kernels SOURCES test_skinning_kernels.cpp LIBS rigscope_random_rig)
+rigscope_add_test(NAME test_skinning_mesh_data SOURCES test_skinned_mesh_data.cpp LIBS rigscope_random_rig)

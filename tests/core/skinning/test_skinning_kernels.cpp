@@ -1,0 +1,206 @@
+// computeSkinnedVertices against a straightforward reference (per vertex, the GLM mat4 sum of
+// weight * jointWorld * inverseBind applied to the point), for both kernels, on random rigs and the sample.
+
+#include "core/animation/pose.h"
+#include "core/io/character_import.h"
+#include "core/skinning/skinning.h"
+#include "tests/core/skinning/random_rig.h"
+#include "tests/support/test_support.h"
+
+#include <QFileInfo>
+#include <QtTest>
+
+#include <cmath>
+
+using namespace rigscope;
+
+namespace {
+
+struct Reference {
+    std::vector<glm::vec3> positions;
+    std::vector<glm::vec3> normals;
+};
+
+// Straight from the glTF spec, per primitive of the rig model (not the compact data), in double-free float.
+Reference referenceSkinning(const Character& character, int node, std::span<const glm::mat4> world)
+{
+    Reference ref;
+    const Skin& skin = character.skins[character.nodes[node].skin];
+    for (const Primitive& primitive : character.meshes[character.nodes[node].mesh].primitives) {
+        if (!primitive.isSkinned())
+            continue;
+        for (std::size_t v = 0; v < primitive.vertexCount(); ++v) {
+            glm::mat4 m(0.0f);
+            for (int k = 0; k < 4; ++k) {
+                const int j = primitive.joints[v][k];
+                m += primitive.weights[v][k] * (world[skin.joints[j]] * skin.inverseBindMatrices[j]);
+            }
+            ref.positions.push_back(glm::vec3(m * glm::vec4(primitive.positions[v], 1.0f)));
+            if (!primitive.normals.empty()) {
+                const glm::vec3 n = glm::mat3(m) * primitive.normals[v];
+                ref.normals.push_back(glm::length(n) > 0.0f ? glm::normalize(n) : n);
+            }
+        }
+    }
+    return ref;
+}
+
+std::vector<glm::mat4> poseWorld(const Character& character, const Clip* clip, float time)
+{
+    PoseEvaluator pose(character);
+    std::vector<Transform> local(pose.nodeCount());
+    std::vector<glm::mat4> world(pose.nodeCount());
+    if (clip)
+        pose.samplePose(*clip, time, local);
+    else
+        pose.restPose(local);
+    pose.computeWorldMatrices(local, world);
+    return world;
+}
+
+using Kernel = Aabb (*)(const SkinnedMeshData&, std::span<const JointMatrix4x3>, std::span<float>, std::span<float>);
+
+// Compares both kernels with the reference on every skinned mesh of the character; returns the worst
+// position error relative to the extent of the mesh.
+void compareWithReference(const Character& character, const Clip* clip, float time, bool withNormals)
+{
+    const std::vector<glm::mat4> world = poseWorld(character, clip, time);
+    const std::vector<SkinnedMeshData> meshes = buildSkinnedMeshData(character);
+    QCOMPARE(meshes.size(), character.skinnedMeshNodes().size());
+    for (const SkinnedMeshData& mesh : meshes) {
+        const Reference ref = referenceSkinning(character, mesh.node, world);
+        QCOMPARE(ref.positions.size(), mesh.vertexCount());
+        std::vector<JointMatrix4x3> joints(mesh.jointCount);
+        buildJointMatrices(character.skins[mesh.skin], world, joints);
+        Aabb refBox;
+        for (const glm::vec3& p : ref.positions)
+            refBox.extend(p);
+        const float scale = std::max(1.0f, glm::length(refBox.size()));
+        const bool normals = withNormals && !mesh.normals.empty();
+        for (Kernel kernel : {Kernel(&computeSkinnedVertices), Kernel(&computeSkinnedVerticesPortable)}) {
+            std::vector<float> positions(3 * mesh.vertexCount(), NAN);
+            std::vector<float> outNormals(normals ? 3 * mesh.vertexCount() : 0, NAN);
+            const Aabb box = kernel(mesh, joints, positions, outNormals);
+            Aabb ownBox;
+            for (std::size_t v = 0; v < mesh.vertexCount(); ++v) {
+                const glm::vec3 p(positions[3 * v], positions[3 * v + 1], positions[3 * v + 2]);
+                ownBox.extend(p);
+                const float error = glm::length(p - ref.positions[v]);
+                if (!(error <= 2e-5f * scale))
+                    QFAIL(qPrintable(QStringLiteral("vertex %1: error %2 (scale %3)").arg(v).arg(error).arg(scale)));
+                if (normals) {
+                    const glm::vec3 n(outNormals[3 * v], outNormals[3 * v + 1], outNormals[3 * v + 2]);
+                    if (!(glm::length(n - ref.normals[v]) <= 1e-4f))
+                        QFAIL(qPrintable(QStringLiteral("normal %1 differs").arg(v)));
+                }
+            }
+            // The fused box is exactly the box of what was written.
+            QCOMPARE(box.min, ownBox.min);
+            QCOMPARE(box.max, ownBox.max);
+        }
+    }
+}
+
+} // namespace
+
+class TestSkinningKernels : public QObject {
+    Q_OBJECT
+
+private Q_SLOTS:
+    void randomRigs_data()
+    {
+        QTest::addColumn<int>("seed");
+        QTest::addColumn<int>("vertices");
+        QTest::addColumn<int>("joints");
+        QTest::addColumn<int>("primitives");
+        QTest::addColumn<bool>("normals");
+        QTest::newRow("one vertex") << 1 << 1 << 1 << 1 << true;
+        QTest::newRow("two vertices") << 2 << 2 << 3 << 1 << true;
+        QTest::newRow("odd count") << 3 << 7 << 5 << 2 << false;
+        QTest::newRow("small") << 4 << 100 << 10 << 1 << true;
+        QTest::newRow("many joints") << 5 << 3000 << 200 << 1 << true;
+        QTest::newRow("three primitives") << 6 << 1001 << 40 << 3 << true;
+        QTest::newRow("no normals") << 7 << 2500 << 30 << 1 << false;
+        for (int seed = 10; seed < 30; ++seed)
+            QTest::newRow(qPrintable(QStringLiteral("seed %1").arg(seed))) << seed << 200 + 37 * seed << 1 + seed
+                                                                          << 1 + seed % 3 << (seed % 2 == 0);
+    }
+    void randomRigs()
+    {
+        QFETCH(int, seed);
+        QFETCH(int, vertices);
+        QFETCH(int, joints);
+        QFETCH(int, primitives);
+        QFETCH(bool, normals);
+        test::RandomRigOptions options;
+        options.seed = std::uint32_t(seed);
+        options.vertexCount = vertices;
+        options.jointCount = joints;
+        options.primitiveCount = primitives;
+        options.withNormals = normals;
+        const Character character = test::makeRandomCharacter(options);
+        compareWithReference(character, nullptr, 0.0f, normals);
+        compareWithReference(character, &character.clips[0], 0.37f, normals);
+        compareWithReference(character, &character.clips[0], 1.0f, normals);
+    }
+
+    void restPoseIsBindShape()
+    {
+        // With inverse bind matrices that invert the rest pose, skinning at rest gives back the positions.
+        test::RandomRigOptions options;
+        options.seed = 99;
+        const Character character = test::makeRandomCharacter(options);
+        const std::vector<glm::mat4> world = poseWorld(character, nullptr, 0.0f);
+        const SkinnedMeshData mesh = buildSkinnedMeshData(character).at(0);
+        std::vector<JointMatrix4x3> joints(mesh.jointCount);
+        buildJointMatrices(character.skins[0], world, joints);
+        std::vector<float> out(mesh.positions.size());
+        computeSkinnedVertices(mesh, joints, out);
+        for (std::size_t i = 0; i < out.size(); ++i)
+            QVERIFY(std::abs(out[i] - mesh.positions[i]) < 1e-4f);
+    }
+
+    void emptyMesh()
+    {
+        SkinnedMeshData mesh;
+        const std::vector<JointMatrix4x3> joints(1);
+        std::vector<float> out;
+        QVERIFY(computeSkinnedVertices(mesh, joints, out).isEmpty());
+        QVERIFY(computeSkinnedVerticesPortable(mesh, joints, out).isEmpty());
+    }
+
+    void sampleCharacter()
+    {
+        const QString path = test::samplePath();
+        if (!QFileInfo::exists(path))
+            QSKIP("the sample character is not generated yet");
+        const Result<Character> character = loadCharacter(path.toStdString());
+        QVERIFY2(character.ok(), character.ok() ? "" : character.error().toString().c_str());
+        QVERIFY(!character->skinnedMeshNodes().empty());
+        compareWithReference(*character, nullptr, 0.0f, true);
+        for (const Clip& clip : character->clips)
+            for (float t : {0.0f, clip.duration() * 0.31f, clip.duration()})
+                compareWithReference(*character, &clip, t, true);
+    }
+
+    void realCharacters_data()
+    {
+        QTest::addColumn<QString>("file");
+        for (const char* file : {"Soldier.glb", "Xbot.glb", "RobotExpressive.glb", "Fox.glb"})
+            QTest::newRow(file) << QString::fromLatin1(file);
+    }
+    void realCharacters()
+    {
+        QFETCH(QString, file);
+        const QString path = test::assetPath(file);
+        if (path.isEmpty())
+            QSKIP("real characters not available");
+        const Result<Character> character = loadCharacter(path.toStdString());
+        QVERIFY2(character.ok(), character.ok() ? "" : character.error().toString().c_str());
+        const Clip& clip = character->clips.at(0);
+        compareWithReference(*character, &clip, clip.duration() * 0.5f, true);
+    }
+};
+
+QTEST_GUILESS_MAIN(TestSkinningKernels)
+#include "test_skinning_kernels.moc"

@@ -1,0 +1,133 @@
+#include "ui/animation/animation_controller.h"
+
+#include "ui/document/character_document.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace rigscope::ui {
+
+AnimationController::AnimationController(CharacterDocument& document, QObject* parent)
+    : QObject(parent), m_document(document)
+{
+    m_timer.setInterval(16);
+    m_timer.setTimerType(Qt::PreciseTimer);
+    connect(&m_timer, &QTimer::timeout, this, &AnimationController::tick);
+    connect(&m_document, &CharacterDocument::characterChanged, this, &AnimationController::characterChanged);
+    if (m_document.hasCharacter())
+        characterChanged();
+}
+
+const Clip* AnimationController::currentClip() const
+{
+    if (m_clip < 0 || !m_document.hasCharacter())
+        return nullptr;
+    return &m_document.character().clips[static_cast<std::size_t>(m_clip)];
+}
+
+float AnimationController::duration() const
+{
+    const Clip* clip = currentClip();
+    return clip ? clip->duration() : 0.0f;
+}
+
+void AnimationController::characterChanged()
+{
+    pause();
+    m_clip = -1;
+    m_time = 0.0f;
+    m_pose.rebuild(m_document.character());
+    Q_EMIT poseRebuilt();
+    Q_EMIT clipChanged(-1);
+    Q_EMIT timeChanged(0.0f);
+    Q_EMIT poseChanged();
+}
+
+void AnimationController::setClip(int clip)
+{
+    const int count = m_document.hasCharacter() ? static_cast<int>(m_document.character().clips.size()) : 0;
+    if (clip < 0 || clip >= count) {
+        clip = -1;
+        pause();
+    }
+    if (clip == m_clip)
+        return;
+    m_clip = clip;
+    m_time = 0.0f;
+    evaluate();
+    Q_EMIT clipChanged(m_clip);
+    Q_EMIT timeChanged(m_time);
+}
+
+void AnimationController::setTime(float seconds)
+{
+    if (!std::isfinite(seconds))
+        seconds = 0.0f;
+    seconds = std::clamp(seconds, 0.0f, duration());
+    if (seconds == m_time)
+        return;
+    m_time = seconds;
+    evaluate();
+    Q_EMIT timeChanged(m_time);
+}
+
+void AnimationController::play()
+{
+    if (!currentClip() || isPlaying())
+        return;
+    if (!m_looping && m_time >= duration())
+        setTime(0.0f); // playing a finished clip starts it over
+    m_clock.start();
+    m_timer.start();
+    Q_EMIT playingChanged(true);
+}
+
+void AnimationController::pause()
+{
+    if (!isPlaying())
+        return;
+    m_timer.stop();
+    Q_EMIT playingChanged(false);
+}
+
+void AnimationController::togglePlaying()
+{
+    isPlaying() ? pause() : play();
+}
+
+void AnimationController::setLooping(bool looping)
+{
+    m_looping = looping;
+}
+
+void AnimationController::advance(float seconds)
+{
+    const float length = duration();
+    if (!currentClip() || !(seconds > 0.0f))
+        return;
+    float next = m_time + seconds;
+    if (next > length) {
+        if (m_looping && length > 0.0f) {
+            next = std::fmod(next, length);
+        } else {
+            next = length;
+            pause();
+        }
+    }
+    m_time = next;
+    evaluate();
+    Q_EMIT timeChanged(m_time);
+}
+
+void AnimationController::tick()
+{
+    advance(float(m_clock.restart()) / 1000.0f);
+}
+
+void AnimationController::evaluate()
+{
+    m_pose.evaluate(currentClip(), m_time);
+    Q_EMIT poseChanged();
+}
+
+} // namespace rigscope::ui

@@ -1,0 +1,62 @@
+#pragma once
+// Plays the document's clips: the current clip (or the rest pose), the time, play/pause and looping.
+// Owns the CharacterPose and re-evaluates it whenever the clip or the time changes, then emits
+// poseChanged(). Playback is driven by a QTimer and measured with a QElapsedTimer, so a slow frame
+// advances the clip by the time that really passed rather than by a fixed step.
+
+#include "ui/animation/character_pose.h"
+
+#include <QElapsedTimer>
+#include <QObject>
+#include <QTimer>
+
+namespace rigscope::ui {
+
+class CharacterDocument;
+
+class AnimationController final : public QObject {
+    Q_OBJECT
+public:
+    // `document` must outlive the controller.
+    explicit AnimationController(CharacterDocument& document, QObject* parent = nullptr);
+
+    const CharacterPose& pose() const { return m_pose; }
+    int clip() const { return m_clip; }      // -1: the rest pose
+    const Clip* currentClip() const;         // nullptr for the rest pose
+    float time() const { return m_time; }    // seconds
+    float duration() const;                  // of the current clip; 0 for the rest pose
+    bool isPlaying() const { return m_timer.isActive(); }
+    bool isLooping() const { return m_looping; }
+
+public Q_SLOTS:
+    void setClip(int clip);       // -1 or out of range: the rest pose (and playback stops)
+    void setTime(float seconds);  // clamped to [0, duration]
+    void play();
+    void pause();
+    void togglePlaying();
+    void setLooping(bool looping);
+    // Advances the time by `seconds` as playback does (wrapping when looping, stopping at the end otherwise).
+    void advance(float seconds);
+
+Q_SIGNALS:
+    void poseRebuilt();           // a new character: the pose's buffers were rebuilt
+    void poseChanged();           // the pose was evaluated again
+    void clipChanged(int clip);
+    void timeChanged(float seconds);
+    void playingChanged(bool playing);
+
+private:
+    void characterChanged();
+    void evaluate();
+    void tick();
+
+    CharacterDocument& m_document;
+    CharacterPose m_pose;
+    int m_clip = -1;
+    float m_time = 0.0f;
+    bool m_looping = true;
+    QTimer m_timer;
+    QElapsedTimer m_clock;
+};
+
+} // namespace rigscope::ui

@@ -1,0 +1,38 @@
+#pragma once
+// The artist sets (or clears) the humanoid type of one joint. A type belongs to one bone at most, so a
+// bone that had the type before loses it; undo gives it back. The edited bone is marked as set by hand
+// with confidence 1. Consecutive commands never merge: each pick in the type combo is one undo step.
+
+#include "core/mapping/bone_mapping.h"
+
+#include <QUndoCommand>
+
+#include <optional>
+
+namespace rigscope::ui {
+
+class CharacterDocument;
+
+class AssignBoneType final : public QUndoCommand {
+public:
+    // `document` must outlive the command (it owns the undo stack the command goes on).
+    AssignBoneType(CharacterDocument& document, int joint, std::optional<HumanoidBoneType> type,
+                   QUndoCommand* parent = nullptr);
+
+    void redo() override;
+    void undo() override;
+
+    int joint() const { return m_joint; }
+    // The bone that had the type before and lost it, or -1.
+    int displacedJoint() const { return m_displacedJoint; }
+
+private:
+    CharacterDocument& m_document;
+    int m_joint;
+    BoneAssignment m_before;
+    BoneAssignment m_after;
+    int m_displacedJoint = -1;
+    BoneAssignment m_displacedBefore;
+};
+
+} // namespace rigscope::ui

@@ -1,0 +1,109 @@
+#include "ui/document/character_document.h"
+
+#include "core/io/character_import.h"
+
+#include <cassert>
+
+namespace rigscope::ui {
+
+CharacterDocument::CharacterDocument(QObject* parent) : QObject(parent)
+{
+    connect(&m_undoStack, &QUndoStack::cleanChanged, this, [this](bool clean) { Q_EMIT dirtyChanged(!clean); });
+}
+
+Result<void> CharacterDocument::load(const QString& path)
+{
+    Result<Character> loaded = loadCharacter(path.toStdString());
+    if (!loaded.ok()) {
+        Error error = loaded.error();
+        if (error.file.empty())
+            error.file = path.toStdString();
+        return error;
+    }
+    setCharacter(std::move(loaded).value(), path);
+    return {};
+}
+
+void CharacterDocument::setCharacter(Character character, const QString& path, MappingAlgorithm algorithm)
+{
+    // The undo stack refers to the old character's joints: it goes with it.
+    m_undoStack.clear();
+    m_character = std::move(character);
+    m_mapping = mapBones(m_character, algorithm, 0);
+    m_hasCharacter = true;
+    m_filePath = path;
+    m_selectedJoint = -1;
+    rebuildJointLookup();
+    Q_EMIT characterChanged();
+    Q_EMIT selectedJointChanged(-1);
+    Q_EMIT dirtyChanged(false);
+}
+
+const Skin* CharacterDocument::mappedSkin() const
+{
+    const int skin = m_mapping.skin;
+    if (skin < 0 || skin >= static_cast<int>(m_character.skins.size()))
+        return nullptr;
+    return &m_character.skins[static_cast<std::size_t>(skin)];
+}
+
+int CharacterDocument::nodeOfJoint(int joint) const
+{
+    const Skin* skin = mappedSkin();
+    if (!skin || joint < 0 || joint >= static_cast<int>(skin->joints.size()))
+        return -1;
+    return skin->joints[static_cast<std::size_t>(joint)];
+}
+
+int CharacterDocument::jointOfNode(int node) const
+{
+    if (node < 0 || node >= static_cast<int>(m_jointOfNode.size()))
+        return -1;
+    return m_jointOfNode[static_cast<std::size_t>(node)];
+}
+
+QString CharacterDocument::jointName(int joint) const
+{
+    const int node = nodeOfJoint(joint);
+    if (node < 0)
+        return {};
+    return QString::fromStdString(m_character.nodes[static_cast<std::size_t>(node)].name);
+}
+
+void CharacterDocument::setSelectedJoint(int joint)
+{
+    if (joint < -1 || joint >= jointCount())
+        joint = -1;
+    if (joint == m_selectedJoint)
+        return;
+    m_selectedJoint = joint;
+    Q_EMIT selectedJointChanged(joint);
+}
+
+void CharacterDocument::setAssignment(int joint, const BoneAssignment& assignment)
+{
+    assert(joint >= 0 && joint < jointCount());
+    m_mapping.bones[static_cast<std::size_t>(joint)] = assignment;
+    Q_EMIT assignmentChanged(joint);
+}
+
+void CharacterDocument::setMapping(BoneMapping mapping)
+{
+    assert(mapping.bones.size() == m_mapping.bones.size());
+    m_mapping = std::move(mapping);
+    Q_EMIT mappingReset();
+}
+
+void CharacterDocument::rebuildJointLookup()
+{
+    m_jointOfNode.assign(m_character.nodes.size(), -1);
+    if (const Skin* skin = mappedSkin()) {
+        for (std::size_t j = 0; j < skin->joints.size(); ++j) {
+            const int node = skin->joints[j];
+            if (node >= 0 && node < static_cast<int>(m_jointOfNode.size()) && m_jointOfNode[std::size_t(node)] < 0)
+                m_jointOfNode[static_cast<std::size_t>(node)] = static_cast<int>(j);
+        }
+    }
+}
+
+} // namespace rigscope::ui

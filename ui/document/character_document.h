@@ -1,0 +1,78 @@
+#pragma once
+// The open character: the imported rig (core data, owned here), its current bone mapping, the file it came
+// from, the undo stack of the user's edits and the selected joint. Panels and the viewport read the core
+// data in place through const references and listen to the change signals; only undo commands mutate the
+// mapping (through setAssignment / setMapping), so every edit is undoable.
+//
+// Dirty means "the mapping was edited since the file was opened or the mapping last saved" and follows the
+// undo stack's clean state, so undoing back to the saved state clears it.
+
+#include "core/common/result.h"
+#include "core/mapping/bone_mapping.h"
+#include "core/rig/character.h"
+
+#include <QObject>
+#include <QString>
+#include <QUndoStack>
+
+namespace rigscope::ui {
+
+class CharacterDocument : public QObject {
+    Q_OBJECT
+public:
+    explicit CharacterDocument(QObject* parent = nullptr);
+
+    // Imports `path`. On success the character, a fresh smart mapping and an empty undo stack replace the
+    // current ones and characterChanged() is emitted; on failure nothing changes and the core Error (naming
+    // the file and the place) is returned.
+    Result<void> load(const QString& path);
+    // Replaces the character with one built in memory (tests, generated rigs) and maps it with `algorithm`.
+    void setCharacter(Character character, const QString& path,
+                      MappingAlgorithm algorithm = MappingAlgorithm::Smart);
+
+    bool hasCharacter() const { return m_hasCharacter; }
+    const Character& character() const { return m_character; }
+    const BoneMapping& mapping() const { return m_mapping; }
+    // The skin the mapping is about, or nullptr when the character has none.
+    const Skin* mappedSkin() const;
+    // Number of joints of the mapped skin (rows of the mapping).
+    int jointCount() const { return static_cast<int>(m_mapping.bones.size()); }
+    // Node index of joint `joint` of the mapped skin, or -1.
+    int nodeOfJoint(int joint) const;
+    // Joint index (into the mapped skin) of node `node`, or -1 when the node is not one of its joints.
+    int jointOfNode(int node) const;
+    QString jointName(int joint) const;
+
+    QString filePath() const { return m_filePath; }
+    QUndoStack* undoStack() { return &m_undoStack; }
+    bool isDirty() const { return !m_undoStack.isClean(); }
+    // The mapping was saved (profile exported or extras written): the current state becomes clean.
+    void markSaved() { m_undoStack.setClean(); }
+
+    int selectedJoint() const { return m_selectedJoint; }
+    void setSelectedJoint(int joint); // -1 clears; emits selectedJointChanged when it changes
+
+    // For undo commands only. Emit assignmentChanged(joint) / mappingReset().
+    void setAssignment(int joint, const BoneAssignment& assignment);
+    void setMapping(BoneMapping mapping);
+
+Q_SIGNALS:
+    void characterChanged();             // a new character (and mapping) replaced the old one
+    void assignmentChanged(int joint);   // one bone's assignment changed
+    void mappingReset();                 // the whole mapping was replaced (re-map, profile)
+    void selectedJointChanged(int joint);
+    void dirtyChanged(bool dirty);
+
+private:
+    void rebuildJointLookup();
+
+    Character m_character;
+    BoneMapping m_mapping;
+    bool m_hasCharacter = false;
+    QString m_filePath;
+    QUndoStack m_undoStack;
+    int m_selectedJoint = -1;
+    std::vector<int> m_jointOfNode; // node index -> joint index of the mapped skin, -1 when none
+};
+
+} // namespace rigscope::ui

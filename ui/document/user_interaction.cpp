@@ -1,0 +1,38 @@
+#include "ui/document/user_interaction.h"
+
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QMessageBox>
+
+namespace rigscope::ui {
+
+UnsavedEditsChoice DialogUserInteraction::askUnsavedEdits(const QString& fileName)
+{
+    QMessageBox box(QMessageBox::Warning, QObject::tr("Unsaved bone mapping"),
+                    QObject::tr("The bone mapping of %1 was edited.").arg(QFileInfo(fileName).fileName()),
+                    QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, m_parent);
+    box.setInformativeText(QObject::tr("Save exports the mapping as a profile (.json) you can apply again later."));
+    box.setDefaultButton(QMessageBox::Save);
+    switch (box.exec()) {
+    case QMessageBox::Save: return UnsavedEditsChoice::Save;
+    case QMessageBox::Discard: return UnsavedEditsChoice::Discard;
+    default: return UnsavedEditsChoice::Cancel;
+    }
+}
+
+void DialogUserInteraction::showError(const QString& title, const QString& message)
+{
+    QMessageBox::warning(m_parent, title, message);
+}
+
+QString DialogUserInteraction::askOpenFileName(const QString& title, const QString& directory, const QString& filter)
+{
+    return QFileDialog::getOpenFileName(m_parent, title, directory, filter);
+}
+
+QString DialogUserInteraction::askSaveFileName(const QString& title, const QString& suggestion, const QString& filter)
+{
+    return QFileDialog::getSaveFileName(m_parent, title, suggestion, filter);
+}
+
+} // namespace rigscope::ui

@@ -1,0 +1,41 @@
+#pragma once
+// The questions the application asks the user (unsaved edits, errors, file names), behind an interface
+// so that tests can answer them without a blocking modal dialog. DialogUserInteraction is the real one.
+
+#include <QString>
+
+class QWidget;
+
+namespace rigscope::ui {
+
+enum class UnsavedEditsChoice { Save, Discard, Cancel };
+
+class UserInteraction {
+public:
+    virtual ~UserInteraction() = default;
+
+    // The mapping of `fileName` was edited and is about to be dropped (quit, open another file).
+    virtual UnsavedEditsChoice askUnsavedEdits(const QString& fileName) = 0;
+    // One clear line that names the file; the caller has already kept the user's work.
+    virtual void showError(const QString& title, const QString& message) = 0;
+    // An existing file to read; empty when the user cancelled.
+    virtual QString askOpenFileName(const QString& title, const QString& directory, const QString& filter) = 0;
+    // A file to write; empty when the user cancelled.
+    virtual QString askSaveFileName(const QString& title, const QString& suggestion, const QString& filter) = 0;
+};
+
+// QMessageBox / QFileDialog, parented to `parent` (which must outlive this object).
+class DialogUserInteraction final : public UserInteraction {
+public:
+    explicit DialogUserInteraction(QWidget* parent) : m_parent(parent) {}
+
+    UnsavedEditsChoice askUnsavedEdits(const QString& fileName) override;
+    void showError(const QString& title, const QString& message) override;
+    QString askOpenFileName(const QString& title, const QString& directory, const QString& filter) override;
+    QString askSaveFileName(const QString& title, const QString& suggestion, const QString& filter) override;
+
+private:
+    QWidget* m_parent;
+};
+
+} // namespace rigscope::ui

@@ -1,0 +1,370 @@
+#include "ui/main_window.h"
+
+#include "core/io/gltf_document.h"
+#include "core/profile/mapping_extras.h"
+#include "core/profile/mapping_profile.h"
+#include "core/profile/profile_json.h"
+#include "ui/animation/animation_controller.h"
+#include "ui/commands/apply_mapping_profile.h"
+#include "ui/document/character_document.h"
+#include "ui/document/user_interaction.h"
+#include "ui/panels/animation_panel.h"
+#include "ui/panels/bone_mapping_panel.h"
+#include "ui/panels/bounds_panel.h"
+#include "ui/panels/optimize_panel.h"
+#include "ui/viewport/viewport_widget.h"
+
+#include <QAction>
+#include <QApplication>
+#include <QCloseEvent>
+#include <QDockWidget>
+#include <QDragEnterEvent>
+#include <QDropEvent>
+#include <QFileInfo>
+#include <QLabel>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QMimeData>
+#include <QSettings>
+#include <QStatusBar>
+#include <QToolBar>
+#include <QUndoStack>
+
+namespace rigscope::ui {
+
+namespace {
+
+constexpr const char* kRecentFilesKey = "recentFiles";
+constexpr const char* kGeometryKey = "window/geometry";
+constexpr const char* kStateKey = "window/state";
+
+QString oneLine(const Error& error)
+{
+    return QString::fromStdString(error.toString());
+}
+
+bool isCharacterFile(const QString& path)
+{
+    const QString suffix = QFileInfo(path).suffix().toLower();
+    return suffix == QLatin1String("gltf") || suffix == QLatin1String("glb");
+}
+
+} // namespace
+
+MainWindow::MainWindow(std::unique_ptr<UserInteraction> interaction, QWidget* parent)
+    : QMainWindow(parent), m_interaction(std::move(interaction))
+{
+    if (!m_interaction)
+        m_interaction = std::make_unique<DialogUserInteraction>(this);
+    m_document = new CharacterDocument(this);
+    m_animation = new AnimationController(*m_document, this);
+    m_viewport = new ViewportWidget(*m_document, m_animation->pose(), this);
+    setCentralWidget(m_viewport);
+    connect(m_animation, &AnimationController::poseRebuilt, m_viewport, &ViewportWidget::characterReplaced);
+    connect(m_animation, &AnimationController::poseChanged, m_viewport, &ViewportWidget::poseChanged);
+
+    m_statusLabel = new QLabel(this);
+    statusBar()->addWidget(m_statusLabel, 1);
+    createDocks();
+    createActions();
+    connect(m_document, &CharacterDocument::characterChanged, this, &MainWindow::updateTitle);
+    connect(m_document, &CharacterDocument::dirtyChanged, this, &MainWindow::updateTitle);
+    setAcceptDrops(true);
+    resize(1280, 800);
+    restoreLayout();
+    updateTitle();
+}
+
+MainWindow::~MainWindow() = default;
+
+QString MainWindow::fileFilter()
+{
+    return tr("glTF characters (*.gltf *.glb);;All files (*)");
+}
+
+void MainWindow::createDocks()
+{
+    auto addDock = [this](QWidget* panel, const QString& title, const QString& name, Qt::DockWidgetArea area) {
+        auto* dock = new QDockWidget(title, this);
+        dock->setObjectName(name); // saveState/restoreState identify docks by object name
+        dock->setWidget(panel);
+        addDockWidget(area, dock);
+        return dock;
+    };
+    m_mappingPanel = new BoneMappingPanel(*m_document, this);
+    addDock(m_mappingPanel, tr("Bone mapping"), QStringLiteral("boneMappingDock"), Qt::RightDockWidgetArea);
+    m_animationPanel = new AnimationPanel(*m_document, *m_animation, this);
+    QDockWidget* animationDock =
+        addDock(m_animationPanel, tr("Animation"), QStringLiteral("animationDock"), Qt::BottomDockWidgetArea);
+    m_boundsPanel = new BoundsPanel(*m_animation, *m_viewport, this);
+    QDockWidget* boundsDock =
+        addDock(m_boundsPanel, tr("Bounds"), QStringLiteral("boundsDock"), Qt::BottomDockWidgetArea);
+    splitDockWidget(animationDock, boundsDock, Qt::Horizontal);
+    m_optimizePanel = new OptimizePanel(*m_document, *m_interaction, this);
+    QDockWidget* optimizeDock =
+        addDock(m_optimizePanel, tr("Keyframe reduction"), QStringLiteral("optimizeDock"), Qt::BottomDockWidgetArea);
+    tabifyDockWidget(boundsDock, optimizeDock);
+    boundsDock->raise();
+}
+
+void MainWindow::createActions()
+{
+    QMenu* file = menuBar()->addMenu(tr("&File"));
+    QAction* open = file->addAction(tr("&Open…"), this, [this] {
+        const QString path = m_interaction->askOpenFileName(tr("Open character"), {}, fileFilter());
+        if (!path.isEmpty())
+            openFile(path);
+    });
+    open->setShortcut(QKeySequence::Open);
+    m_recentMenu = file->addMenu(tr("Open &Recent"));
+    connect(m_recentMenu, &QMenu::aboutToShow, this, &MainWindow::rebuildRecentMenu);
+    rebuildRecentMenu();
+    file->addSeparator();
+    QAction* importProfile = file->addAction(tr("&Import Mapping Profile…"), this, &MainWindow::importMappingProfile);
+    QAction* exportProfile = file->addAction(tr("&Export Mapping Profile…"), this, &MainWindow::exportMappingProfile);
+    exportProfile->setShortcut(QKeySequence::Save);
+    QAction* extras = file->addAction(tr("Write Mapping as glTF &Extras…"), this, &MainWindow::writeExtras);
+    QAction* optimized = file->addAction(tr("Write &Optimized File…"), m_optimizePanel, &OptimizePanel::writeOptimizedFile);
+    file->addSeparator();
+    QAction* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
+    quit->setShortcut(QKeySequence::Quit);
+    for (QAction* action : {importProfile, exportProfile, extras, optimized}) {
+        action->setEnabled(false);
+        connect(m_document, &CharacterDocument::characterChanged, action,
+                [this, action] { action->setEnabled(m_document->jointCount() > 0 || !m_document->character().clips.empty()); });
+    }
+    m_mappingPanel->toolBar()->addAction(importProfile);
+    m_mappingPanel->toolBar()->addAction(exportProfile);
+    m_mappingPanel->toolBar()->addAction(extras);
+
+    QMenu* edit = menuBar()->addMenu(tr("&Edit"));
+    QAction* undo = m_document->undoStack()->createUndoAction(this, tr("&Undo"));
+    undo->setShortcut(QKeySequence::Undo);
+    QAction* redo = m_document->undoStack()->createRedoAction(this, tr("&Redo"));
+    redo->setShortcuts({QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z), QKeySequence::Redo});
+    edit->addAction(undo);
+    edit->addAction(redo);
+
+    m_viewMenu = menuBar()->addMenu(tr("&View"));
+    QAction* frame = m_viewMenu->addAction(tr("&Frame All"), m_viewport, &ViewportWidget::frameAll);
+    frame->setShortcut(Qt::Key_F);
+    frame->setShortcutContext(Qt::WidgetWithChildrenShortcut); // F in the tree's editor must not frame
+    m_viewport->addAction(frame);
+    QAction* skeleton = m_viewMenu->addAction(tr("Show &Skeleton"));
+    skeleton->setCheckable(true);
+    skeleton->setChecked(m_viewport->isSkeletonVisible());
+    connect(skeleton, &QAction::toggled, m_viewport, &ViewportWidget::setSkeletonVisible);
+    QAction* bounds = m_viewMenu->addAction(tr("Show &Bounds"));
+    bounds->setCheckable(true);
+    bounds->setChecked(m_viewport->isBoundsVisible());
+    connect(bounds, &QAction::toggled, m_viewport, &ViewportWidget::setBoundsVisible);
+    m_viewMenu->addSeparator();
+    for (QDockWidget* dock : findChildren<QDockWidget*>())
+        m_viewMenu->addAction(dock->toggleViewAction());
+
+    QMenu* help = menuBar()->addMenu(tr("&Help"));
+    help->addAction(tr("&About RigScope"), this, &MainWindow::showAbout);
+    help->addAction(tr("About &Qt"), qApp, &QApplication::aboutQt);
+}
+
+bool MainWindow::openFile(const QString& path)
+{
+    if (!confirmDropEdits())
+        return false;
+    m_statusLabel->setText(tr("Opening %1…").arg(QFileInfo(path).fileName()));
+    const Result<void> loaded = m_document->load(path);
+    if (!loaded.ok()) {
+        m_statusLabel->setText(tr("Could not open %1").arg(QFileInfo(path).fileName()));
+        m_interaction->showError(tr("Could not open character"), oneLine(loaded.error()));
+        return false;
+    }
+    addRecentFile(QFileInfo(path).absoluteFilePath());
+    const Character& character = m_document->character();
+    std::size_t vertices = 0;
+    for (const Mesh& mesh : character.meshes)
+        for (const Primitive& primitive : mesh.primitives)
+            vertices += primitive.vertexCount();
+    m_statusLabel->setText(tr("%1: %2 nodes, %3 skins, %4 vertices, %5 clips")
+                               .arg(QFileInfo(path).fileName())
+                               .arg(character.nodes.size())
+                               .arg(character.skins.size())
+                               .arg(vertices)
+                               .arg(character.clips.size()));
+    return true;
+}
+
+bool MainWindow::confirmDropEdits()
+{
+    if (!m_document->hasCharacter() || !m_document->isDirty())
+        return true;
+    switch (m_interaction->askUnsavedEdits(m_document->filePath())) {
+    case UnsavedEditsChoice::Save: return exportMappingProfile();
+    case UnsavedEditsChoice::Discard: return true;
+    case UnsavedEditsChoice::Cancel: return false;
+    }
+    return false;
+}
+
+bool MainWindow::exportMappingProfile()
+{
+    if (m_document->jointCount() == 0)
+        return false;
+    const QFileInfo source(m_document->filePath());
+    const QString suggestion = source.dir().filePath(source.completeBaseName() + QStringLiteral(".mapping.json"));
+    const QString path =
+        m_interaction->askSaveFileName(tr("Export mapping profile"), suggestion, tr("Mapping profiles (*.json)"));
+    if (path.isEmpty())
+        return false;
+    const MappingProfile profile = makeMappingProfile(m_document->character(), m_document->mapping(),
+                                                      source.fileName().toStdString());
+    const Result<void> written = rigscope::exportMappingProfile(profile, path.toStdString());
+    if (!written.ok()) {
+        m_interaction->showError(tr("Could not export the mapping profile"), oneLine(written.error()));
+        return false;
+    }
+    m_document->markSaved();
+    m_statusLabel->setText(tr("Mapping profile written to %1").arg(QFileInfo(path).fileName()));
+    return true;
+}
+
+bool MainWindow::importMappingProfile()
+{
+    if (m_document->jointCount() == 0)
+        return false;
+    const QString path = m_interaction->askOpenFileName(tr("Import mapping profile"),
+                                                        QFileInfo(m_document->filePath()).absolutePath(),
+                                                        tr("Mapping profiles (*.json);;All files (*)"));
+    if (path.isEmpty())
+        return false;
+    const Result<MappingProfile> profile = rigscope::importMappingProfile(path.toStdString());
+    if (!profile.ok()) {
+        m_interaction->showError(tr("Could not import the mapping profile"), oneLine(profile.error()));
+        return false;
+    }
+    auto* command = new ApplyMappingProfile(*m_document, *profile, QFileInfo(path).fileName());
+    const ProfileApplyReport report = command->report();
+    m_document->undoStack()->push(command);
+    m_statusLabel->setText(tr("Profile %1: %2 bones applied, %3 unmatched, %4 conflicts")
+                               .arg(QFileInfo(path).fileName())
+                               .arg(report.applied.size())
+                               .arg(report.unmatched.size())
+                               .arg(report.conflicts.size()));
+    return true;
+}
+
+bool MainWindow::writeExtras()
+{
+    if (m_document->jointCount() == 0)
+        return false;
+    const QFileInfo source(m_document->filePath());
+    const QString suggestion =
+        source.dir().filePath(source.completeBaseName() + QStringLiteral(".mapped.") + source.suffix().toLower());
+    const QString path = m_interaction->askSaveFileName(tr("Write mapping as glTF extras"), suggestion, fileFilter());
+    if (path.isEmpty())
+        return false;
+    if (QFileInfo(path).absoluteFilePath() == source.absoluteFilePath()) {
+        m_interaction->showError(tr("Could not write extras"),
+                                 tr("%1: refusing to overwrite the open file; choose another name").arg(path));
+        return false;
+    }
+    // The document is read again from the file: the character in memory is the rig model, not the file.
+    const Result<GltfDocument> document = readGltfDocument(m_document->filePath().toStdString());
+    if (!document.ok()) {
+        m_interaction->showError(tr("Could not write extras"), oneLine(document.error()));
+        return false;
+    }
+    const Result<void> written = writeMappingExtras(*document, m_document->mapping(), path.toStdString());
+    if (!written.ok()) {
+        m_interaction->showError(tr("Could not write extras"), oneLine(written.error()));
+        return false;
+    }
+    m_document->markSaved();
+    m_statusLabel->setText(tr("Mapping written as extras to %1").arg(QFileInfo(path).fileName()));
+    return true;
+}
+
+void MainWindow::closeEvent(QCloseEvent* event)
+{
+    if (!confirmDropEdits()) {
+        event->ignore();
+        return;
+    }
+    m_animation->pause();
+    saveLayout();
+    event->accept();
+}
+
+void MainWindow::dragEnterEvent(QDragEnterEvent* event)
+{
+    const QList<QUrl> urls = event->mimeData()->urls();
+    if (urls.size() == 1 && urls.first().isLocalFile() && isCharacterFile(urls.first().toLocalFile()))
+        event->acceptProposedAction();
+}
+
+void MainWindow::dropEvent(QDropEvent* event)
+{
+    const QList<QUrl> urls = event->mimeData()->urls();
+    if (urls.size() != 1 || !urls.first().isLocalFile())
+        return;
+    event->acceptProposedAction();
+    // Opening may ask about unsaved edits: leave the drag-and-drop machinery first.
+    const QString path = urls.first().toLocalFile();
+    QMetaObject::invokeMethod(this, [this, path] { openFile(path); }, Qt::QueuedConnection);
+}
+
+void MainWindow::rebuildRecentMenu()
+{
+    m_recentMenu->clear();
+    const QStringList files = QSettings().value(QLatin1String(kRecentFilesKey)).toStringList();
+    for (const QString& path : files) {
+        QAction* action = m_recentMenu->addAction(QFileInfo(path).fileName(), this, [this, path] { openFile(path); });
+        action->setToolTip(path);
+        action->setStatusTip(path);
+    }
+    m_recentMenu->addSeparator();
+    QAction* clear = m_recentMenu->addAction(tr("Clear List"), this,
+                                             [] { QSettings().remove(QLatin1String(kRecentFilesKey)); });
+    clear->setEnabled(!files.isEmpty());
+}
+
+void MainWindow::addRecentFile(const QString& path)
+{
+    QSettings settings;
+    QStringList files = settings.value(QLatin1String(kRecentFilesKey)).toStringList();
+    files.removeAll(path);
+    files.prepend(path);
+    while (files.size() > kMaxRecentFiles)
+        files.removeLast();
+    settings.setValue(QLatin1String(kRecentFilesKey), files);
+}
+
+void MainWindow::updateTitle()
+{
+    const QString name = m_document->hasCharacter() ? QFileInfo(m_document->filePath()).fileName() : tr("no character");
+    setWindowTitle(QStringLiteral("%1[*] — RigScope").arg(name));
+    setWindowModified(m_document->isDirty());
+}
+
+void MainWindow::showAbout()
+{
+    QMessageBox::about(this, tr("About RigScope"),
+                       tr("<b>RigScope %1</b><p>Inspect rigged glTF 2.0 characters: bone mapping onto the humanoid "
+                          "taxonomy, live skinned bounds and animation LOD, keyframe reduction.</p>")
+                           .arg(QStringLiteral(RIGSCOPE_VERSION)));
+}
+
+void MainWindow::restoreLayout()
+{
+    const QSettings settings;
+    restoreGeometry(settings.value(QLatin1String(kGeometryKey)).toByteArray());
+    restoreState(settings.value(QLatin1String(kStateKey)).toByteArray());
+}
+
+void MainWindow::saveLayout()
+{
+    QSettings settings;
+    settings.setValue(QLatin1String(kGeometryKey), saveGeometry());
+    settings.setValue(QLatin1String(kStateKey), saveState());
+}
+
+} // namespace rigscope::ui

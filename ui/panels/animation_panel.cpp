@@ -1,0 +1,94 @@
+#include "ui/panels/animation_panel.h"
+
+#include "ui/animation/animation_controller.h"
+#include "ui/document/character_document.h"
+#include "ui/models/clip_list_model.h"
+
+#include <QCheckBox>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QPushButton>
+#include <QSignalBlocker>
+#include <QSlider>
+#include <QTableView>
+#include <QVBoxLayout>
+
+#include <cmath>
+
+namespace rigscope::ui {
+
+AnimationPanel::AnimationPanel(CharacterDocument& document, AnimationController& controller, QWidget* parent)
+    : QWidget(parent), m_document(document), m_controller(controller)
+{
+    m_model = new ClipListModel(document, this);
+    m_clips = new QTableView(this);
+    m_clips->setModel(m_model);
+    m_clips->setSelectionMode(QAbstractItemView::SingleSelection);
+    m_clips->setSelectionBehavior(QAbstractItemView::SelectRows);
+    m_clips->setEditTriggers(QAbstractItemView::NoEditTriggers);
+    m_clips->verticalHeader()->hide();
+    m_clips->horizontalHeader()->setSectionResizeMode(ClipListModel::NameColumn, QHeaderView::Stretch);
+
+    m_restPose = new QPushButton(tr("Rest pose"), this);
+    m_play = new QPushButton(tr("Play"), this);
+    m_play->setShortcut(Qt::Key_Space);
+    m_play->setToolTip(tr("Play / pause (Space)"));
+    m_loop = new QCheckBox(tr("Loop"), this);
+    m_loop->setChecked(controller.isLooping());
+    m_slider = new QSlider(Qt::Horizontal, this);
+    m_slider->setRange(0, kSliderSteps);
+    m_timeLabel = new QLabel(this);
+    m_timeLabel->setMinimumWidth(110);
+
+    auto* transport = new QHBoxLayout;
+    transport->addWidget(m_restPose);
+    transport->addWidget(m_play);
+    transport->addWidget(m_loop);
+    transport->addWidget(m_slider, 1);
+    transport->addWidget(m_timeLabel);
+    auto* layout = new QVBoxLayout(this);
+    layout->setContentsMargins(4, 4, 4, 4);
+    layout->addWidget(m_clips, 1);
+    layout->addLayout(transport);
+
+    connect(m_clips->selectionModel(), &QItemSelectionModel::currentRowChanged, this,
+            [this](const QModelIndex& current) { m_controller.setClip(current.isValid() ? current.row() : -1); });
+    connect(m_restPose, &QPushButton::clicked, this, [this] { m_controller.setClip(-1); });
+    connect(m_play, &QPushButton::clicked, &m_controller, &AnimationController::togglePlaying);
+    connect(m_loop, &QCheckBox::toggled, &m_controller, &AnimationController::setLooping);
+    connect(m_slider, &QSlider::valueChanged, this, [this](int value) {
+        m_controller.setTime(m_controller.duration() * float(value) / float(kSliderSteps));
+    });
+    connect(&m_controller, &AnimationController::timeChanged, this, &AnimationPanel::updateTime);
+    connect(&m_controller, &AnimationController::clipChanged, this, &AnimationPanel::updateClip);
+    connect(&m_controller, &AnimationController::playingChanged, this,
+            [this](bool playing) { m_play->setText(playing ? tr("Pause") : tr("Play")); });
+    updateClip(m_controller.clip());
+}
+
+void AnimationPanel::updateTime(float seconds)
+{
+    const float duration = m_controller.duration();
+    {
+        const QSignalBlocker blocker(m_slider); // the controller is already at this time
+        m_slider->setValue(duration > 0.0f ? int(std::lround(seconds / duration * kSliderSteps)) : 0);
+    }
+    m_timeLabel->setText(tr("%1 / %2 s").arg(double(seconds), 0, 'f', 2).arg(double(duration), 0, 'f', 2));
+}
+
+void AnimationPanel::updateClip(int clip)
+{
+    const bool hasClip = clip >= 0;
+    m_play->setEnabled(hasClip);
+    m_slider->setEnabled(hasClip);
+    m_restPose->setEnabled(hasClip);
+    if (!hasClip && m_clips->selectionModel()->currentIndex().isValid()) {
+        const QSignalBlocker blocker(m_clips->selectionModel());
+        m_clips->selectionModel()->clear();
+        m_clips->viewport()->update();
+    }
+    updateTime(m_controller.time());
+}
+
+} // namespace rigscope::ui

@@ -1,0 +1,157 @@
+#include "ui/panels/optimize_panel.h"
+
+#include "core/optimize/keyframe_optimizer.h"
+#include "core/optimize/optimized_export.h"
+#include "ui/document/character_document.h"
+#include "ui/document/user_interaction.h"
+#include "ui/models/optimize_stats_model.h"
+
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QFileInfo>
+#include <QFormLayout>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QPushButton>
+#include <QTreeView>
+#include <QVBoxLayout>
+
+#include <numbers>
+
+namespace rigscope::ui {
+
+OptimizePanel::OptimizePanel(CharacterDocument& document, UserInteraction& interaction, QWidget* parent)
+    : QWidget(parent), m_document(document), m_interaction(interaction)
+{
+    m_model = new OptimizeStatsModel(this);
+    m_mode = new QComboBox(this);
+    m_mode->addItem(tr("lossless"), int(OptimizeMode::Lossless));
+    m_mode->addItem(tr("meep (seed-compatible)"), int(OptimizeMode::Meep));
+    m_mode->addItem(tr("lossy (tolerance)"), int(OptimizeMode::Lossy));
+    m_tolerance = new QDoubleSpinBox(this);
+    m_tolerance->setDecimals(6);
+    m_tolerance->setRange(0.0, 10.0);
+    m_tolerance->setSingleStep(0.0001);
+    m_tolerance->setValue(0.0001);
+    m_tolerance->setToolTip(tr("Translation / scale / weights tolerance, in the file's units (metres)"));
+    m_rotation = new QDoubleSpinBox(this);
+    m_rotation->setDecimals(4);
+    m_rotation->setRange(0.0, 180.0);
+    m_rotation->setSingleStep(0.01);
+    m_rotation->setValue(0.01);
+    m_rotation->setSuffix(tr(" °"));
+    m_errorDistance = new QDoubleSpinBox(this);
+    m_errorDistance->setDecimals(3);
+    m_errorDistance->setRange(0.0, 1000.0);
+    m_errorDistance->setSingleStep(0.1);
+    m_errorDistance->setToolTip(tr("When > 0, a rotation's error is the displacement it causes at this distance "
+                                   "from the joint (file units)"));
+    auto* write = new QPushButton(tr("Write optimized file…"), this);
+    m_summary = new QLabel(this);
+    m_summary->setWordWrap(true);
+    m_tree = new QTreeView(this);
+    m_tree->setModel(m_model);
+    m_tree->setUniformRowHeights(true);
+    m_tree->header()->setSectionResizeMode(QHeaderView::ResizeToContents);
+
+    auto* form = new QFormLayout;
+    form->addRow(tr("Mode:"), m_mode);
+    form->addRow(tr("Tolerance:"), m_tolerance);
+    form->addRow(tr("Rotation tolerance:"), m_rotation);
+    form->addRow(tr("Error distance:"), m_errorDistance);
+    form->addRow(write);
+    auto* layout = new QHBoxLayout(this);
+    layout->setContentsMargins(4, 4, 4, 4);
+    auto* left = new QVBoxLayout;
+    left->addLayout(form);
+    left->addWidget(m_summary);
+    left->addStretch(1);
+    layout->addLayout(left);
+    layout->addWidget(m_tree, 1);
+
+    connect(m_mode, &QComboBox::currentIndexChanged, this, &OptimizePanel::analyse);
+    for (QDoubleSpinBox* box : {m_tolerance, m_rotation, m_errorDistance})
+        connect(box, &QDoubleSpinBox::editingFinished, this, &OptimizePanel::analyse);
+    connect(write, &QPushButton::clicked, this, &OptimizePanel::writeOptimizedFile);
+    connect(&m_document, &CharacterDocument::characterChanged, this, [this] {
+        m_source.reset();
+        analyse();
+    });
+    updateControls();
+}
+
+void OptimizePanel::updateControls()
+{
+    const bool lossy = static_cast<OptimizeMode>(m_mode->currentData().toInt()) == OptimizeMode::Lossy;
+    m_tolerance->setEnabled(lossy);
+    m_rotation->setEnabled(lossy);
+    m_errorDistance->setEnabled(lossy);
+}
+
+void OptimizePanel::analyse()
+{
+    updateControls();
+    m_optimized.reset();
+    if (!m_document.hasCharacter() || m_document.character().clips.empty()) {
+        m_model->setStats({});
+        m_summary->setText(m_document.hasCharacter() ? tr("This character has no clips.") : QString());
+        return;
+    }
+    if (!m_source) {
+        // The byte statistics and the export need the file as it is (component types, everything kept).
+        Result<GltfDocument> source = readGltfDocument(m_document.filePath().toStdString());
+        if (!source.ok()) {
+            m_model->setStats({});
+            m_summary->setText(QString::fromStdString(source.error().toString()));
+            return;
+        }
+        m_source = std::move(source).value();
+    }
+    OptimizeOptions options;
+    options.mode = static_cast<OptimizeMode>(m_mode->currentData().toInt());
+    const double distance = m_errorDistance->value();
+    options.tolerances = OptimizeTolerances::fromLinear(m_tolerance->value(), distance);
+    options.tolerances.rotation =
+        OptimizeTolerances::rotationFromAngle(m_rotation->value() * std::numbers::pi / 180.0, distance);
+    Character optimized = m_document.character();
+    const std::vector<std::vector<int>> componentBytes = outputComponentBytes(*m_source, optimized);
+    KeyframeOptimizer optimizer(options);
+    FileStats stats = optimizer.optimizeCharacter(optimized, componentBytes);
+    const ReductionTotals totals = stats.totals;
+    m_model->setStats(std::move(stats));
+    m_optimized = std::move(optimized);
+    m_summary->setText(tr("%1: %2 → %3 keys (%4 % saved), %5 → %6 bytes (%7 % saved), max error %8")
+                           .arg(QLatin1String(toString(options.mode)))
+                           .arg(totals.keysBefore)
+                           .arg(totals.keysAfter)
+                           .arg(totals.percentKeysSaved(), 0, 'f', 1)
+                           .arg(totals.bytesBefore)
+                           .arg(totals.bytesAfter)
+                           .arg(totals.percentBytesSaved(), 0, 'f', 1)
+                           .arg(totals.maxError, 0, 'g', 3));
+}
+
+bool OptimizePanel::writeOptimizedFile()
+{
+    if (!m_optimized || !m_source)
+        analyse();
+    if (!m_optimized || !m_source)
+        return false;
+    const QFileInfo input(m_document.filePath());
+    const QString suggestion =
+        input.dir().filePath(input.completeBaseName() + QStringLiteral(".optimized.") + input.suffix().toLower());
+    const QString path = m_interaction.askSaveFileName(tr("Write optimized file"), suggestion,
+                                                       tr("glTF characters (*.glb *.gltf)"));
+    if (path.isEmpty())
+        return false;
+    const Result<void> written = exportOptimizedDocument(*m_source, *m_optimized, path.toStdString());
+    if (!written.ok()) {
+        m_interaction.showError(tr("Could not write the optimized file"), QString::fromStdString(written.error().toString()));
+        return false;
+    }
+    m_summary->setText(m_summary->text() + tr("\nWritten to %1").arg(QFileInfo(path).fileName()));
+    return true;
+}
+
+} // namespace rigscope::ui
