@@ -10,6 +10,8 @@
 //
 // Every question to the user goes through a UserInteraction, so tests can answer without blocking.
 
+#include "ui/document/user_interaction.h"
+
 #include <QMainWindow>
 
 #include <memory>
@@ -26,7 +28,6 @@ class BoneMappingPanel;
 class BoundsPanel;
 class CharacterDocument;
 class OptimizePanel;
-class UserInteraction;
 class ViewportWidget;
 
 class MainWindow final : public QMainWindow {

@@ -1,13 +1,325 @@
-// SCAFFOLD: replaced by the helper that owns 'rigscope-cli bounds'.
+// rigscope-cli bounds: live bounding volumes of the skinned meshes per sampled frame, for the clip as a
+// whole, and in the bind pose, in world space.
+//
+// Sampling: --time T (repeatable), --samples N (N times evenly spaced from 0 to the clip's duration) and
+// --fps F (0, 1/F, 2/F, ... and the duration) may be combined; the samples are the union of all of them,
+// sorted by time, duplicates removed. With --clip and none of them: every key time of the clip. Without
+// --clip: the rest pose, one sample at time 0 (and --time/--samples/--fps are a usage error).
+//
+// Exit codes: 2 for bad usage, including values that cannot be used with this file (unknown clip or mesh,
+// a time past the clip's end; the message names the choices); 3 when the file cannot be read or has no
+// skinned mesh to bound.
+
 #include "app/cli/cli_command.h"
 #include "app/cli/cli_output.h"
+#include "core/bounds/skinned_bounds.h"
+#include "core/io/character_import.h"
+
+#include <QCommandLineParser>
+#include <QJsonArray>
+#include <QJsonObject>
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
 
 namespace rigscope::cli {
 
-int runBounds(const QStringList&)
+namespace {
+
+constexpr qsizetype kMaxSamples = 1000000;
+
+struct BoundsRequest {
+    QString file;
+    QString clip;                       // empty: rest pose
+    std::vector<double> times;          // explicit --time values
+    std::optional<int> samples;         // --samples
+    std::optional<double> fps;          // --fps
+    QString mesh;                       // empty: all skinned meshes combined
+    bool json = false;
+};
+
+QString fileLabel(const QString& file)
 {
-    printError(QStringLiteral("bounds: not built yet"));
-    return ExitFailure;
+    return QStringLiteral("bounds: %1").arg(file);
+}
+
+// Parses the options; on failure prints one line and returns the exit code.
+std::optional<int> parseRequest(const QStringList& arguments, BoundsRequest& request)
+{
+    QCommandLineParser parser;
+    parser.setApplicationDescription(QStringLiteral(
+        "Bounding box, exact minimal sphere and the fraction of vertices outside the bind-pose box of the\n"
+        "skinned meshes (world space, combined unless --mesh) per sampled time, plus the clip's bounds\n"
+        "(one box and sphere holding every sampled frame) and the bind-pose bounds.\n"
+        "--time, --samples and --fps combine (union of the times, sorted); with --clip and none of them every\n"
+        "key time of the clip is sampled; without --clip the rest pose is the only sample.\n"
+        "Exit codes: 0 ok, 2 bad usage (also an unknown clip or mesh, a time past the clip's end),\n"
+        "3 unreadable or invalid file, or no skinned mesh in it."));
+    const QCommandLineOption clip(QStringLiteral("clip"), QStringLiteral("Clip by name, or by index if no clip has that name."),
+                                  QStringLiteral("NAME|INDEX"));
+    const QCommandLineOption time(QStringLiteral("time"), QStringLiteral("Sample at T seconds (repeatable)."),
+                                  QStringLiteral("T"));
+    const QCommandLineOption samples(QStringLiteral("samples"),
+                                     QStringLiteral("N samples evenly spaced from 0 to the clip's duration."),
+                                     QStringLiteral("N"));
+    const QCommandLineOption fps(QStringLiteral("fps"), QStringLiteral("Sample at F frames per second."),
+                                 QStringLiteral("F"));
+    const QCommandLineOption mesh(QStringLiteral("mesh"),
+                                  QStringLiteral("Only the skinned mesh with this mesh or node name."),
+                                  QStringLiteral("NAME"));
+    const QCommandLineOption json(QStringLiteral("json"), QStringLiteral("Write JSON instead of text."));
+    parser.addOptions({clip, time, samples, fps, mesh, json});
+    parser.addPositionalArgument(QStringLiteral("FILE"), QStringLiteral("The glTF 2.0 character (.glb or .gltf)."));
+    const int parsed = parseArguments(parser, QStringLiteral("bounds"), arguments);
+    if (parsed >= 0)
+        return parsed;
+
+    const QStringList positional = parser.positionalArguments();
+    if (positional.size() != 1) {
+        printError(QStringLiteral("bounds: expected one FILE, got %1 (try --help)").arg(positional.size()));
+        return ExitUsage;
+    }
+    request.file = positional.front();
+    request.clip = parser.value(clip);
+    if (parser.isSet(clip) && request.clip.isEmpty()) {
+        printError(QStringLiteral("bounds: --clip needs a name or an index"));
+        return ExitUsage;
+    }
+    for (const QString& value : parser.values(time)) {
+        bool ok = false;
+        const double t = value.toDouble(&ok);
+        if (!ok || !std::isfinite(t) || t < 0.0) {
+            printError(QStringLiteral("bounds: --time '%1' is not a time in seconds >= 0").arg(value));
+            return ExitUsage;
+        }
+        request.times.push_back(t);
+    }
+    if (parser.isSet(samples)) {
+        bool ok = false;
+        const int n = parser.value(samples).toInt(&ok);
+        if (!ok || n < 1 || n > kMaxSamples) {
+            printError(QStringLiteral("bounds: --samples '%1' is not a count from 1 to %2")
+                           .arg(parser.value(samples))
+                           .arg(kMaxSamples));
+            return ExitUsage;
+        }
+        request.samples = n;
+    }
+    if (parser.isSet(fps)) {
+        bool ok = false;
+        const double f = parser.value(fps).toDouble(&ok);
+        if (!ok || !std::isfinite(f) || f <= 0.0) {
+            printError(QStringLiteral("bounds: --fps '%1' is not a rate > 0").arg(parser.value(fps)));
+            return ExitUsage;
+        }
+        request.fps = f;
+    }
+    if (request.clip.isEmpty() && (!request.times.empty() || request.samples || request.fps)) {
+        printError(QStringLiteral("bounds: --time, --samples and --fps need --clip (without it the rest pose is bounded)"));
+        return ExitUsage;
+    }
+    request.mesh = parser.value(mesh);
+    if (parser.isSet(mesh) && request.mesh.isEmpty()) {
+        printError(QStringLiteral("bounds: --mesh needs a name"));
+        return ExitUsage;
+    }
+    request.json = parser.isSet(json);
+    return std::nullopt;
+}
+
+QString quotedList(const QStringList& names)
+{
+    QStringList quoted;
+    for (const QString& name : names)
+        quoted << QStringLiteral("'%1'").arg(name);
+    return quoted.join(QStringLiteral(", "));
+}
+
+int findClip(const Character& character, const QString& wanted, const QString& file)
+{
+    for (std::size_t i = 0; i < character.clips.size(); ++i)
+        if (QString::fromStdString(character.clips[i].name) == wanted)
+            return int(i);
+    bool isIndex = false;
+    const int index = wanted.toInt(&isIndex);
+    if (isIndex && index >= 0 && std::size_t(index) < character.clips.size())
+        return index;
+    QStringList choices;
+    for (std::size_t i = 0; i < character.clips.size(); ++i)
+        choices << QStringLiteral("%1 '%2'").arg(i).arg(QString::fromStdString(character.clips[i].name));
+    printError(QStringLiteral("%1: no clip '%2' (%3)")
+                   .arg(fileLabel(file), wanted,
+                        choices.isEmpty() ? QStringLiteral("the file has no clips")
+                                          : QStringLiteral("clips: ") + choices.join(QStringLiteral(", "))));
+    return -1;
+}
+
+// Indices into buildSkinnedMeshData order whose node or mesh is called `wanted`; empty after an error.
+std::optional<std::vector<int>> findMeshes(const Character& character, const std::vector<SkinnedMeshData>& meshes,
+                                           const QString& wanted, const QString& file)
+{
+    std::vector<int> selection;
+    if (wanted.isEmpty())
+        return selection;
+    QStringList choices;
+    for (std::size_t i = 0; i < meshes.size(); ++i) {
+        const QString node = QString::fromStdString(character.nodes[meshes[i].node].name);
+        const QString mesh = QString::fromStdString(character.meshes[meshes[i].mesh].name);
+        if (node == wanted || mesh == wanted)
+            selection.push_back(int(i));
+        choices << (node == mesh || mesh.isEmpty() ? node : QStringLiteral("%1' (node '%2)").arg(mesh, node));
+    }
+    if (selection.empty()) {
+        printError(QStringLiteral("%1: no skinned mesh '%2' (skinned meshes: %3)")
+                       .arg(fileLabel(file), wanted, quotedList(choices)));
+        return std::nullopt;
+    }
+    return selection;
+}
+
+QJsonObject toJson(const Aabb& box)
+{
+    return QJsonObject{{QStringLiteral("min"), cli::toJson(box.min)}, {QStringLiteral("max"), cli::toJson(box.max)}};
+}
+
+QJsonObject toJson(const Sphere& sphere)
+{
+    return QJsonObject{{QStringLiteral("center"), cli::toJson(sphere.center)},
+                       {QStringLiteral("radius"), double(sphere.radius)}};
+}
+
+QJsonObject toJson(const Aabb& box, const Sphere& sphere)
+{
+    return QJsonObject{{QStringLiteral("aabb"), toJson(box)}, {QStringLiteral("sphere"), toJson(sphere)}};
+}
+
+QString text(const glm::vec3& v)
+{
+    return QStringLiteral("(%1, %2, %3)").arg(v.x, 0, 'g', 7).arg(v.y, 0, 'g', 7).arg(v.z, 0, 'g', 7);
+}
+
+QString text(const Aabb& box, const Sphere& sphere)
+{
+    return QStringLiteral("box min %1 max %2, sphere centre %3 radius %4")
+        .arg(text(box.min), text(box.max), text(sphere.center))
+        .arg(sphere.radius, 0, 'g', 7);
+}
+
+} // namespace
+
+int runBounds(const QStringList& arguments)
+{
+    BoundsRequest request;
+    if (const std::optional<int> exit = parseRequest(arguments, request))
+        return *exit;
+
+    const Result<Character> loaded = loadCharacter(request.file.toStdString());
+    if (!loaded) {
+        Error error = loaded.error();
+        if (error.file.empty())
+            error.file = request.file.toStdString();
+        printError(error);
+        return ExitInvalidInput;
+    }
+    const Character& character = *loaded;
+    if (character.skinnedMeshNodes().empty()) {
+        printError(QStringLiteral("%1: no skinned mesh to bound").arg(fileLabel(request.file)));
+        return ExitInvalidInput;
+    }
+
+    const Clip* clip = nullptr;
+    if (!request.clip.isEmpty()) {
+        const int index = findClip(character, request.clip, request.file);
+        if (index < 0)
+            return ExitUsage;
+        clip = &character.clips[std::size_t(index)];
+    }
+
+    std::vector<float> times;
+    if (!clip) {
+        times.push_back(0.0f);
+    } else {
+        const float duration = clip->duration();
+        for (double t : request.times) {
+            if (t > double(duration)) {
+                printError(QStringLiteral("%1: --time %2 is past the end of clip '%3' (duration %4 s)")
+                               .arg(fileLabel(request.file))
+                               .arg(t)
+                               .arg(QString::fromStdString(clip->name))
+                               .arg(double(duration)));
+                return ExitUsage;
+            }
+            times.push_back(float(t));
+        }
+        if (request.samples) {
+            const std::vector<float> even = evenSampleTimes(duration, *request.samples);
+            times.insert(times.end(), even.begin(), even.end());
+        }
+        if (request.fps) {
+            if (double(duration) * *request.fps > double(kMaxSamples)) {
+                printError(QStringLiteral("%1: --fps %2 gives more than %3 samples over %4 s")
+                               .arg(fileLabel(request.file))
+                               .arg(*request.fps)
+                               .arg(kMaxSamples)
+                               .arg(double(duration)));
+                return ExitUsage;
+            }
+            const std::vector<float> rate = rateSampleTimes(duration, *request.fps);
+            times.insert(times.end(), rate.begin(), rate.end());
+        }
+        if (times.empty())
+            times = clipKeyTimes(*clip);
+        if (times.empty())
+            times.push_back(0.0f); // a clip without keys poses the rest pose
+        std::sort(times.begin(), times.end());
+        times.erase(std::unique(times.begin(), times.end()), times.end());
+    }
+
+    const std::vector<SkinnedMeshData> meshData = buildSkinnedMeshData(character);
+    const std::optional<std::vector<int>> selection = findMeshes(character, meshData, request.mesh, request.file);
+    if (!selection)
+        return ExitUsage;
+    SkinnedBoundsEvaluator evaluator(character, *selection);
+    const ClipBounds bounds = computeClipBounds(evaluator, clip, times);
+
+    if (request.json) {
+        QJsonArray samples;
+        for (const FrameBounds& frame : bounds.frames)
+            samples.append(QJsonObject{{QStringLiteral("time"), double(frame.time)},
+                                       {QStringLiteral("aabb"), toJson(frame.box)},
+                                       {QStringLiteral("sphere"), toJson(frame.sphere)},
+                                       {QStringLiteral("outsideBindPose"), double(frame.outsideBindPose)}});
+        QJsonObject root{
+            {QStringLiteral("file"), request.file},
+            {QStringLiteral("clip"), clip ? QJsonValue(QString::fromStdString(clip->name)) : QJsonValue()},
+            {QStringLiteral("samples"), samples},
+            {QStringLiteral("clipBounds"), toJson(bounds.box, bounds.sphere)},
+            {QStringLiteral("bindPose"), toJson(evaluator.bindPose().box, evaluator.bindPose().sphere)}};
+        printJson(root);
+        return ExitOk;
+    }
+
+    QString out = QStringLiteral("%1: %2, %3 sample%4, %5 skinned mesh%6 (%7 vertices)\n")
+                      .arg(request.file,
+                           clip ? QStringLiteral("clip '%1' (%2 s)")
+                                      .arg(QString::fromStdString(clip->name))
+                                      .arg(double(clip->duration()))
+                                : QStringLiteral("rest pose"))
+                      .arg(bounds.frames.size())
+                      .arg(bounds.frames.size() == 1 ? "" : "s")
+                      .arg(selection->empty() ? meshData.size() : selection->size())
+                      .arg((selection->empty() ? meshData.size() : selection->size()) == 1 ? "" : "es")
+                      .arg(evaluator.vertexCount());
+    for (const FrameBounds& frame : bounds.frames)
+        out += QStringLiteral("t=%1 s: %2, %3% outside the bind-pose box\n")
+                   .arg(double(frame.time), 0, 'g', 7)
+                   .arg(text(frame.box, frame.sphere))
+                   .arg(100.0 * frame.outsideBindPose, 0, 'f', 2);
+    out += QStringLiteral("clip bounds: %1\n").arg(text(bounds.box, bounds.sphere));
+    out += QStringLiteral("bind pose: %1\n").arg(text(evaluator.bindPose().box, evaluator.bindPose().sphere));
+    printOut(out);
+    return ExitOk;
 }
 
 } // namespace rigscope::cli

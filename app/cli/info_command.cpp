@@ -8,6 +8,9 @@
 #include <QJsonArray>
 #include <QJsonObject>
 
+#include <algorithm>
+#include <cmath>
+
 namespace rigscope::cli {
 
 namespace {
@@ -18,6 +21,12 @@ std::size_t keyCount(const Clip& clip)
     for (const Channel& channel : clip.channels)
         keys += channel.keyCount();
     return keys;
+}
+
+// Seconds rounded to microseconds: a float key time printed as a double shows noise digits (0.66666668).
+double seconds(float t)
+{
+    return std::round(double(t) * 1e6) / 1e6;
 }
 
 QJsonObject toJson(const Character& c, const QString& file)
@@ -49,7 +58,7 @@ QJsonObject toJson(const Character& c, const QString& file)
     QJsonArray clips;
     for (const Clip& clip : c.clips)
         clips.append(QJsonObject{{QStringLiteral("name"), QString::fromStdString(clip.name)},
-                                 {QStringLiteral("duration"), double(clip.duration())},
+                                 {QStringLiteral("duration"), seconds(clip.duration())},
                                  {QStringLiteral("channels"), qint64(clip.channels.size())},
                                  {QStringLiteral("keys"), qint64(keyCount(clip))}});
     QJsonArray warnings;

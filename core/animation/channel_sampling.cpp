@@ -14,8 +14,8 @@ constexpr float kSlerpParallelDot = 0.9995f;
 
 bool valuesMatchKeys(const Channel& channel)
 {
-    const std::size_t perKey = static_cast<std::size_t>(channel.components) *
-                               (channel.interpolation == Interpolation::CubicSpline ? 3u : 1u);
+    const std::size_t perKey =
+        static_cast<std::size_t>(channel.components) * (channel.interpolation == Interpolation::CubicSpline ? 3u : 1u);
     return channel.components > 0 && channel.values.size() == channel.keyCount() * perKey;
 }
 

@@ -209,11 +209,14 @@ struct Importer {
                     nonZero += w > 0.0f ? 1 : 0;
                 }
             if (sets > 1) {
-                // Largest weights first; ties keep file order so the result is deterministic.
-                std::stable_sort(influences.begin(), influences.end(),
-                                 [](const auto& a, const auto& b) { return a.first > b.first; });
-                if (nonZero > 4)
+                // Non-zero influences first in file order, so a vertex that fits in 4 keeps its layout;
+                // past 4, the largest weights win (ties keep file order: deterministic).
+                std::stable_partition(influences.begin(), influences.end(), [](const auto& i) { return i.first > 0.0f; });
+                if (nonZero > 4) {
+                    std::stable_sort(influences.begin(), influences.end(),
+                                     [](const auto& a, const auto& b) { return a.first > b.first; });
                     ++out.truncatedVertices;
+                }
             }
             float sum = 0.0f;
             for (int k = 0; k < 4; ++k)

@@ -91,11 +91,13 @@ Result<GltfDocument> parse(const std::string& path, const std::vector<unsigned c
     const bool binary = io::hasGlbMagic(bytes.data(), bytes.size());
     std::string_view json;
     std::uint32_t glbLength = 0;
+    long long binLength = -1;
     if (binary) {
         Result<io::GlbLayout> layout = io::parseGlbLayout(bytes.data(), bytes.size());
         if (!layout)
             return fileError(path, layout.error().place, layout.error().message);
         glbLength = layout->declaredLength;
+        binLength = layout->hasBin ? layout->binLength : 0;
         json = std::string_view(reinterpret_cast<const char*>(bytes.data()) + layout->jsonOffset, layout->jsonLength);
     } else {
         if (!startsLikeJson(bytes.data(), bytes.size()))
@@ -107,7 +109,7 @@ Result<GltfDocument> parse(const std::string& path, const std::vector<unsigned c
 
     if (Result<void> r = io::checkJsonNesting(json, options.maxJsonDepth); !r)
         return fileError(path, r.error().place, r.error().message);
-    if (Result<void> r = io::preflightGltfJson(json, {options.allowPathsOutsideFolder}); !r)
+    if (Result<void> r = io::preflightGltfJson(json, {options.allowPathsOutsideFolder, binLength}); !r)
         return fileError(path, r.error().place, r.error().message);
 
     const QFileInfo info(QString::fromStdString(path));

@@ -2,6 +2,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <climits>
 #include <cstdint>
 #include <string>
@@ -221,6 +222,74 @@ Result<void> checkImageBufferViews(const Json& root)
     return {};
 }
 
+std::string place(const char* array, std::size_t index)
+{
+    return std::string(array) + "[" + std::to_string(index) + "]";
+}
+
+const Json* arrayMember(const Json& root, const char* name)
+{
+    const auto it = root.find(name);
+    return it != root.end() && it->is_array() ? &*it : nullptr;
+}
+
+// The checks tinygltf makes with messages that do not say where; same rules, with a place.
+Result<void> checkWhatTinygltfWouldReport(const Json& root, const PreflightOptions& options)
+{
+    if (const Json* views = arrayMember(root, "bufferViews"))
+        for (std::size_t i = 0; i < views->size(); ++i) {
+            const Json& view = (*views)[i];
+            if (!view.is_object() || !view.contains("byteStride"))
+                continue;
+            const std::uint64_t stride = unsignedOr(view, "byteStride", 1);
+            if (stride < 4 || stride > 252 || stride % 4 != 0)
+                return makeError(place("bufferViews", i), "byteStride " + view["byteStride"].dump() +
+                                                              " is not a multiple of 4 in 4..252");
+        }
+    std::size_t accessorCount = 0;
+    if (const Json* accessors = arrayMember(root, "accessors")) {
+        accessorCount = accessors->size();
+        static constexpr std::string_view kTypes[] = {"SCALAR", "VEC2", "VEC3", "VEC4", "MAT2", "MAT3", "MAT4"};
+        for (std::size_t i = 0; i < accessors->size(); ++i) {
+            const Json& a = (*accessors)[i];
+            if (!a.is_object())
+                continue;
+            const auto type = a.find("type");
+            if (type == a.end() || !type->is_string())
+                return makeError(place("accessors", i), "type is missing or not a string");
+            const std::string& t = type->get_ref<const std::string&>();
+            if (std::find(std::begin(kTypes), std::end(kTypes), t) == std::end(kTypes))
+                return makeError(place("accessors", i), "type '" + t + "' is not SCALAR, VEC2-4 or MAT2-4");
+        }
+    }
+    if (const Json* meshes = arrayMember(root, "meshes"))
+        for (std::size_t m = 0; m < meshes->size(); ++m) {
+            const Json& mesh = (*meshes)[m];
+            if (!mesh.is_object() || !arrayMember(mesh, "primitives"))
+                continue;
+            const Json& primitives = mesh["primitives"];
+            for (std::size_t p = 0; p < primitives.size(); ++p) {
+                const Json& prim = primitives[p];
+                if (!prim.is_object() || !prim.contains("indices"))
+                    continue;
+                const std::uint64_t indices = unsignedOr(prim, "indices", UINT64_MAX);
+                if (indices >= accessorCount)
+                    return makeError(place("meshes", m) + "." + place("primitives", p),
+                                     "indices " + prim["indices"].dump() + " is not a valid accessors index");
+            }
+        }
+    if (options.glbBinLength >= 0)
+        if (const Json* buffers = arrayMember(root, "buffers"))
+            if (!buffers->empty() && (*buffers)[0].is_object() && !(*buffers)[0].contains("uri")) {
+                const std::uint64_t length = unsignedOr((*buffers)[0], "byteLength", 0);
+                if (length > std::uint64_t(options.glbBinLength))
+                    return makeError("buffers[0]", "byteLength " + std::to_string(length) +
+                                                       " is larger than the GLB BIN chunk (" +
+                                                       std::to_string(options.glbBinLength) + " bytes)");
+            }
+    return {};
+}
+
 } // namespace
 
 std::string decodeUriPercent(std::string_view uri)
@@ -253,6 +322,8 @@ Result<void> preflightGltfJson(std::string_view json, const PreflightOptions& op
     Walker walker;
     if (!walker.walk(root, {}, false, false))
         return makeError(walker.place, walker.error);
+    if (Result<void> r = checkWhatTinygltfWouldReport(root, options); !r)
+        return r;
     if (Result<void> r = checkUris(root, "buffers", options); !r)
         return r;
     if (Result<void> r = checkUris(root, "images", options); !r)

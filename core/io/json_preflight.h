@@ -5,6 +5,8 @@
 //   them to int and they wrap silently into valid-looking indices;
 // - image bufferView ranges: tinygltf hands &buffer[byteOffset] with byteLength to the image decoder
 //   without checking either against the buffer;
+// - properties tinygltf does check, but with messages that name no place (byteStride, accessor type,
+//   primitive indices, GLB buffer length): checked first so the error says where;
 // - external URIs that leave the model's folder ("../", absolute paths, schemes) or decode to control
 //   bytes such as "%00" (tinygltf then opens the folder itself and allocates its "size").
 // Call after checkJsonNesting: the walk recurses once per nesting level.
@@ -17,6 +19,7 @@ namespace rigscope::io {
 
 struct PreflightOptions {
     bool allowPathsOutsideFolder = false;
+    long long glbBinLength = -1; // the BIN chunk payload length of a GLB (0: no BIN chunk), -1 for .gltf
 };
 
 // Fails with the place of the first offending value (e.g. "meshes[0].primitives[0].indices",

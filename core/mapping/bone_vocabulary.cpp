@@ -59,7 +59,7 @@ constexpr std::string_view kHelperWords[] = {
     "nub", "end", "tip", "top",
     // fingers, palm and foot details
     "thumb", "index", "middle", "ring", "pinky", "pinkie", "little", "finger", "fingers", "fing", "digit",
-    "carpal", "metacarpal", "metatarsal", "metatarsals", "phalanx", "phalange", "palm", "heel", "nail",
+    "mid", "pink", "carpal", "metacarpal", "metatarsal", "metatarsals", "phalanx", "phalange", "palm", "heel", "nail",
     // face
     "eye", "eyes", "eyeball", "jaw", "tongue", "teeth", "tooth", "brow", "eyebrow", "lid", "eyelid", "lip", "lips",
     "mouth", "nose", "ear", "cheek", "chin", "face", "facial",
@@ -96,7 +96,11 @@ NameEvidence nameEvidence(const NormalizedName& name)
 {
     NameEvidence out;
     const std::vector<std::string>& tokens = name.tokens;
+    const bool neck = std::find(tokens.begin(), tokens.end(), "neck") != tokens.end();
     for (const std::string& token : tokens) {
+        // Character Creator's neck bones are NeckTwist01/02: a twisting neck is still the neck.
+        if (neck && (token == "twist" || token == "roll"))
+            continue;
         if (std::find(std::begin(kHelperWords), std::end(kHelperWords), token) != std::end(kHelperWords))
             out.helper = true;
     }

@@ -1,5 +1,6 @@
 #include "core/mapping/limb_fitting.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace rigscope::mapping_detail {
@@ -12,6 +13,15 @@ float ratioCost(float length, float reference, float expected)
         return 10.0f;
     const float r = std::log(length / (expected * reference));
     return 6.0f * r * r;
+}
+
+float angleBetween(const glm::vec3& a, const glm::vec3& b)
+{
+    const float la = glm::length(a);
+    const float lb = glm::length(b);
+    if (la <= 1e-9f || lb <= 1e-9f)
+        return 0.0f;
+    return std::acos(std::clamp(glm::dot(a, b) / (la * lb), -1.0f, 1.0f));
 }
 
 float heightOf(const SkeletonStructure& s, const BodyFrame& frame, int joint)
@@ -39,7 +49,7 @@ ArmFit fitArm(const SkeletonStructure& s, int root, const BodyFrame& frame)
     if (path.size() > 12)
         path.resize(12);
     const int m = static_cast<int>(path.size());
-    const float tiny = 0.01f * frame.height;
+    const float tiny = 0.02f * frame.height;
     ArmFit best;
     if (m < 2)
         return best;
@@ -59,8 +69,6 @@ ArmFit fitArm(const SkeletonStructure& s, int root, const BodyFrame& frame)
                                                  : s.fullReach[static_cast<std::size_t>(fore)] / 1.7f;
                 float cost = ratioCost(upperLength, foreLength, 1.1f);
                 if (hasHand) {
-                    if (!(s.branches(hand) || h == m - 1))
-                        cost += 2.5f;
                     const float handLength = s.fullReach[static_cast<std::size_t>(hand)];
                     if (handLength > 1.2f * foreLength)
                         cost += 3.0f * (handLength / foreLength - 1.2f);
@@ -70,10 +78,18 @@ ArmFit fitArm(const SkeletonStructure& s, int root, const BodyFrame& frame)
                 // Bones skipped between the chosen ones (twist segments) and before the chain.
                 cost += 0.3f * static_cast<float>((e - u - 1) + (hasHand ? h - e - 1 : 0));
                 if (shoulder >= 0) {
+                    // A clavicle is short next to the upper arm; a "shoulder" as long as the arm is the arm.
                     const float clavicle = glm::length(s.pos(upper) - s.pos(shoulder));
-                    if (clavicle < 2.0f * tiny)
+                    if (clavicle < tiny)
                         cost += 1.0f;
+                    if (clavicle > 0.75f * upperLength)
+                        cost += 6.0f * (clavicle / upperLength - 0.75f);
                 }
+                if (u + 1 < m && glm::length(s.pos(path[static_cast<std::size_t>(u + 1)]) - s.pos(upper)) < tiny)
+                    cost += 2.0f;
+                // The rest pose has straight elbows (T or A pose).
+                if (hasHand)
+                    cost += 5.0f * angleBetween(s.pos(fore) - s.pos(upper), s.pos(hand) - s.pos(fore));
                 cost += unweightedCost(s, shoulder) + unweightedCost(s, upper) + unweightedCost(s, fore) +
                         unweightedCost(s, hand);
                 const float names = evidenceFor(s, shoulder, BoneRole::Shoulder) +
@@ -120,15 +136,26 @@ LegFit fitLeg(const SkeletonStructure& s, int root, int branch, const BodyFrame&
                     float cost = ratioCost(thighLength, shinLength, 1.05f);
                     if (glm::length(s.pos(thigh) - s.pos(branch)) < tiny)
                         cost += 2.0f;
+                    // The thigh starts at the hips, not halfway down the leg.
+                    const float drop = glm::dot(s.pos(branch) - s.pos(thigh), frame.up);
+                    cost += 6.0f * std::max(0.0f, drop / std::max(legLength, 1e-9f) - 0.15f);
                     if (glm::length(s.pos(at(t + 1)) - s.pos(thigh)) < tiny)
                         cost += 2.0f;
+                    // Straight knees in the rest pose: a pelvis helper before the thigh bends the line.
+                    if (hasFoot)
+                        cost += 5.0f * angleBetween(s.pos(shin) - s.pos(thigh), s.pos(foot) - s.pos(shin));
                     cost += 0.3f * static_cast<float>(t + (k - t - 1) + (hasFoot ? f - k - 1 : 0));
                     if (hasFoot) {
                         const float footHeight = heightOf(s, frame, foot);
+                        // The ankle ends the leg's vertical line; a bone reached by a flat segment is in the foot.
+                        const glm::vec3 into = s.pos(foot) - s.pos(at(f - 1));
+                        if (std::abs(glm::dot(into, frame.up)) < 0.5f * glm::length(into))
+                            cost += 3.0f;
                         cost += 8.0f * std::max(0.0f, footHeight / legLength - 0.15f);
                         if (hasToe) {
                             const float toeHeight = heightOf(s, frame, toe);
-                            cost += 8.0f * std::max(0.0f, toeHeight - 0.5f * footHeight) / legLength;
+                            // The toe bone starts at the ball of the foot, on the floor.
+                            cost += 20.0f * std::max(0.0f, toeHeight - 0.35f * footHeight) / legLength;
                             cost += 0.3f * static_cast<float>(o - f - 1);
                         } else if (f + 1 < m) {
                             cost += 0.8f;

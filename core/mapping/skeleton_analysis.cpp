@@ -1,53 +1,23 @@
 #include "core/mapping/skeleton_analysis.h"
 
+#include "core/animation/pose.h"
+
 #include <cassert>
 #include <unordered_map>
 
 namespace rigscope {
 
-std::vector<glm::mat4> restWorldMatrices(const Character& character)
-{
-    const std::size_t count = character.nodes.size();
-    std::vector<glm::mat4> world(count, glm::mat4(1.0f));
-    // 0 unvisited, 1 on the current walk, 2 done.
-    std::vector<std::uint8_t> state(count, 0);
-    std::vector<int> walk;
-    auto local = [&](int node) {
-        const Node& n = character.nodes[static_cast<std::size_t>(node)];
-        return n.hasMatrix ? n.restMatrix : n.rest.toMatrix();
-    };
-    for (std::size_t start = 0; start < count; ++start) {
-        if (state[start] == 2)
-            continue;
-        // Climb to the first finished ancestor (or a root), then fill in downwards.
-        walk.clear();
-        int node = static_cast<int>(start);
-        bool cycle = false;
-        while (node >= 0 && static_cast<std::size_t>(node) < count && state[static_cast<std::size_t>(node)] != 2) {
-            if (state[static_cast<std::size_t>(node)] == 1) {
-                cycle = true;
-                break;
-            }
-            state[static_cast<std::size_t>(node)] = 1;
-            walk.push_back(node);
-            node = character.nodes[static_cast<std::size_t>(node)].parent;
-        }
-        const bool finishedParent = !cycle && node >= 0 && static_cast<std::size_t>(node) < count;
-        glm::mat4 above = finishedParent ? world[static_cast<std::size_t>(node)] : glm::mat4(1.0f);
-        for (auto it = walk.rbegin(); it != walk.rend(); ++it) {
-            above = cycle && it == walk.rbegin() ? local(*it) : above * local(*it);
-            world[static_cast<std::size_t>(*it)] = above;
-            state[static_cast<std::size_t>(*it)] = 2;
-        }
-    }
-    return world;
-}
-
 SkeletonView buildSkeletonView(const Character& character, int skin)
 {
     assert(skin >= 0 && static_cast<std::size_t>(skin) < character.skins.size());
     const Skin& s = character.skins[static_cast<std::size_t>(skin)];
-    const std::vector<glm::mat4> world = restWorldMatrices(character);
+    // World rest positions through the whole node tree (non-joint ancestors such as an armature's
+    // axis-conversion rotation included).
+    const PoseEvaluator evaluator(character);
+    std::vector<Transform> local(character.nodes.size());
+    std::vector<glm::mat4> world(character.nodes.size());
+    evaluator.restPose(local);
+    evaluator.computeWorldMatrices(local, world);
 
     SkeletonView view;
     const std::size_t count = s.joints.size();

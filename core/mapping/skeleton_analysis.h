@@ -21,12 +21,8 @@ struct SkeletonView {
     std::size_t size() const { return names.size(); }
 };
 
-// Rest world positions of all nodes: every node's rest transform (or file matrix) composed from its
-// scene root. Iterative, parent before child; a node on a parent cycle (rejected by import, but the model is
-// plain data) is placed by its own local transform.
-std::vector<glm::mat4> restWorldMatrices(const Character& character);
-
-// The view of character.skins[skin]. `skin` must be a valid index (asserted).
+// The view of character.skins[skin]. `skin` must be a valid index and the node parents must form a forest
+// (both asserted; the importer guarantees the latter). Rest positions come from PoseEvaluator.
 SkeletonView buildSkeletonView(const Character& character, int skin);
 
 } // namespace rigscope

@@ -108,7 +108,9 @@ SkeletonStructure analyseStructure(const SkeletonView& view)
         weightedBelow[j] = weightedBelow[j] || view.weighted[j];
         for (int child : s.children[j]) {
             const auto c = static_cast<std::size_t>(child);
-            weightedBelow[j] = weightedBelow[j] || weightedBelow[c];
+            if (!weightedBelow[c])
+                continue; // nubs and prop tips that deform nothing do not lengthen a limb
+            weightedBelow[j] = 1;
             s.fullReach[j] =
                 std::max(s.fullReach[j], s.fullReach[c] + glm::length(view.restWorld[c] - view.restWorld[j]));
         }

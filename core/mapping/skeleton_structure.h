@@ -28,7 +28,7 @@ struct SkeletonStructure {
     std::vector<int> size;                  // eligible bones in the reduced subtree, itself included
     std::vector<float> reach;               // farthest eligible descendant's distance from the bone
     std::vector<int> extreme;               // that descendant (the bone itself for a leaf)
-    std::vector<float> fullReach;           // farthest descendant in the full tree, helpers included
+    std::vector<float> fullReach;           // farthest deforming descendant (helpers included, nubs not)
     std::vector<int> depth;                 // depth in the reduced tree
     float scale = 1.0f;                     // diagonal of the eligible bones' bounding box
 

@@ -202,9 +202,13 @@ template <typename T>
 void eraseDropped(std::vector<T>& items, const std::vector<bool>& drop)
 {
     std::size_t write = 0;
-    for (std::size_t i = 0; i < items.size(); ++i)
-        if (!drop[i])
-            items[write++] = std::move(items[i]);
+    for (std::size_t i = 0; i < items.size(); ++i) {
+        if (drop[i])
+            continue;
+        if (write != i) // self-move-assignment would empty a vector member
+            items[write] = std::move(items[i]);
+        ++write;
+    }
     items.resize(write);
 }
 

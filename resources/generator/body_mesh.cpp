@@ -65,8 +65,8 @@ void roundEnds(Part& part, int capRings, float depthScale = 1.0f)
         for (int j = 1; j < capRings; ++j) {
             const int jj = prepend ? capRings - j : j;
             const float phi = 0.5f * kPi * static_cast<float>(jj) / static_cast<float>(capRings);
-            rings.push_back({end.center + sign * dir * (depth * std::sin(phi)), end.ra * std::cos(phi),
-                             end.rb * std::cos(phi)});
+            rings.push_back(
+                {end.center + sign * dir * (depth * std::sin(phi)), end.ra * std::cos(phi), end.rb * std::cos(phi)});
         }
         return end.center + sign * dir * depth;
     };
@@ -160,9 +160,7 @@ void appendPart(const Skeleton& skeleton, const Part& part, BodyMesh& mesh)
             std::swap(b, c);
         mesh.indices.insert(mesh.indices.end(), {a, b, c});
     };
-    const auto at = [&](int ring, int seg) {
-        return base + static_cast<std::uint32_t>(ring * segs + (seg % segs));
-    };
+    const auto at = [&](int ring, int seg) { return base + static_cast<std::uint32_t>(ring * segs + (seg % segs)); };
     for (int r = 0; r + 1 < rings; ++r)
         for (int s = 0; s < segs; ++s) {
             tri(at(r, s), at(r, s + 1), at(r + 1, s + 1));
@@ -255,14 +253,13 @@ Part palm(float s, const std::string& side)
 {
     Part p;
     const auto c = [s](float x) { return glm::vec3(x * s, 1.440f, 0.0f); };
-    p.rings = smoothProfile({{c(0.695f), 0.016f, 0.030f}, {c(0.750f), 0.018f, 0.044f}, {c(0.805f), 0.015f, 0.045f}},
-                            8);
+    p.rings = smoothProfile({{c(0.695f), 0.016f, 0.030f}, {c(0.750f), 0.018f, 0.044f}, {c(0.805f), 0.015f, 0.045f}}, 8);
     roundEnds(p, 3, 0.5f);
     p.axisA = {0, 1, 0};
     p.axisB = {0, 0, 1};
     p.segments = 16;
-    p.bones = {"Arm_Twist" + side, "Hnd" + side, "Fng_Thb_01" + side, "Fng_Idx_01" + side, "Fng_Mid_01" + side,
-               "Fng_Rng_01" + side, "Fng_Pnk_01" + side};
+    p.bones = {"Arm_Twist" + side,  "Hnd" + side,        "Fng_Thb_01" + side, "Fng_Idx_01" + side,
+               "Fng_Mid_01" + side, "Fng_Rng_01" + side, "Fng_Pnk_01" + side};
     return p;
 }
 
@@ -272,8 +269,8 @@ Part finger(const Skeleton& sk, const std::string& code, const std::string& side
     const Joint& j1 = sk.joints[static_cast<std::size_t>(sk.require("Fng_" + code + "_02" + side))];
     const float r = code == "Thb" ? 0.0105f : (code == "Pnk" ? 0.0075f : 0.0088f);
     Part p;
-    p.rings = smoothProfile({{j0.position, r, r}, {j1.position, r * 0.92f, r * 0.92f}, {j1.tail, r * 0.8f, r * 0.8f}},
-                            10);
+    p.rings =
+        smoothProfile({{j0.position, r, r}, {j1.position, r * 0.92f, r * 0.92f}, {j1.tail, r * 0.8f, r * 0.8f}}, 10);
     roundEnds(p, 3, 0.8f);
     const glm::vec3 dir = glm::normalize(j1.tail - j0.position);
     p.axisA = glm::normalize(glm::cross(dir, glm::vec3(0, 0, 1)));

@@ -16,8 +16,8 @@ namespace sample {
 struct BodyMesh {
     std::vector<glm::vec3> positions;
     std::vector<glm::vec3> normals;
-    std::vector<glm::u16vec4> joints; // indices into Skeleton::joints (= the skin's joint order)
-    std::vector<glm::vec4> weights;   // sums to 1; unused slots have weight 0 and joint 0
+    std::vector<glm::u16vec4> joints;   // indices into Skeleton::joints (= the skin's joint order)
+    std::vector<glm::vec4> weights;     // sums to 1; unused slots have weight 0 and joint 0
     std::vector<std::uint32_t> indices; // triangles, counter-clockwise seen from outside
 };
 

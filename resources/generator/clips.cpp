@@ -25,9 +25,18 @@ glm::quat rot(float degrees, glm::vec3 axis)
 {
     return glm::angleAxis(glm::radians(degrees), axis);
 }
-glm::quat rotX(float degrees) { return rot(degrees, {1, 0, 0}); }
-glm::quat rotY(float degrees) { return rot(degrees, {0, 1, 0}); }
-glm::quat rotZ(float degrees) { return rot(degrees, {0, 0, 1}); }
+glm::quat rotX(float degrees)
+{
+    return rot(degrees, {1, 0, 0});
+}
+glm::quat rotY(float degrees)
+{
+    return rot(degrees, {0, 1, 0});
+}
+glm::quat rotZ(float degrees)
+{
+    return rot(degrees, {0, 0, 1});
+}
 
 float smoothstep(float a, float b, float x)
 {
@@ -155,9 +164,10 @@ void wavePose(const Skeleton& sk, float duration, float t, Pose& pose)
     const float wave = raise * std::sin(kTwoPi * 2.5f * t); // 5 waves in 2 s
     R("Spn_03") = rotZ(3.0f * raise);
     R("Hd") = rotY(-12.0f * raise) * rotX(-3.0f * raise);
-    // Right arm (s = -1) from hanging to raised 50 degrees above the horizontal.
-    R("Arm_Up_Rt") = glm::slerp(hangingArm(-1.0f, 70.0f, 0.0f), rotZ(-50.0f) * rotX(-10.0f), raise);
-    R("Arm_Low_Rt") = rotZ(-(15.0f + 70.0f * raise + 25.0f * wave));
+    // Right arm (s = -1) from hanging to raised 15 degrees above the horizontal, a little forward, with
+    // the forearm upright and waving 20 degrees either side.
+    R("Arm_Up_Rt") = glm::slerp(hangingArm(-1.0f, 70.0f, 0.0f), rotY(-15.0f) * rotZ(-15.0f), raise);
+    R("Arm_Low_Rt") = rotZ(-(12.0f + 63.0f * raise + 20.0f * wave));
     R("Arm_Twist_Rt") = rotX(25.0f * wave);
     R("Hnd_Rt") = rotZ(-10.0f * raise);
     R("Clav_Rt") = rotZ(-8.0f * raise);

@@ -60,8 +60,7 @@ private:
     tinygltf::Model& m_model;
 };
 
-template <typename Vec>
-std::vector<float> flatten(const std::vector<Vec>& v, int components)
+template <typename Vec> std::vector<float> flatten(const std::vector<Vec>& v, int components)
 {
     std::vector<float> out;
     out.reserve(v.size() * static_cast<std::size_t>(components));
@@ -163,8 +162,8 @@ void addClips(const std::vector<ClipData>& clips, ModelBuilder& builder, tinyglt
             // Each channel gets its own time accessor even where they are equal, as exporters write them.
             sampler.input = builder.addFloats(track.times, 1, TINYGLTF_TYPE_SCALAR);
             const bool rotation = track.path == TrackPath::Rotation;
-            sampler.output = builder.addFloats(track.values, rotation ? 4 : 3, rotation ? TINYGLTF_TYPE_VEC4
-                                                                                        : TINYGLTF_TYPE_VEC3);
+            sampler.output =
+                builder.addFloats(track.values, rotation ? 4 : 3, rotation ? TINYGLTF_TYPE_VEC4 : TINYGLTF_TYPE_VEC3);
             sampler.interpolation = interpolationName(track.interpolation);
             animation.samplers.push_back(sampler);
 

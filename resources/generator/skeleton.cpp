@@ -41,10 +41,10 @@ private:
 
 struct FingerSpec {
     const char* code;
-    glm::vec3 base;       // left hand, model space
-    glm::vec3 direction;  // unit, left hand
-    float lengths[2];     // proximal, distal bone lengths
-    float tip;            // distal bone's envelope beyond its joint
+    glm::vec3 base;      // left hand, model space
+    glm::vec3 direction; // unit, left hand
+    float lengths[2];    // proximal, distal bone lengths
+    float tip;           // distal bone's envelope beyond its joint
     float reach;
 };
 
@@ -106,8 +106,7 @@ int Skeleton::require(std::string_view name) const
 {
     const int i = find(name);
     if (i < 0) {
-        std::fprintf(stderr, "rigscope-make-sample: no joint named %.*s\n", static_cast<int>(name.size()),
-                     name.data());
+        std::fprintf(stderr, "rigscope-make-sample: no joint named %.*s\n", static_cast<int>(name.size()), name.data());
         std::abort();
     }
     return i;

@@ -16,7 +16,7 @@ namespace sample {
 
 struct Joint {
     std::string name;
-    int parent = -1;         // index into Skeleton::joints, -1 for the root
+    int parent = -1;          // index into Skeleton::joints, -1 for the root
     glm::vec3 position{0.0f}; // rest position in model space
     // Skin weighting: helpers (root, IK targets, poles, end sites) carry no weight. A weighted joint
     // pulls vertices near the segment position..tail, within about `reach` metres (its envelope).
@@ -28,8 +28,8 @@ struct Joint {
 struct Skeleton {
     std::vector<Joint> joints; // parents always come before their children
 
-    int find(std::string_view name) const; // -1 when absent
-    int require(std::string_view name) const; // aborts the generator on a typo
+    int find(std::string_view name) const;       // -1 when absent
+    int require(std::string_view name) const;    // aborts the generator on a typo
     glm::vec3 localTranslation(int joint) const; // offset from the parent (rest rotations are identity)
 };
 

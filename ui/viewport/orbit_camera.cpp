@@ -11,6 +11,7 @@ namespace {
 constexpr float kRadiansPerPixel = 0.008f;
 constexpr float kMaxPitch = 1.55f; // just short of 90 degrees: lookAt degenerates at the pole
 constexpr float kMinDistance = 1e-4f;
+constexpr float kMaxDistance = 1e7f;
 } // namespace
 
 glm::vec3 OrbitCamera::eye() const
@@ -58,7 +59,7 @@ void OrbitCamera::pan(float dxPixels, float dyPixels, float viewportHeightPixels
 
 void OrbitCamera::zoom(float steps)
 {
-    m_distance = std::max(m_distance * std::pow(0.85f, steps), kMinDistance);
+    m_distance = std::clamp(m_distance * std::pow(0.85f, steps), kMinDistance, kMaxDistance);
 }
 
 void OrbitCamera::frame(const Aabb& box)

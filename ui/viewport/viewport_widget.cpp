@@ -185,9 +185,9 @@ void ViewportWidget::createMeshBuffers()
     const auto& meshes = m_pose.meshes();
     m_gpuMeshes.resize(meshes.size());
     for (std::size_t i = 0; i < meshes.size(); ++i) {
-        const SkinnedMeshData& data = meshes[i];
+        const SkinnedMeshData& mesh = meshes[i];
         GpuMesh& gpu = m_gpuMeshes[i];
-        const auto vertexBytes = GLsizeiptr(data.vertexCount() * 3 * sizeof(float));
+        const auto vertexBytes = GLsizeiptr(mesh.vertexCount() * 3 * sizeof(float));
         glGenVertexArrays(1, &gpu.vao);
         glBindVertexArray(gpu.vao);
         unsigned buffers[4];
@@ -200,7 +200,7 @@ void ViewportWidget::createMeshBuffers()
         glBufferData(GL_ARRAY_BUFFER, vertexBytes, nullptr, GL_DYNAMIC_DRAW);
         glEnableVertexAttribArray(0);
         glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
-        gpu.hasNormals = !data.normals.empty();
+        gpu.hasNormals = !mesh.normals.empty();
         glBindBuffer(GL_ARRAY_BUFFER, gpu.normals);
         glBufferData(GL_ARRAY_BUFFER, gpu.hasNormals ? vertexBytes : 0, nullptr, GL_DYNAMIC_DRAW);
         if (gpu.hasNormals) {
@@ -210,13 +210,13 @@ void ViewportWidget::createMeshBuffers()
             glDisableVertexAttribArray(1);
         }
         glBindBuffer(GL_ARRAY_BUFFER, gpu.tint);
-        glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(data.vertexCount() * sizeof(float)), nullptr, GL_DYNAMIC_DRAW);
+        glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(mesh.vertexCount() * sizeof(float)), nullptr, GL_DYNAMIC_DRAW);
         glEnableVertexAttribArray(2);
         glVertexAttribPointer(2, 1, GL_FLOAT, GL_FALSE, 0, nullptr);
         glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, gpu.indices);
-        glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(data.indices.size() * sizeof(std::uint32_t)),
-                     data.indices.data(), GL_STATIC_DRAW);
-        gpu.indexCount = static_cast<int>(data.indices.size());
+        glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(mesh.indices.size() * sizeof(std::uint32_t)),
+                     mesh.indices.data(), GL_STATIC_DRAW);
+        gpu.indexCount = static_cast<int>(mesh.indices.size());
         glBindVertexArray(0);
     }
     m_meshesDirty = false;

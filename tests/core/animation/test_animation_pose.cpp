@@ -23,8 +23,14 @@ void* operator new(std::size_t size)
         return p;
     throw std::bad_alloc();
 }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete(void* p) noexcept
+{
+    std::free(p);
+}
+void operator delete(void* p, std::size_t) noexcept
+{
+    std::free(p);
+}
 
 using namespace rigscope;
 
@@ -203,7 +209,8 @@ void TestAnimationPose::sampledWorldMatrices()
     evaluator.computeWorldMatrices(local, world);
     const float h = std::sqrt(0.5f);
     QVERIFY(near(world[2], columns({h, h, 0}, {-h, h, 0}, {0, 0, 1}, {1, 2.5f, 0})));
-    QVERIFY(near(world[0], columns({1.5f * h, 1.5f * h, 0}, {-1.5f * h, 1.5f * h, 0}, {0, 0, 1.5f}, {1 + h, 2.5f + h, 0})));
+    QVERIFY(
+        near(world[0], columns({1.5f * h, 1.5f * h, 0}, {-1.5f * h, 1.5f * h, 0}, {0, 0, 1.5f}, {1 + h, 2.5f + h, 0})));
 }
 
 void TestAnimationPose::ignoredChannels()
@@ -314,7 +321,8 @@ void TestAnimationPose::perFrameCallsDoNotAllocate()
     Character c = makeChain();
     Clip clip;
     const glm::quat r0 = rotZ(90);
-    clip.channels.push_back(channel(2, AnimationPath::Rotation, {0, 1, 2}, {r0.x, r0.y, r0.z, r0.w, 0, 0, 0, 1, 0, 0, 0, 1}));
+    clip.channels.push_back(
+        channel(2, AnimationPath::Rotation, {0, 1, 2}, {r0.x, r0.y, r0.z, r0.w, 0, 0, 0, 1, 0, 0, 0, 1}));
     clip.channels.push_back(channel(0, AnimationPath::Scale, {0, 1}, {2, 2, 2, 1, 1, 1}));
     Channel cubic = channel(1, AnimationPath::Translation, {0, 1}, std::vector<float>(18, 0.5f));
     cubic.interpolation = Interpolation::CubicSpline;

@@ -66,9 +66,15 @@ const std::vector<float> kValues3 = {0, 0, 0, 1, 2, 3, 5, 5, 5};
 // A CUBICSPLINE track with non-uniform intervals (0.5 s, then 1.5 s). Per key: in-tangent, value, out-tangent.
 const std::vector<float> kCubicTimes = {0.0f, 0.5f, 2.0f};
 const std::vector<float> kCubicValues = concat({
-    {9, 9, 9},  {0, 0, 0},  {4, 0, 0}, // key 0: the in-tangent of the first key is never used
-    {-2, 8, 0}, {1, 0, 2},  {2, 1, 0}, // key 1
-    {0, -2, 6}, {3, 4, -2}, {7, 7, 7}, // key 2: the out-tangent of the last key is never used
+    {9, 9, 9},
+    {0, 0, 0},
+    {4, 0, 0}, // key 0: the in-tangent of the first key is never used
+    {-2, 8, 0},
+    {1, 0, 2},
+    {2, 1, 0}, // key 1
+    {0, -2, 6},
+    {3, 4, -2},
+    {7, 7, 7}, // key 2: the out-tangent of the last key is never used
 });
 
 } // namespace
@@ -114,7 +120,8 @@ void TestAnimationSampling::sampleValue_data()
     QTest::newRow("linear scale") << scale << 1.5f << std::vector<float>{2.0f, 0.75f, 1.0f};
     QTest::newRow("linear scale clamps before") << scale << 0.0f << std::vector<float>{1, 1, 1};
 
-    const Channel cubic = makeChannel(AnimationPath::Translation, Interpolation::CubicSpline, kCubicTimes, kCubicValues);
+    const Channel cubic =
+        makeChannel(AnimationPath::Translation, Interpolation::CubicSpline, kCubicTimes, kCubicValues);
     // Clamping returns the value element, never a tangent.
     QTest::newRow("cubic before first key") << cubic << -1.0f << std::vector<float>{0, 0, 0};
     QTest::newRow("cubic after last key") << cubic << 5.0f << std::vector<float>{3, 4, -2};
@@ -125,8 +132,7 @@ void TestAnimationSampling::sampleValue_data()
         << cubic << 0.25f << std::vector<float>{0.25f + 0.5f + 0.125f, -0.5f, 1.0f};
     // t = 1.25: interval 1 (td = 1.5), u = 0.5; v1 = (1,0,2), b1 = (2,1,0), v2 = (3,4,-2), a2 = (0,-2,6).
     QTest::newRow("cubic middle of long interval")
-        << cubic << 1.25f
-        << std::vector<float>{0.5f + 0.375f + 1.5f, 0.1875f + 2.0f + 0.375f, 1.0f - 1.0f - 1.125f};
+        << cubic << 1.25f << std::vector<float>{0.5f + 0.375f + 1.5f, 0.1875f + 2.0f + 0.375f, 1.0f - 1.0f - 1.125f};
     // t = 1.0: interval 1, u = 1/3: h00 = 20/27, h10 = 4/27, h01 = 7/27, h11 = -2/27.
     QTest::newRow("cubic third of long interval")
         << cubic << 1.0f
@@ -184,18 +190,18 @@ void TestAnimationSampling::rotation_data()
     // Slerp, not lerp: a third of 120 degrees is exactly 40 degrees.
     QTest::newRow("slerp third of 120 about z") << linear(identity, z120) << 1.0f / 3.0f << axisAngle(0, 0, 1, 40);
     // -q is the same rotation as q: the shortest arc still goes 40 degrees, not the other way round.
-    QTest::newRow("slerp shortest arc with -q") << linear(identity, negated(z120)) << 1.0f / 3.0f
-                                                << axisAngle(0, 0, 1, 40);
-    QTest::newRow("slerp shortest arc with -q first") << linear(negated(identity), z120) << 1.0f / 3.0f
-                                                      << axisAngle(0, 0, 1, 40);
+    QTest::newRow("slerp shortest arc with -q")
+        << linear(identity, negated(z120)) << 1.0f / 3.0f << axisAngle(0, 0, 1, 40);
+    QTest::newRow("slerp shortest arc with -q first")
+        << linear(negated(identity), z120) << 1.0f / 3.0f << axisAngle(0, 0, 1, 40);
     QTest::newRow("q to -q stays put") << linear(y90, negated(y90)) << 0.5f << y90;
     QTest::newRow("slerp clamps before") << linear(identity, y90) << -1.0f << identity;
     QTest::newRow("slerp clamps after") << linear(identity, y90) << 2.0f << y90;
 
     // A non-unit key is normalised on output.
-    QTest::newRow("step normalises")
-        << makeChannel(AnimationPath::Rotation, Interpolation::Step, {0.0f, 1.0f}, {0, 0, 0, 2, 0, 2, 0, 0}) << 0.5f
-        << identity;
+    QTest::newRow("step normalises") << makeChannel(AnimationPath::Rotation, Interpolation::Step, {0.0f, 1.0f},
+                                                    {0, 0, 0, 2, 0, 2, 0, 0})
+                                     << 0.5f << identity;
 
     // Zero tangents: at u = 0.5 the Hermite blend is 0.5*(q0 + q1), which normalised is the 45 degree rotation.
     std::vector<float> zero(4, 0.0f);
@@ -261,7 +267,7 @@ void TestAnimationSampling::cursorMatchesBinarySearch()
             queries.push_back(end * static_cast<float>(i) / 390.0f); // backwards
         for (int i = 0; i < 100; ++i)
             queries.push_back(end * static_cast<float>((i * 37) % 101) / 100.0f); // jumps
-        queries.insert(queries.end(), times.begin(), times.end()); // exactly on keys
+        queries.insert(queries.end(), times.begin(), times.end());                // exactly on keys
 
         std::uint32_t cursor = 0;
         for (float q : queries) {

@@ -94,8 +94,8 @@ inline SkinnedFixture buildSkinnedFixture(FixtureBuilder& builder, const std::ve
     if (withClip && joints.size() > 1) {
         tinygltf::AnimationSampler sampler;
         sampler.input = builder.addFloats({0.0f, 1.0f}, TINYGLTF_TYPE_SCALAR);
-        sampler.output = builder.addFloats({0.0f, 0.0f, 0.0f, 1.0f, 0.0f, 0.3826834f, 0.0f, 0.9238795f},
-                                           TINYGLTF_TYPE_VEC4);
+        sampler.output =
+            builder.addFloats({0.0f, 0.0f, 0.0f, 1.0f, 0.0f, 0.3826834f, 0.0f, 0.9238795f}, TINYGLTF_TYPE_VEC4);
         sampler.interpolation = "LINEAR";
         tinygltf::AnimationChannel channel;
         channel.sampler = 0;
@@ -116,30 +116,30 @@ inline std::vector<FixtureJoint> humanoidJoints(const std::string& prefix)
 {
     const auto p = [&prefix](const char* name) { return prefix + name; };
     return {
-        {p("Hips"), -1, {0.0f, 1.0f, 0.0f}},            // 0
-        {p("Spine"), 0, {0.0f, 0.1f, 0.0f}},            // 1
-        {p("Spine1"), 1, {0.0f, 0.12f, 0.0f}},          // 2
-        {p("Spine2"), 2, {0.0f, 0.12f, 0.0f}},          // 3
-        {p("Neck"), 3, {0.0f, 0.15f, 0.0f}},            // 4
-        {p("Head"), 4, {0.0f, 0.1f, 0.0f}},             // 5
-        {p("LeftShoulder"), 3, {0.06f, 0.1f, 0.0f}},    // 6
-        {p("LeftArm"), 6, {0.12f, 0.0f, 0.0f}},         // 7
-        {p("LeftForeArm"), 7, {0.26f, 0.0f, 0.0f}},     // 8
-        {p("LeftHand"), 8, {0.25f, 0.0f, 0.0f}},        // 9
-        {p("LeftHandIndex1"), 9, {0.08f, 0.0f, 0.01f}}, // 10
-        {p("RightShoulder"), 3, {-0.06f, 0.1f, 0.0f}},  // 11
-        {p("RightArm"), 11, {-0.12f, 0.0f, 0.0f}},      // 12
-        {p("RightForeArm"), 12, {-0.26f, 0.0f, 0.0f}},  // 13
-        {p("RightHand"), 13, {-0.25f, 0.0f, 0.0f}},     // 14
+        {p("Hips"), -1, {0.0f, 1.0f, 0.0f}},               // 0
+        {p("Spine"), 0, {0.0f, 0.1f, 0.0f}},               // 1
+        {p("Spine1"), 1, {0.0f, 0.12f, 0.0f}},             // 2
+        {p("Spine2"), 2, {0.0f, 0.12f, 0.0f}},             // 3
+        {p("Neck"), 3, {0.0f, 0.15f, 0.0f}},               // 4
+        {p("Head"), 4, {0.0f, 0.1f, 0.0f}},                // 5
+        {p("LeftShoulder"), 3, {0.06f, 0.1f, 0.0f}},       // 6
+        {p("LeftArm"), 6, {0.12f, 0.0f, 0.0f}},            // 7
+        {p("LeftForeArm"), 7, {0.26f, 0.0f, 0.0f}},        // 8
+        {p("LeftHand"), 8, {0.25f, 0.0f, 0.0f}},           // 9
+        {p("LeftHandIndex1"), 9, {0.08f, 0.0f, 0.01f}},    // 10
+        {p("RightShoulder"), 3, {-0.06f, 0.1f, 0.0f}},     // 11
+        {p("RightArm"), 11, {-0.12f, 0.0f, 0.0f}},         // 12
+        {p("RightForeArm"), 12, {-0.26f, 0.0f, 0.0f}},     // 13
+        {p("RightHand"), 13, {-0.25f, 0.0f, 0.0f}},        // 14
         {p("RightHandIndex1"), 14, {-0.08f, 0.0f, 0.01f}}, // 15
-        {p("LeftUpLeg"), 0, {0.09f, -0.05f, 0.0f}},     // 16
-        {p("LeftLeg"), 16, {0.0f, -0.42f, 0.0f}},       // 17
-        {p("LeftFoot"), 17, {0.0f, -0.42f, 0.0f}},      // 18
-        {p("LeftToeBase"), 18, {0.0f, -0.08f, 0.12f}},  // 19
-        {p("RightUpLeg"), 0, {-0.09f, -0.05f, 0.0f}},   // 20
-        {p("RightLeg"), 20, {0.0f, -0.42f, 0.0f}},      // 21
-        {p("RightFoot"), 21, {0.0f, -0.42f, 0.0f}},     // 22
-        {p("RightToeBase"), 22, {0.0f, -0.08f, 0.12f}}, // 23
+        {p("LeftUpLeg"), 0, {0.09f, -0.05f, 0.0f}},        // 16
+        {p("LeftLeg"), 16, {0.0f, -0.42f, 0.0f}},          // 17
+        {p("LeftFoot"), 17, {0.0f, -0.42f, 0.0f}},         // 18
+        {p("LeftToeBase"), 18, {0.0f, -0.08f, 0.12f}},     // 19
+        {p("RightUpLeg"), 0, {-0.09f, -0.05f, 0.0f}},      // 20
+        {p("RightLeg"), 20, {0.0f, -0.42f, 0.0f}},         // 21
+        {p("RightFoot"), 21, {0.0f, -0.42f, 0.0f}},        // 22
+        {p("RightToeBase"), 22, {0.0f, -0.08f, 0.12f}},    // 23
     };
 }
 

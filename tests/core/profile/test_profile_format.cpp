@@ -35,8 +35,8 @@ MappingProfile goldenProfile()
     MappingProfile profile;
     profile.rig.file = "Soldier.glb";
     profile.rig.jointCount = 5;
-    profile.rig.jointNamesHash = jointNamesHash({"mixamorig:Hips", "mixamorig:Spine", "mixamorig:LeftArm",
-                                                 "mixamorig:LeftHandThumb1", "ünïcødé:名前"});
+    profile.rig.jointNamesHash = jointNamesHash(
+        {"mixamorig:Hips", "mixamorig:Spine", "mixamorig:LeftArm", "mixamorig:LeftHandThumb1", "ünïcødé:名前"});
     profile.algorithm = MappingAlgorithm::Meep;
     profile.bones = {
         {"mixamorig:Hips", HumanoidBoneType::Hips, false},
@@ -67,9 +67,8 @@ private Q_SLOTS:
         QTest::newRow("no joints") << QStringList{} << QStringLiteral("cbf29ce484222325");
         QTest::newRow("one name 'a'") << QStringList{QStringLiteral("a")} << QStringLiteral("af63dc4c8601ec8c");
         QTest::newRow("'foobar'") << QStringList{QStringLiteral("foobar")} << QStringLiteral("85944171f73967e8");
-        QTest::newRow("'foo' and 'bar' hash 'foo\\nbar'")
-            << QStringList{QStringLiteral("foo"), QStringLiteral("bar")}
-            << QString::fromStdString(jointNamesHash({"foo\nbar"}));
+        QTest::newRow("'foo' and 'bar' hash 'foo\\nbar'") << QStringList{QStringLiteral("foo"), QStringLiteral("bar")}
+                                                          << QString::fromStdString(jointNamesHash({"foo\nbar"}));
     }
     void hashKnownValues()
     {
@@ -176,8 +175,7 @@ private Q_SLOTS:
     void profileFromMappingRoundTrips()
     {
         const Character character = characterWithJoints({"a:Hips", "a:Spine", "a:Tail"});
-        const BoneMapping mapping =
-            mappingWithTypes({HumanoidBoneType::Hips, HumanoidBoneType::Spine, std::nullopt});
+        const BoneMapping mapping = mappingWithTypes({HumanoidBoneType::Hips, HumanoidBoneType::Spine, std::nullopt});
         const MappingProfile profile = makeMappingProfile(character, mapping, "x.glb");
         const Result<MappingProfile> parsed = parseMappingProfile(serializeMappingProfile(profile), "mem");
         QVERIFY(parsed.ok());

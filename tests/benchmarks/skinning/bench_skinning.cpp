@@ -1,0 +1,129 @@
+// Linear blend skinning throughput (vertices per second, one thread): the AVX2/FMA kernel, the portable
+// kernel, with and without normals, on a 50k-vertex random rig and on the sample and real characters.
+//   rigscope_bench_skinning --benchmark_min_time=1
+
+#include "core/animation/pose.h"
+#include "core/io/character_import.h"
+#include "core/skinning/skinning.h"
+#include "tests/core/skinning/random_rig.h"
+
+#include <benchmark/benchmark.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+
+using namespace rigscope;
+
+namespace {
+
+struct Prepared {
+    Character character;
+    std::vector<SkinnedMeshData> meshes;
+    std::vector<JointMatrix4x3> joints;
+};
+
+void pose(Prepared& p, float time)
+{
+    PoseEvaluator evaluator(p.character);
+    std::vector<Transform> local(evaluator.nodeCount());
+    std::vector<glm::mat4> world(evaluator.nodeCount());
+    if (!p.character.clips.empty())
+        evaluator.samplePose(p.character.clips[0], time, local);
+    else
+        evaluator.restPose(local);
+    evaluator.computeWorldMatrices(local, world);
+    const SkinnedMeshData& mesh = p.meshes[0];
+    p.joints.resize(mesh.jointCount);
+    buildJointMatrices(p.character.skins[mesh.skin], world, p.joints);
+}
+
+Prepared& randomRig()
+{
+    static Prepared p = [] {
+        Prepared r;
+        test::RandomRigOptions options;
+        options.seed = 42;
+        options.vertexCount = 50000;
+        options.jointCount = 65;
+        r.character = test::makeRandomCharacter(options);
+        r.meshes = buildSkinnedMeshData(r.character);
+        pose(r, 0.4f);
+        return r;
+    }();
+    return p;
+}
+
+template <bool Portable>
+void skin(benchmark::State& state, Prepared& p, bool normals)
+{
+    const SkinnedMeshData& mesh = p.meshes[0];
+    std::vector<float> out(mesh.positions.size());
+    std::vector<float> outNormals(normals ? mesh.normals.size() : 0);
+    for (auto _ : state) {
+        const Aabb box = Portable ? computeSkinnedVerticesPortable(mesh, p.joints, out, outNormals)
+                                  : computeSkinnedVertices(mesh, p.joints, out, outNormals);
+        benchmark::DoNotOptimize(box);
+        benchmark::ClobberMemory();
+    }
+    state.SetItemsProcessed(int64_t(state.iterations()) * int64_t(mesh.vertexCount()));
+    state.counters["vertices"] = double(mesh.vertexCount());
+}
+
+void BM_SkinRandom50k(benchmark::State& state)
+{
+    skin<false>(state, randomRig(), false);
+    state.SetLabel(skinningUsesAvx2() ? "avx2+fma" : "portable");
+}
+void BM_SkinRandom50kPortable(benchmark::State& state)
+{
+    skin<true>(state, randomRig(), false);
+}
+void BM_SkinRandom50kNormals(benchmark::State& state)
+{
+    skin<false>(state, randomRig(), true);
+}
+BENCHMARK(BM_SkinRandom50k);
+BENCHMARK(BM_SkinRandom50kPortable);
+BENCHMARK(BM_SkinRandom50kNormals);
+
+std::string assetsDir()
+{
+    if (const char* env = std::getenv("RIGSCOPE_TEST_ASSETS"))
+        return env;
+    return std::string(RIGSCOPE_SOURCE_DIR) + "/../shared/assets";
+}
+
+void registerFile(const std::string& label, const std::string& path)
+{
+    if (!std::filesystem::exists(path))
+        return;
+    Result<Character> loaded = loadCharacter(path);
+    if (!loaded)
+        return;
+    auto* p = new Prepared; // lives for the whole program, as benchmarks registered at run time do
+    p->character = std::move(loaded.value());
+    p->meshes = buildSkinnedMeshData(p->character);
+    if (p->meshes.empty())
+        return;
+    // The largest skinned mesh.
+    std::sort(p->meshes.begin(), p->meshes.end(),
+              [](const SkinnedMeshData& a, const SkinnedMeshData& b) { return a.vertexCount() > b.vertexCount(); });
+    pose(*p, 0.3f);
+    benchmark::RegisterBenchmark(("BM_Skin/" + label).c_str(), [p](benchmark::State& s) { skin<false>(s, *p, false); });
+    benchmark::RegisterBenchmark(("BM_SkinPortable/" + label).c_str(),
+                                 [p](benchmark::State& s) { skin<true>(s, *p, false); });
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+    registerFile("sample", RIGSCOPE_SAMPLE);
+    for (const char* file : {"Soldier.glb", "Xbot.glb", "RobotExpressive.glb", "Fox.glb"})
+        registerFile(file, assetsDir() + "/" + file);
+    benchmark::Initialize(&argc, argv);
+    benchmark::RunSpecifiedBenchmarks();
+    benchmark::Shutdown();
+    return 0;
+}

@@ -1,0 +1,510 @@
+// rigscope-cli map as a program: usage errors, unreadable inputs, unwritable outputs, the JSON shape,
+// profiles (apply, export, round trip) and node extras. Checks that depend on what the mapper chooses are
+// avoided: profile entries decide the types where exact values are compared.
+
+#include <tiny_gltf.h>
+
+#include "core/io/gltf_document.h"
+#include "core/profile/mapping_extras.h"
+#include "core/profile/profile_json.h"
+#include "tests/core/profile/skinned_fixture.h"
+#include "tests/support/test_support.h"
+
+#include <QDir>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QSet>
+#include <QTemporaryDir>
+
+#include <functional>
+
+using namespace rigscope;
+using namespace rigscope::test;
+
+namespace {
+
+const QString kPrefix = QStringLiteral("mixamorig:");
+
+QString writeRig(const QString& folder, const QString& fileName,
+                 const std::function<void(tinygltf::Model&, const SkinnedFixture&)>& edit = {})
+{
+    FixtureBuilder builder;
+    const SkinnedFixture fixture = buildSkinnedFixture(builder, humanoidJoints(kPrefix.toStdString()));
+    if (edit)
+        edit(builder.model(), fixture);
+    const QString path = QDir(folder).filePath(fileName);
+    if (!builder.writeGlb(path))
+        qFatal("cannot write %s", qPrintable(path));
+    return path;
+}
+
+QString writeText(const QString& folder, const QString& fileName, const QByteArray& text)
+{
+    const QString path = QDir(folder).filePath(fileName);
+    if (!writeFile(path, text))
+        qFatal("cannot write %s", qPrintable(path));
+    return path;
+}
+
+QJsonObject parseJson(const CliRun& run)
+{
+    QJsonParseError error;
+    const QJsonDocument document = QJsonDocument::fromJson(run.out, &error);
+    if (error.error != QJsonParseError::NoError || !document.isObject())
+        return {};
+    return document.object();
+}
+
+QStringList typesOf(const QJsonObject& root)
+{
+    QStringList types;
+    for (const QJsonValue& bone : root.value(QStringLiteral("bones")).toArray())
+        types << (bone.toObject().value(QStringLiteral("type")).isNull()
+                      ? QString()
+                      : bone.toObject().value(QStringLiteral("type")).toString());
+    return types;
+}
+
+QJsonObject boneNamed(const QJsonObject& root, const QString& name)
+{
+    for (const QJsonValue& bone : root.value(QStringLiteral("bones")).toArray()) {
+        if (bone.toObject().value(QStringLiteral("name")).toString() == name)
+            return bone.toObject();
+    }
+    return {};
+}
+
+// A profile for the fixture rig under another namespace, written by hand.
+QByteArray handProfile(const QString& bonesJson)
+{
+    return QByteArray(R"({"format": "rigscope-mapping-profile", "version": 1,
+        "rig": {"file": "other.glb", "jointCount": 3, "jointNamesHash": "0000000000000000"},
+        "algorithm": "smart", "bones": [)") +
+           bonesJson.toUtf8() + "]}";
+}
+
+void verifyOneErrorLine(const CliRun& run, const QString& mustContain)
+{
+    QVERIFY2(run.finished, "rigscope-cli crashed or timed out");
+    const QString err = QString::fromUtf8(run.err);
+    QVERIFY2(err.startsWith(QStringLiteral("rigscope-cli: ")), qPrintable(err));
+    QVERIFY2(err.count(QLatin1Char('\n')) == 1 && err.endsWith(QLatin1Char('\n')), qPrintable(err));
+    QVERIFY2(err.contains(mustContain), qPrintable(QStringLiteral("'%1' lacks '%2'").arg(err, mustContain)));
+    QVERIFY2(run.out.isEmpty(), run.out.constData());
+}
+
+} // namespace
+
+class TestCliMap : public QObject {
+    Q_OBJECT
+
+private:
+    QTemporaryDir m_dir;
+    QString m_rig;
+
+private Q_SLOTS:
+    void initTestCase()
+    {
+        QVERIFY(m_dir.isValid());
+        m_rig = writeRig(m_dir.path(), QStringLiteral("rig.glb"));
+    }
+
+    void help()
+    {
+        const CliRun run = runCli({QStringLiteral("map"), QStringLiteral("--help")});
+        QCOMPARE(run.exitCode, 0);
+        for (const char* option : {"--algorithm", "--profile", "--export-profile", "--write-extras", "--json"})
+            QVERIFY2(run.out.contains(option), option);
+    }
+
+    void usageErrors_data()
+    {
+        QTest::addColumn<QStringList>("arguments");
+        QTest::addColumn<QString>("message");
+        const QString rig = QStringLiteral("@RIG@");
+        QTest::newRow("no file") << QStringList{} << "map: expected exactly one FILE, got 0";
+        QTest::newRow("two files") << QStringList{rig, rig} << "map: expected exactly one FILE, got 2";
+        QTest::newRow("unknown algorithm")
+            << QStringList{rig, "--algorithm", "neural"} << "map: unknown algorithm 'neural' (expected smart or meep)";
+        QTest::newRow("algorithm wrong case")
+            << QStringList{rig, "--algorithm", "Smart"} << "unknown algorithm 'Smart'";
+        QTest::newRow("unknown option") << QStringList{rig, "--bogus"} << "bogus";
+        QTest::newRow("option without value") << QStringList{rig, "--profile"} << "profile";
+        QTest::newRow("empty export name")
+            << QStringList{rig, "--export-profile="} << "map: --export-profile needs a file name";
+        QTest::newRow("empty extras name")
+            << QStringList{rig, "--write-extras="} << "map: --write-extras needs a file name";
+        QTest::newRow("profile onto the input")
+            << QStringList{rig, "--export-profile", rig} << "map: --export-profile '@RIG@' is the input file";
+        QTest::newRow("extras onto the input")
+            << QStringList{rig, "--write-extras", rig} << "map: --write-extras '@RIG@' is the input file";
+        QTest::newRow("extras onto the input, spelled otherwise")
+            << QStringList{rig, "--write-extras", "@DIR@/sub/../rig.glb"} << "is the input file";
+        QTest::newRow("both outputs the same")
+            << QStringList{rig, "--export-profile", "@DIR@/x", "--write-extras", "@DIR@/x"}
+            << "map: --export-profile and --write-extras name the same file";
+    }
+    void usageErrors()
+    {
+        QFETCH(QStringList, arguments);
+        QFETCH(QString, message);
+        QVERIFY(QDir(m_dir.path()).mkpath(QStringLiteral("sub")));
+        QStringList args{QStringLiteral("map")};
+        for (QString a : arguments)
+            args << a.replace(QStringLiteral("@RIG@"), m_rig).replace(QStringLiteral("@DIR@"), m_dir.path());
+        message.replace(QStringLiteral("@RIG@"), m_rig);
+        const CliRun run = runCli(args);
+        QCOMPARE(run.exitCode, 2);
+        verifyOneErrorLine(run, message);
+        QVERIFY(!QFileInfo::exists(QDir(m_dir.path()).filePath(QStringLiteral("x"))));
+    }
+
+    void unreadableInputs_data()
+    {
+        QTest::addColumn<QString>("model");         // file name in the temp folder, or @RIG@
+        QTest::addColumn<QByteArray>("modelBytes"); // written when not empty
+        QTest::addColumn<QString>("profile");       // file name, or empty for none
+        QTest::addColumn<QByteArray>("profileBytes");
+        QTest::addColumn<QString>("message"); // besides the file's name
+        QTest::newRow("missing model") << "missing.glb" << QByteArray() << "" << QByteArray() << "missing.glb";
+        QTest::newRow("model not glTF") << "text.glb" << QByteArray("hello, world") << "" << QByteArray() << "text.glb";
+        QTest::newRow("model truncated GLB")
+            << "cut.glb" << QByteArray("glTF\x02\x00\x00\x00", 8) << "" << QByteArray() << "cut.glb";
+        QTest::newRow("missing profile") << "@RIG@" << QByteArray() << "nope.json" << QByteArray()
+                                         << "nope.json: cannot read";
+        QTest::newRow("profile not JSON")
+            << "@RIG@" << QByteArray() << "bad.json" << QByteArray("{\"format\": ") << "bad.json: offset ";
+        QTest::newRow("profile of a newer version")
+            << "@RIG@" << QByteArray() << "v9.json"
+            << QByteArray(R"({"format": "rigscope-mapping-profile", "version": 9})")
+            << "v9.json: version: version 9 is newer than this build reads";
+        QTest::newRow("profile with an unknown type")
+            << "@RIG@" << QByteArray() << "type.json"
+            << handProfile(R"({"name": "Hips", "type": "pelvis", "setByHand": false})")
+            << "type.json: bones[0].type: unknown bone type 'pelvis'";
+        QTest::newRow("profile is the model") << "@RIG@" << QByteArray() << "@RIG@" << QByteArray() << "rig.glb";
+    }
+    void unreadableInputs()
+    {
+        QFETCH(QString, model);
+        QFETCH(QByteArray, modelBytes);
+        QFETCH(QString, profile);
+        QFETCH(QByteArray, profileBytes);
+        QFETCH(QString, message);
+        const QString modelPath = model == QStringLiteral("@RIG@") ? m_rig : QDir(m_dir.path()).filePath(model);
+        if (!modelBytes.isEmpty())
+            writeText(m_dir.path(), model, modelBytes);
+        QStringList args{QStringLiteral("map"), modelPath};
+        if (!profile.isEmpty()) {
+            const QString profilePath =
+                profile == QStringLiteral("@RIG@") ? m_rig : QDir(m_dir.path()).filePath(profile);
+            if (!profileBytes.isEmpty())
+                writeText(m_dir.path(), profile, profileBytes);
+            args << QStringLiteral("--profile") << profilePath;
+        }
+        const CliRun run = runCli(args);
+        QCOMPARE(run.exitCode, 3);
+        verifyOneErrorLine(run, message);
+    }
+
+    void extrasOnAModelThatCannotTakeThem_data()
+    {
+        QTest::addColumn<int>("variant");
+        QTest::addColumn<QString>("message");
+        QTest::newRow("joint extras not an object") << 0 << "nodes[0].extras: is a string, not an object";
+        QTest::newRow("no skin") << 1 << "no skin to write a mapping onto";
+    }
+    void extrasOnAModelThatCannotTakeThem()
+    {
+        QFETCH(int, variant);
+        QFETCH(QString, message);
+        QString path;
+        if (variant == 0) {
+            path = writeRig(m_dir.path(), QStringLiteral("stringextras.glb"),
+                            [](tinygltf::Model& model, const SkinnedFixture& fixture) {
+                                model.nodes[std::size_t(fixture.jointNodes[0])].extras =
+                                    tinygltf::Value(std::string("keep me"));
+                            });
+        } else {
+            FixtureBuilder builder;
+            builder.addNode("just a node");
+            path = QDir(m_dir.path()).filePath(QStringLiteral("noskin.glb"));
+            QVERIFY(builder.writeGlb(path));
+        }
+        const QString out = QDir(m_dir.path()).filePath(QStringLiteral("never.glb"));
+        // The profile makes sure the joint with string extras gets a type, whatever the mapper thinks.
+        const QString profile =
+            writeText(m_dir.path(), QStringLiteral("hips.json"),
+                      handProfile(R"({"name": "mixamorig:Hips", "type": "hips", "setByHand": true})"));
+        const CliRun run = runCli(
+            {QStringLiteral("map"), path, QStringLiteral("--profile"), profile, QStringLiteral("--write-extras"), out});
+        QCOMPARE(run.exitCode, 3);
+        verifyOneErrorLine(run, message);
+        QVERIFY(run.err.contains(QFileInfo(path).fileName().toUtf8()));
+        QVERIFY(!QFileInfo::exists(out));
+    }
+
+    void unwritableOutputs_data()
+    {
+        QTest::addColumn<QString>("option");
+        QTest::newRow("profile") << "--export-profile";
+        QTest::newRow("extras") << "--write-extras";
+    }
+    void unwritableOutputs()
+    {
+        QFETCH(QString, option);
+        const QString out = QDir(m_dir.path()).filePath(QStringLiteral("no/such/folder/out.glb"));
+        const CliRun run = runCli({QStringLiteral("map"), m_rig, option, out, QStringLiteral("--json")});
+        QCOMPARE(run.exitCode, 1);
+        verifyOneErrorLine(run, out);
+    }
+
+    void jsonShape_data()
+    {
+        QTest::addColumn<QString>("algorithm");
+        QTest::newRow("default") << "";
+        QTest::newRow("smart") << "smart";
+        QTest::newRow("meep") << "meep";
+    }
+    void jsonShape()
+    {
+        QFETCH(QString, algorithm);
+        QStringList args{QStringLiteral("map"), m_rig, QStringLiteral("--json")};
+        if (!algorithm.isEmpty())
+            args << QStringLiteral("--algorithm") << algorithm;
+        const CliRun run = runCli(args);
+        QCOMPARE(run.exitCode, 0);
+        QVERIFY2(run.err.isEmpty(), run.err.constData());
+        const QJsonObject root = parseJson(run);
+        QVERIFY2(!root.isEmpty(), run.out.constData());
+        QCOMPARE(root.value(QStringLiteral("file")).toString(), m_rig);
+        QCOMPARE(root.value(QStringLiteral("algorithm")).toString(),
+                 algorithm.isEmpty() ? QStringLiteral("smart") : algorithm);
+        QVERIFY(!root.contains(QStringLiteral("profile")));
+
+        const std::vector<FixtureJoint> joints = humanoidJoints(kPrefix.toStdString());
+        const QJsonArray bones = root.value(QStringLiteral("bones")).toArray();
+        QCOMPARE(bones.size(), qsizetype(joints.size()));
+        QSet<QString> typed;
+        const QSet<QString> allTypes = [] {
+            QSet<QString> all;
+            for (HumanoidBoneType type : allHumanoidBoneTypes())
+                all.insert(QString::fromUtf8(toString(type).data(), qsizetype(toString(type).size())));
+            return all;
+        }();
+        for (qsizetype i = 0; i < bones.size(); ++i) {
+            const QJsonObject bone = bones[i].toObject();
+            QCOMPARE(bone.value(QStringLiteral("index")).toInt(-1), int(i));
+            QCOMPARE(bone.value(QStringLiteral("name")).toString(),
+                     QString::fromStdString(joints[std::size_t(i)].name));
+            const QJsonValue type = bone.value(QStringLiteral("type"));
+            QVERIFY(type.isString() || type.isNull());
+            const QJsonValue confidence = bone.value(QStringLiteral("confidence"));
+            QVERIFY(confidence.isDouble());
+            QVERIFY(confidence.toDouble() >= 0.0 && confidence.toDouble() <= 1.0);
+            if (type.isString()) {
+                QVERIFY2(allTypes.contains(type.toString()), qPrintable(type.toString()));
+                QVERIFY2(!typed.contains(type.toString()), "a type is given to two bones");
+                typed.insert(type.toString());
+            } else {
+                QCOMPARE(confidence.toDouble(), 0.0);
+            }
+        }
+        QSet<QString> missing;
+        for (const QJsonValue& type : root.value(QStringLiteral("missing")).toArray()) {
+            QVERIFY(allTypes.contains(type.toString()));
+            missing.insert(type.toString());
+        }
+        QVERIFY(!missing.intersects(typed));
+        QCOMPARE(missing.size() + typed.size(), qsizetype(allTypes.size()));
+        QVERIFY(root.value(QStringLiteral("findings")).isArray());
+        for (const QJsonValue& finding : root.value(QStringLiteral("findings")).toArray())
+            QVERIFY(finding.isString() && !finding.toString().isEmpty());
+    }
+
+    void humanTable()
+    {
+        const CliRun run = runCli({QStringLiteral("map"), m_rig});
+        QCOMPARE(run.exitCode, 0);
+        const QString out = QString::fromUtf8(run.out);
+        QVERIFY2(out.startsWith(m_rig + QStringLiteral(": skin 0, 24 joints, algorithm smart\n")), qPrintable(out));
+        QVERIFY(out.contains(QStringLiteral("mixamorig:LeftForeArm")));
+        QVERIFY(out.contains(QStringLiteral("\nmissing: ")));
+        QCOMPARE(out.count(QLatin1Char('\n')) >= 24 + 3, true);
+    }
+
+    void modelWithoutSkins()
+    {
+        FixtureBuilder builder;
+        builder.addNode("just a node");
+        const QString path = QDir(m_dir.path()).filePath(QStringLiteral("plain.glb"));
+        QVERIFY(builder.writeGlb(path));
+        const CliRun run = runCli({QStringLiteral("map"), path, QStringLiteral("--json")});
+        QCOMPARE(run.exitCode, 0);
+        const QJsonObject root = parseJson(run);
+        QVERIFY(root.value(QStringLiteral("bones")).toArray().isEmpty());
+        QCOMPARE(root.value(QStringLiteral("missing")).toArray().size(), qsizetype(kHumanoidBoneTypeCount));
+        const CliRun table = runCli({QStringLiteral("map"), path});
+        QCOMPARE(table.exitCode, 0);
+        QVERIFY(table.out.contains("no skin, nothing to map"));
+    }
+
+    void profileFromAnotherNamespace()
+    {
+        const QString profile = writeText(m_dir.path(), QStringLiteral("other.json"), handProfile(QStringLiteral(R"(
+            {"name": "other:Hips", "type": "hips", "setByHand": true},
+            {"name": "other:LeftArm", "type": "upper-arm-left", "setByHand": false},
+            {"name": "other:Spine", "type": null, "setByHand": true},
+            {"name": "other:Wing", "type": "toe-left", "setByHand": false})")));
+        const CliRun run =
+            runCli({QStringLiteral("map"), m_rig, QStringLiteral("--profile"), profile, QStringLiteral("--json")});
+        QCOMPARE(run.exitCode, 0);
+        const QJsonObject root = parseJson(run);
+        const QJsonObject report = root.value(QStringLiteral("profile")).toObject();
+        QCOMPARE(report.value(QStringLiteral("file")).toString(), profile);
+        QCOMPARE(report.value(QStringLiteral("applied")).toInt(), 3);
+        QCOMPARE(report.value(QStringLiteral("unmatched")).toArray(), QJsonArray{QStringLiteral("other:Wing")});
+        QCOMPARE(report.value(QStringLiteral("sameRig")).toBool(true), false);
+        const QJsonObject hips = boneNamed(root, kPrefix + QStringLiteral("Hips"));
+        QCOMPARE(hips.value(QStringLiteral("type")).toString(), QStringLiteral("hips"));
+        QCOMPARE(hips.value(QStringLiteral("confidence")).toDouble(), 1.0);
+        QCOMPARE(hips.value(QStringLiteral("setByHand")).toBool(), true);
+        QCOMPARE(boneNamed(root, kPrefix + QStringLiteral("LeftArm")).value(QStringLiteral("type")).toString(),
+                 QStringLiteral("upper-arm-left"));
+        QVERIFY(boneNamed(root, kPrefix + QStringLiteral("Spine")).value(QStringLiteral("type")).isNull());
+        // Every conflict the mapper could cause here is a type moved to the profile's bone.
+        for (const QJsonValue& conflict : report.value(QStringLiteral("conflicts")).toArray())
+            QVERIFY2(conflict.toString().startsWith(QStringLiteral("type '")), qPrintable(conflict.toString()));
+        bool summarised = false;
+        for (const QJsonValue& finding : root.value(QStringLiteral("findings")).toArray())
+            summarised = summarised ||
+                         finding.toString().startsWith(QStringLiteral("profile: 3 entries applied, 1 matched no bone"));
+        QVERIFY(summarised);
+        QVERIFY(!root.value(QStringLiteral("missing")).toArray().contains(QStringLiteral("hips")));
+    }
+
+    void profileConflictIsReported()
+    {
+        const QString profile = writeText(m_dir.path(), QStringLiteral("twice.json"), handProfile(QStringLiteral(R"(
+            {"name": "a:Hips", "type": "hips", "setByHand": false},
+            {"name": "b:Hips", "type": "spine", "setByHand": false})")));
+        const CliRun run =
+            runCli({QStringLiteral("map"), m_rig, QStringLiteral("--profile"), profile, QStringLiteral("--json")});
+        QCOMPARE(run.exitCode, 0);
+        const QJsonObject report = parseJson(run).value(QStringLiteral("profile")).toObject();
+        QCOMPARE(report.value(QStringLiteral("applied")).toInt(), 0);
+        const QJsonArray conflicts = report.value(QStringLiteral("conflicts")).toArray();
+        QCOMPARE(conflicts.size(), 1);
+        QVERIFY2(conflicts[0].toString().startsWith(QStringLiteral("bone 'mixamorig:Hips' is claimed by several")),
+                 qPrintable(conflicts[0].toString()));
+        // The table mentions it too.
+        const CliRun table = runCli({QStringLiteral("map"), m_rig, QStringLiteral("--profile"), profile});
+        QCOMPARE(table.exitCode, 0);
+        QVERIFY(table.out.contains("finding: profile conflict: bone 'mixamorig:Hips'"));
+    }
+
+    void exportThenReapply()
+    {
+        const QString profile = QDir(m_dir.path()).filePath(QStringLiteral("exported.json"));
+        const CliRun first = runCli(
+            {QStringLiteral("map"), m_rig, QStringLiteral("--export-profile"), profile, QStringLiteral("--json")});
+        QCOMPARE(first.exitCode, 0);
+        const QJsonObject mapped = parseJson(first);
+
+        const Result<MappingProfile> imported = importMappingProfile(profile.toStdString());
+        QVERIFY2(imported.ok(), imported.ok() ? "" : imported.error().toString().c_str());
+        const std::vector<FixtureJoint> joints = humanoidJoints(kPrefix.toStdString());
+        std::vector<std::string> names;
+        for (const FixtureJoint& joint : joints)
+            names.push_back(joint.name);
+        QCOMPARE(imported->rig.file, std::string("rig.glb"));
+        QCOMPARE(imported->rig.jointCount, int(joints.size()));
+        QCOMPARE(imported->rig.jointNamesHash, jointNamesHash(names));
+        QCOMPARE(imported->algorithm, MappingAlgorithm::Smart);
+        QCOMPARE(imported->bones.size(), joints.size());
+        const QStringList types = typesOf(mapped);
+        for (std::size_t i = 0; i < joints.size(); ++i) {
+            QCOMPARE(imported->bones[i].name, names[i]);
+            const std::optional<HumanoidBoneType> type = imported->bones[i].type;
+            QCOMPARE(type ? QString::fromUtf8(toString(*type).data(), qsizetype(toString(*type).size())) : QString(),
+                     types[qsizetype(i)]);
+        }
+
+        const CliRun again =
+            runCli({QStringLiteral("map"), m_rig, QStringLiteral("--profile"), profile, QStringLiteral("--json")});
+        QCOMPARE(again.exitCode, 0);
+        const QJsonObject reapplied = parseJson(again);
+        const QJsonObject report = reapplied.value(QStringLiteral("profile")).toObject();
+        QCOMPARE(report.value(QStringLiteral("applied")).toInt(), int(joints.size()));
+        QVERIFY(report.value(QStringLiteral("unmatched")).toArray().isEmpty());
+        QVERIFY(report.value(QStringLiteral("conflicts")).toArray().isEmpty());
+        QCOMPARE(report.value(QStringLiteral("sameRig")).toBool(), true);
+        QCOMPARE(typesOf(reapplied), types);
+
+        // Exporting over an existing profile replaces it.
+        const CliRun meep = runCli({QStringLiteral("map"), m_rig, QStringLiteral("--algorithm"), QStringLiteral("meep"),
+                                    QStringLiteral("--export-profile"), profile});
+        QCOMPARE(meep.exitCode, 0);
+        QCOMPARE(importMappingProfile(profile.toStdString())->algorithm, MappingAlgorithm::Meep);
+    }
+
+    void writeExtras_data()
+    {
+        QTest::addColumn<QString>("fileName");
+        QTest::newRow("glb") << "extras.glb";
+        QTest::newRow("gltf") << "extras.gltf";
+    }
+    void writeExtras()
+    {
+        QFETCH(QString, fileName);
+        const QString out = QDir(m_dir.path()).filePath(fileName);
+        const CliRun run =
+            runCli({QStringLiteral("map"), m_rig, QStringLiteral("--write-extras"), out, QStringLiteral("--json")});
+        QCOMPARE(run.exitCode, 0);
+        const QStringList types = typesOf(parseJson(run));
+        const Result<GltfDocument> document = readGltfDocument(out.toStdString());
+        QVERIFY2(document.ok(), document.ok() ? "" : document.error().toString().c_str());
+        const Result<std::vector<std::optional<HumanoidBoneType>>> extras = readMappingExtras(*document, 0);
+        QVERIFY(extras.ok());
+        QCOMPARE(qsizetype(extras->size()), types.size());
+        for (std::size_t i = 0; i < extras->size(); ++i) {
+            const std::optional<HumanoidBoneType> type = (*extras)[i];
+            QCOMPARE(type ? QString::fromUtf8(toString(*type).data(), qsizetype(toString(*type).size())) : QString(),
+                     types[qsizetype(i)]);
+        }
+        const Result<GltfDocument> original = readGltfDocument(m_rig.toStdString());
+        QVERIFY(original.ok());
+        QCOMPARE(document->model->nodes.size(), original->model->nodes.size());
+        QCOMPARE(document->model->animations.size(), original->model->animations.size());
+        QCOMPARE(document->model->meshes.size(), original->model->meshes.size());
+    }
+
+    void soldierProfileOntoXbot()
+    {
+        RIGSCOPE_REQUIRE_ASSET(soldier, "Soldier.glb");
+        RIGSCOPE_REQUIRE_ASSET(xbot, "Xbot.glb");
+        const QString profile = QDir(m_dir.path()).filePath(QStringLiteral("soldier.json"));
+        const CliRun exported = runCli(
+            {QStringLiteral("map"), soldier, QStringLiteral("--export-profile"), profile, QStringLiteral("--json")});
+        QCOMPARE(exported.exitCode, 0);
+        const QJsonObject soldierMap = parseJson(exported);
+        const CliRun applied =
+            runCli({QStringLiteral("map"), xbot, QStringLiteral("--profile"), profile, QStringLiteral("--json")});
+        QCOMPARE(applied.exitCode, 0);
+        const QJsonObject xbotMap = parseJson(applied);
+        const QJsonObject report = xbotMap.value(QStringLiteral("profile")).toObject();
+        // Every Soldier joint name exists in the X Bot (which has more fingers and end bones).
+        QCOMPARE(report.value(QStringLiteral("applied")).toInt(), 49);
+        QVERIFY(report.value(QStringLiteral("unmatched")).toArray().isEmpty());
+        QCOMPARE(report.value(QStringLiteral("sameRig")).toBool(true), false);
+        for (const QJsonValue& bone : soldierMap.value(QStringLiteral("bones")).toArray()) {
+            const QString name = bone.toObject().value(QStringLiteral("name")).toString();
+            QCOMPARE(boneNamed(xbotMap, name).value(QStringLiteral("type")),
+                     bone.toObject().value(QStringLiteral("type")));
+        }
+    }
+};
+
+QTEST_GUILESS_MAIN(TestCliMap)
+#include "test_cli_map.moc"

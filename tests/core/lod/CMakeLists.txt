@@ -1,0 +1,1 @@
+rigscope_add_test(NAME test_lod_screen_size SOURCES test_screen_size.cpp)

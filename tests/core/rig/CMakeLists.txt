@@ -1,0 +1,2 @@
+# The rig model's own validation (core/rig).
+rigscope_add_test(NAME test_rig_validate SOURCES test_rig_validate.cpp)

@@ -1,0 +1,1 @@
+rigscope_add_test(NAME test_resources_sample SOURCES test_resources_sample.cpp)

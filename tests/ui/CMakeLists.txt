@@ -1,0 +1,11 @@
+# Qt Widgets side: models (wrapped in QAbstractItemModelTester), undo commands, the document and its
+# unsaved-edits guard, and the viewport rendering the sample (needs a GL context: GUI tests run under
+# xvfb-run with Mesa).
+rigscope_add_test(NAME test_ui_bone_mapping_model SOURCES test_bone_mapping_model.cpp ui_test_rig.h GUI LIBS rigscope_ui)
+rigscope_add_test(NAME test_ui_commands SOURCES test_commands.cpp ui_test_rig.h GUI LIBS rigscope_ui)
+rigscope_add_test(NAME test_ui_document SOURCES test_document.cpp ui_test_rig.h GUI LIBS rigscope_ui)
+rigscope_add_test(NAME test_ui_panels SOURCES test_panels.cpp ui_test_rig.h GUI LIBS rigscope_ui)
+rigscope_add_test(NAME test_ui_camera SOURCES test_camera.cpp GUI LIBS rigscope_ui)
+rigscope_add_test(NAME test_ui_viewport SOURCES test_viewport.cpp ui_test_rig.h GUI LIBS rigscope_ui)
+# The viewport test saves its frame here for inspection.
+target_compile_definitions(test_ui_viewport PRIVATE RIGSCOPE_UI_TEST_OUTPUT="${CMAKE_CURRENT_BINARY_DIR}")

@@ -1,0 +1,291 @@
+// CharacterDocument's dirty flag, failed loads that keep the current character, and the main window's
+// error reporting and unsaved-edits guard (driven through an injected, non-blocking UserInteraction).
+
+#include "tests/support/test_support.h"
+#include "tests/ui/fake_user_interaction.h"
+#include "tests/ui/ui_test_rig.h"
+#include "core/profile/profile_json.h"
+#include "ui/commands/assign_bone_type.h"
+#include "ui/document/character_document.h"
+#include "ui/main_window.h"
+
+#include <QSettings>
+#include <QSignalSpy>
+#include <QStandardPaths>
+#include <QTemporaryDir>
+#include <QtTest>
+
+using namespace rigscope;
+using namespace rigscope::ui;
+
+namespace {
+
+// The smallest file the importer accepts: one node, no skin.
+const QByteArray kTinyGltf = R"({"asset":{"version":"2.0"},"nodes":[{"name":"root"}],"scenes":[{"nodes":[0]}],"scene":0})";
+
+void editMapping(CharacterDocument& document)
+{
+    document.undoStack()->push(new AssignBoneType(document, 10, HumanoidBoneType::ToeLeft));
+}
+
+} // namespace
+
+class TestDocument : public QObject {
+    Q_OBJECT
+private Q_SLOTS:
+    void initTestCase();
+    void init();
+    void dirtyFollowsTheUndoStack();
+    void brokenFileKeepsTheCharacter_data();
+    void brokenFileKeepsTheCharacter();
+    void windowReportsABrokenFileInOneLine();
+    void guardCancelKeepsEverything();
+    void guardDiscardOpensTheFile();
+    void guardSaveExportsTheProfileThenOpens();
+    void guardSaveCancelledKeepsEverything();
+    void guardSaveFailingKeepsEverything();
+    void uneditedMappingIsNotAskedAbout();
+    void closeIsGuarded();
+    void recentFilesRemembered();
+    void malformedProfileIsReported();
+
+private:
+    QTemporaryDir m_dir;
+    QString m_tiny;
+};
+
+void TestDocument::initTestCase()
+{
+    QStandardPaths::setTestModeEnabled(true);
+    QCoreApplication::setOrganizationName(QStringLiteral("RigScopeTests"));
+    QCoreApplication::setApplicationName(QStringLiteral("test_ui_document"));
+    QVERIFY(m_dir.isValid());
+    m_tiny = m_dir.filePath(QStringLiteral("tiny.gltf"));
+    QVERIFY(test::writeFile(m_tiny, kTinyGltf));
+    CharacterDocument probe;
+    const Result<void> loaded = probe.load(m_tiny);
+    QVERIFY2(loaded.ok(), loaded.ok() ? "" : loaded.error().toString().c_str());
+}
+
+void TestDocument::init()
+{
+    QSettings().clear();
+}
+
+void TestDocument::dirtyFollowsTheUndoStack()
+{
+    CharacterDocument doc;
+    QSignalSpy dirty(&doc, &CharacterDocument::dirtyChanged);
+    doc.setCharacter(test::makeUiTestRig(), QStringLiteral("rig.glb"));
+    QVERIFY(!doc.isDirty());
+    editMapping(doc);
+    QVERIFY(doc.isDirty());
+    QCOMPARE(dirty.last().at(0).toBool(), true);
+    doc.markSaved();
+    QVERIFY(!doc.isDirty());
+    QCOMPARE(dirty.last().at(0).toBool(), false);
+    doc.undoStack()->undo(); // away from the saved state
+    QVERIFY(doc.isDirty());
+    doc.undoStack()->redo(); // back to it
+    QVERIFY(!doc.isDirty());
+    editMapping(doc);
+    QVERIFY(doc.isDirty());
+    // A new character starts clean, with an empty history.
+    doc.setCharacter(test::makeUiTestRig(), QStringLiteral("other.glb"));
+    QVERIFY(!doc.isDirty());
+    QCOMPARE(doc.undoStack()->count(), 0);
+    QCOMPARE(doc.selectedJoint(), -1);
+}
+
+void TestDocument::brokenFileKeepsTheCharacter_data()
+{
+    QTest::addColumn<QString>("fileName");
+    QTest::addColumn<QByteArray>("bytes");
+    QTest::addColumn<bool>("create");
+    QTest::newRow("missing") << "missing.glb" << QByteArray() << false;
+    QTest::newRow("empty") << "empty.glb" << QByteArray() << true;
+    QTest::newRow("garbage glb") << "garbage.glb" << QByteArray("this is not a glb file at all") << true;
+    QTest::newRow("truncated glb") << "truncated.glb" << test::makeGlb(kTinyGltf).left(20) << true;
+    QTest::newRow("not json") << "broken.gltf" << QByteArray("{\"asset\": ") << true;
+    QTest::newRow("no asset") << "noasset.gltf" << QByteArray("{\"nodes\": 3}") << true;
+}
+
+void TestDocument::brokenFileKeepsTheCharacter()
+{
+    QFETCH(QString, fileName);
+    QFETCH(QByteArray, bytes);
+    QFETCH(bool, create);
+    const QString path = m_dir.filePath(fileName);
+    if (create)
+        QVERIFY(test::writeFile(path, bytes));
+    CharacterDocument doc;
+    doc.setCharacter(test::makeUiTestRig(), QStringLiteral("rig.glb"));
+    editMapping(doc);
+    QSignalSpy changed(&doc, &CharacterDocument::characterChanged);
+    const Result<void> loaded = doc.load(path);
+    QVERIFY(!loaded.ok());
+    QVERIFY2(QString::fromStdString(loaded.error().toString()).contains(fileName), loaded.error().toString().c_str());
+    QCOMPARE(changed.count(), 0);
+    QCOMPARE(doc.filePath(), QStringLiteral("rig.glb"));
+    QCOMPARE(doc.character().nodes.size(), test::makeUiTestRig().nodes.size());
+    QVERIFY(doc.isDirty()); // the edit survives
+    QCOMPARE(doc.undoStack()->count(), 1);
+}
+
+void TestDocument::windowReportsABrokenFileInOneLine()
+{
+    auto fake = std::make_unique<test::FakeUserInteraction>();
+    test::FakeUserInteraction* asked = fake.get();
+    MainWindow window(std::move(fake));
+    window.document().setCharacter(test::makeUiTestRig(), QStringLiteral("rig.glb"));
+    const QString path = m_dir.filePath(QStringLiteral("garbage2.glb"));
+    QVERIFY(test::writeFile(path, "garbage"));
+    QVERIFY(!window.openFile(path));
+    QCOMPARE(asked->errors.size(), 1);
+    QVERIFY(asked->errors[0].contains(QStringLiteral("garbage2.glb")));
+    QVERIFY(!asked->errors[0].contains(QLatin1Char('\n')));
+    QCOMPARE(window.document().filePath(), QStringLiteral("rig.glb"));
+    QCOMPARE(window.document().jointCount(), 12);
+}
+
+void TestDocument::guardCancelKeepsEverything()
+{
+    auto fake = std::make_unique<test::FakeUserInteraction>();
+    test::FakeUserInteraction* asked = fake.get();
+    MainWindow window(std::move(fake));
+    window.document().setCharacter(test::makeUiTestRig(), QStringLiteral("rig.glb"));
+    editMapping(window.document());
+    asked->unsavedAnswer = UnsavedEditsChoice::Cancel;
+    QVERIFY(!window.openFile(m_tiny));
+    QCOMPARE(asked->unsavedAsked, QStringList{QStringLiteral("rig.glb")});
+    QCOMPARE(window.document().filePath(), QStringLiteral("rig.glb"));
+    QVERIFY(window.document().isDirty());
+    QVERIFY(asked->errors.isEmpty());
+}
+
+void TestDocument::guardDiscardOpensTheFile()
+{
+    auto fake = std::make_unique<test::FakeUserInteraction>();
+    test::FakeUserInteraction* asked = fake.get();
+    MainWindow window(std::move(fake));
+    window.document().setCharacter(test::makeUiTestRig(), QStringLiteral("rig.glb"));
+    editMapping(window.document());
+    asked->unsavedAnswer = UnsavedEditsChoice::Discard;
+    QVERIFY(window.openFile(m_tiny));
+    QCOMPARE(asked->unsavedAsked.size(), 1);
+    QCOMPARE(window.document().filePath(), m_tiny);
+    QVERIFY(!window.document().isDirty());
+}
+
+void TestDocument::guardSaveExportsTheProfileThenOpens()
+{
+    auto fake = std::make_unique<test::FakeUserInteraction>();
+    test::FakeUserInteraction* asked = fake.get();
+    MainWindow window(std::move(fake));
+    window.document().setCharacter(test::makeUiTestRig(), QStringLiteral("rig.glb"));
+    editMapping(window.document());
+    asked->unsavedAnswer = UnsavedEditsChoice::Save;
+    asked->saveAnswer = m_dir.filePath(QStringLiteral("saved.mapping.json"));
+    QVERIFY(window.openFile(m_tiny));
+    QCOMPARE(window.document().filePath(), m_tiny);
+    const Result<MappingProfile> profile = importMappingProfile(asked->saveAnswer.toStdString());
+    QVERIFY2(profile.ok(), profile.ok() ? "" : profile.error().toString().c_str());
+    bool found = false;
+    for (const ProfileBone& bone : profile->bones)
+        if (bone.name == "calf_l") {
+            found = true;
+            QCOMPARE(bone.type, std::optional(HumanoidBoneType::ToeLeft));
+            QVERIFY(bone.setByHand);
+        }
+    QVERIFY(found);
+}
+
+void TestDocument::guardSaveCancelledKeepsEverything()
+{
+    auto fake = std::make_unique<test::FakeUserInteraction>();
+    test::FakeUserInteraction* asked = fake.get();
+    MainWindow window(std::move(fake));
+    window.document().setCharacter(test::makeUiTestRig(), QStringLiteral("rig.glb"));
+    editMapping(window.document());
+    asked->unsavedAnswer = UnsavedEditsChoice::Save;
+    asked->saveAnswer.clear(); // the user cancels the file dialog
+    QVERIFY(!window.openFile(m_tiny));
+    QCOMPARE(asked->saveTitles.size(), 1);
+    QCOMPARE(window.document().filePath(), QStringLiteral("rig.glb"));
+    QVERIFY(window.document().isDirty());
+}
+
+void TestDocument::guardSaveFailingKeepsEverything()
+{
+    auto fake = std::make_unique<test::FakeUserInteraction>();
+    test::FakeUserInteraction* asked = fake.get();
+    MainWindow window(std::move(fake));
+    window.document().setCharacter(test::makeUiTestRig(), QStringLiteral("rig.glb"));
+    editMapping(window.document());
+    asked->unsavedAnswer = UnsavedEditsChoice::Save;
+    asked->saveAnswer = m_dir.filePath(QStringLiteral("no/such/folder/x.json"));
+    QVERIFY(!window.openFile(m_tiny));
+    QCOMPARE(asked->errors.size(), 1);
+    QVERIFY(asked->errors[0].contains(QStringLiteral("x.json")));
+    QCOMPARE(window.document().filePath(), QStringLiteral("rig.glb"));
+    QVERIFY(window.document().isDirty());
+}
+
+void TestDocument::uneditedMappingIsNotAskedAbout()
+{
+    auto fake = std::make_unique<test::FakeUserInteraction>();
+    test::FakeUserInteraction* asked = fake.get();
+    MainWindow window(std::move(fake));
+    window.document().setCharacter(test::makeUiTestRig(), QStringLiteral("rig.glb"));
+    editMapping(window.document());
+    window.document().undoStack()->undo(); // back to the state as opened
+    QVERIFY(window.openFile(m_tiny));
+    QVERIFY(asked->unsavedAsked.isEmpty());
+}
+
+void TestDocument::closeIsGuarded()
+{
+    auto fake = std::make_unique<test::FakeUserInteraction>();
+    test::FakeUserInteraction* asked = fake.get();
+    MainWindow window(std::move(fake));
+    window.document().setCharacter(test::makeUiTestRig(), QStringLiteral("rig.glb"));
+    editMapping(window.document());
+    asked->unsavedAnswer = UnsavedEditsChoice::Cancel;
+    QVERIFY(!window.close());
+    QCOMPARE(asked->unsavedAsked.size(), 1);
+    asked->unsavedAnswer = UnsavedEditsChoice::Discard;
+    QVERIFY(window.close());
+    // The layout was saved on the accepted close.
+    QVERIFY(QSettings().contains(QStringLiteral("window/state")));
+}
+
+void TestDocument::recentFilesRemembered()
+{
+    MainWindow window(std::make_unique<test::FakeUserInteraction>());
+    QVERIFY(window.openFile(m_tiny));
+    const QStringList recent = QSettings().value(QStringLiteral("recentFiles")).toStringList();
+    QCOMPARE(recent.size(), 1);
+    QCOMPARE(QFileInfo(recent[0]).fileName(), QStringLiteral("tiny.gltf"));
+    // Opening it again does not duplicate it; a failed open is not remembered.
+    QVERIFY(window.openFile(m_tiny));
+    QVERIFY(!window.openFile(m_dir.filePath(QStringLiteral("missing.glb"))));
+    QCOMPARE(QSettings().value(QStringLiteral("recentFiles")).toStringList().size(), 1);
+}
+
+void TestDocument::malformedProfileIsReported()
+{
+    auto fake = std::make_unique<test::FakeUserInteraction>();
+    test::FakeUserInteraction* asked = fake.get();
+    MainWindow window(std::move(fake));
+    window.document().setCharacter(test::makeUiTestRig(), QStringLiteral("rig.glb"));
+    const QString bad = m_dir.filePath(QStringLiteral("bad.mapping.json"));
+    QVERIFY(test::writeFile(bad, "{\"format\": \"rigscope-mapping-profile\", \"version\": 99}"));
+    asked->openAnswer = bad;
+    QVERIFY(!window.importMappingProfile());
+    QCOMPARE(asked->errors.size(), 1);
+    QVERIFY(asked->errors[0].contains(QStringLiteral("bad.mapping.json")));
+    QCOMPARE(window.document().undoStack()->count(), 0);
+}
+
+QTEST_MAIN(TestDocument)
+#include "test_document.moc"

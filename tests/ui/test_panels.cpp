@@ -1,0 +1,225 @@
+// Panels and the animation controller: selection synced between the joint tree and the document, the
+// algorithm combo re-mapping as one undo step, playback (clip, time, looping), the sample locator, and the
+// keyframe reduction panel on the bundled sample.
+
+#include "tests/support/test_support.h"
+#include "tests/ui/fake_user_interaction.h"
+#include "tests/ui/ui_test_rig.h"
+#include "ui/animation/animation_controller.h"
+#include "ui/document/character_document.h"
+#include "ui/models/bone_mapping_model.h"
+#include "ui/models/optimize_stats_model.h"
+#include "ui/panels/animation_panel.h"
+#include "ui/panels/bone_mapping_panel.h"
+#include "ui/panels/optimize_panel.h"
+#include "ui/sample_character.h"
+
+#include <QAbstractItemModelTester>
+#include <QComboBox>
+#include <QSignalSpy>
+#include <QSlider>
+#include <QTemporaryDir>
+#include <QTreeView>
+#include <QtTest>
+
+using namespace rigscope;
+using namespace rigscope::ui;
+
+class TestPanels : public QObject {
+    Q_OBJECT
+private Q_SLOTS:
+    void treeSelectionIsTheDocumentsSelection();
+    void algorithmComboRemaps();
+    void controllerPlaysAClip();
+    void controllerRefusesBadInput();
+    void animationPanelScrubs();
+    void sampleLocatorPrefersAnInstalledCopy();
+    void optimizePanelOnTheSample();
+};
+
+void TestPanels::treeSelectionIsTheDocumentsSelection()
+{
+    CharacterDocument doc;
+    BoneMappingPanel panel(doc);
+    doc.setCharacter(test::makeUiTestRig(), QStringLiteral("rig.glb"));
+    QSignalSpy selected(&doc, &CharacterDocument::selectedJointChanged);
+    // Tree -> document
+    panel.treeView()->setCurrentIndex(panel.model()->indexOfJoint(7));
+    QCOMPARE(doc.selectedJoint(), 7);
+    QCOMPARE(selected.count(), 1);
+    // Document -> tree
+    doc.setSelectedJoint(4);
+    QCOMPARE(BoneMappingModel::jointOfIndex(panel.treeView()->currentIndex()), 4);
+    // Out of range clears the selection.
+    doc.setSelectedJoint(99);
+    QCOMPARE(doc.selectedJoint(), -1);
+    doc.setSelectedJoint(-5);
+    QCOMPARE(doc.selectedJoint(), -1);
+}
+
+void TestPanels::algorithmComboRemaps()
+{
+    CharacterDocument doc;
+    BoneMappingPanel panel(doc);
+    doc.setCharacter(test::makeUiTestRig(), QStringLiteral("rig.glb"));
+    QComboBox* box = panel.algorithmBox();
+    QCOMPARE(box->currentData().toInt(), int(MappingAlgorithm::Smart));
+    const int meep = box->findData(int(MappingAlgorithm::Meep));
+    box->setCurrentIndex(meep);
+    Q_EMIT box->activated(meep);
+    QCOMPARE(doc.undoStack()->count(), 1);
+    QCOMPARE(doc.mapping().algorithm, MappingAlgorithm::Meep);
+    // Undo puts the combo back.
+    doc.undoStack()->undo();
+    QCOMPARE(doc.mapping().algorithm, MappingAlgorithm::Smart);
+    QCOMPARE(box->currentData().toInt(), int(MappingAlgorithm::Smart));
+    // Choosing the current algorithm is not an edit.
+    Q_EMIT box->activated(box->currentIndex());
+    QCOMPARE(doc.undoStack()->index(), 0);
+}
+
+void TestPanels::controllerPlaysAClip()
+{
+    CharacterDocument doc;
+    AnimationController controller(doc);
+    doc.setCharacter(test::makeUiTestRig(), QStringLiteral("rig.glb"));
+    QVERIFY(controller.pose().isValid());
+    const Aabb rest = controller.pose().box();
+    QVERIFY(!rest.isEmpty());
+    QSignalSpy posed(&controller, &AnimationController::poseChanged);
+    controller.setClip(0);
+    QCOMPARE(controller.clip(), 0);
+    QCOMPARE(controller.duration(), 1.0f);
+    controller.setTime(1.0f);
+    QCOMPARE(posed.count(), 1);
+    // Bending the spine moves the top of the box.
+    QVERIFY(glm::length(controller.pose().box().max - rest.max) > 1e-3f);
+    QVERIFY(controller.pose().bounds().outsideBindPose > 0.0f);
+    QVERIFY(!controller.pose().bounds().sphere.isEmpty());
+    // Looping wraps, non-looping stops at the end.
+    controller.setTime(0.5f);
+    controller.advance(0.75f);
+    QCOMPARE(controller.time(), 0.25f);
+    controller.setLooping(false);
+    controller.play();
+    QVERIFY(controller.isPlaying());
+    controller.advance(5.0f);
+    QCOMPARE(controller.time(), 1.0f);
+    QVERIFY(!controller.isPlaying());
+    // Playback driven by the timer advances time.
+    controller.setLooping(true);
+    controller.setTime(0.0f);
+    controller.play();
+    QTRY_VERIFY_WITH_TIMEOUT(controller.time() > 0.0f, 2000);
+    controller.pause();
+    QVERIFY(!controller.isPlaying());
+    // Back to the rest pose.
+    controller.setClip(-1);
+    QCOMPARE(controller.currentClip(), nullptr);
+    QCOMPARE(controller.pose().box().max, rest.max);
+}
+
+void TestPanels::controllerRefusesBadInput()
+{
+    CharacterDocument doc;
+    AnimationController controller(doc);
+    controller.play(); // no character: nothing to play
+    QVERIFY(!controller.isPlaying());
+    doc.setCharacter(test::makeUiTestRig(), QStringLiteral("rig.glb"));
+    controller.setClip(5);
+    QCOMPARE(controller.clip(), -1);
+    controller.play(); // rest pose: nothing to play
+    QVERIFY(!controller.isPlaying());
+    controller.setClip(0);
+    controller.setTime(std::numeric_limits<float>::quiet_NaN());
+    QCOMPARE(controller.time(), 0.0f);
+    controller.setTime(-3.0f);
+    QCOMPARE(controller.time(), 0.0f);
+    controller.setTime(42.0f);
+    QCOMPARE(controller.time(), 1.0f);
+    controller.advance(-1.0f);
+    QCOMPARE(controller.time(), 1.0f);
+    // A new character resets the clip.
+    controller.play();
+    doc.setCharacter(test::makeUiTestRig(), QStringLiteral("rig2.glb"));
+    QCOMPARE(controller.clip(), -1);
+    QVERIFY(!controller.isPlaying());
+}
+
+void TestPanels::animationPanelScrubs()
+{
+    CharacterDocument doc;
+    AnimationController controller(doc);
+    AnimationPanel panel(doc, controller);
+    doc.setCharacter(test::makeUiTestRig(), QStringLiteral("rig.glb"));
+    QVERIFY(!panel.timeSlider()->isEnabled());
+    controller.setClip(0);
+    QVERIFY(panel.timeSlider()->isEnabled());
+    panel.timeSlider()->setValue(panel.timeSlider()->maximum() / 2);
+    QCOMPARE(controller.time(), 0.5f);
+    controller.setTime(1.0f);
+    QCOMPARE(panel.timeSlider()->value(), panel.timeSlider()->maximum());
+}
+
+void TestPanels::sampleLocatorPrefersAnInstalledCopy()
+{
+    QTemporaryDir root;
+    QVERIFY(root.isValid());
+    const QString bin = root.filePath(QStringLiteral("bin"));
+    QVERIFY(QDir().mkpath(bin));
+    const QString fallback = root.filePath(QStringLiteral("source/rigscope_sample.glb"));
+    QVERIFY(test::writeFile(fallback, "x"));
+    QCOMPARE(findSampleCharacter(bin, fallback), QFileInfo(fallback).absoluteFilePath());
+    const QString shared = root.filePath(QStringLiteral("share/rigscope/rigscope_sample.glb"));
+    QVERIFY(test::writeFile(shared, "x"));
+    QCOMPARE(findSampleCharacter(bin, fallback), QFileInfo(shared).absoluteFilePath());
+    const QString beside = QDir(bin).filePath(QStringLiteral("rigscope_sample.glb"));
+    QVERIFY(test::writeFile(beside, "x"));
+    QCOMPARE(findSampleCharacter(bin, fallback), QFileInfo(beside).absoluteFilePath());
+    QCOMPARE(findSampleCharacter(root.filePath(QStringLiteral("nowhere")), root.filePath(QStringLiteral("no.glb"))),
+             QString());
+    QCOMPARE(findSampleCharacter(root.filePath(QStringLiteral("nowhere")), QString()), QString());
+}
+
+void TestPanels::optimizePanelOnTheSample()
+{
+    const QString sample = test::samplePath();
+    if (!QFileInfo::exists(sample))
+        QFAIL("the bundled sample is missing");
+    CharacterDocument doc;
+    test::FakeUserInteraction asked;
+    OptimizePanel panel(doc, asked);
+    QAbstractItemModelTester tester(panel.model(), QAbstractItemModelTester::FailureReportingMode::QtTest);
+    const Result<void> loaded = doc.load(sample);
+    QVERIFY2(loaded.ok(), loaded.ok() ? "" : loaded.error().toString().c_str());
+    QVERIFY(panel.hasResult());
+    const FileStats& stats = panel.model()->stats();
+    QCOMPARE(stats.clips.size(), doc.character().clips.size());
+    QVERIFY(stats.clips.size() >= 2);
+    // The sample is baked with redundant keys: lossless reduction removes some.
+    QVERIFY(stats.totals.keysAfter < stats.totals.keysBefore);
+    QCOMPARE(stats.totals.maxError, 0.0);
+    // Lossy with a tolerance removes at least as many.
+    panel.modeBox()->setCurrentIndex(panel.modeBox()->findData(2));
+    QVERIFY(panel.model()->stats().totals.keysAfter <= stats.totals.keysAfter);
+
+    // Writing: cancelled, refused (the open file itself), then written.
+    asked.saveAnswer.clear();
+    QVERIFY(!panel.writeOptimizedFile());
+    asked.saveAnswer = sample;
+    QVERIFY(!panel.writeOptimizedFile());
+    QCOMPARE(asked.errors.size(), 1);
+    QTemporaryDir out;
+    asked.saveAnswer = out.filePath(QStringLiteral("optimized.glb"));
+    QVERIFY(panel.writeOptimizedFile());
+    CharacterDocument reread;
+    QVERIFY(reread.load(asked.saveAnswer).ok());
+    std::uint64_t keys = 0;
+    for (const Clip& clip : reread.character().clips)
+        for (const Channel& channel : clip.channels)
+            keys += channel.keyCount();
+    QCOMPARE(keys, panel.model()->stats().totals.keysAfter);
+}
+
+QTEST_MAIN(TestPanels)
+#include "test_panels.moc"

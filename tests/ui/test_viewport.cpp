@@ -1,0 +1,175 @@
+// The viewport under a real GL context (xvfb + Mesa): the main window opens a character, renders one
+// frame, and the frame shows it (not one flat colour; the centre differs from the background). The
+// frames are saved beside the test binary's build folder for inspection.
+
+#include "tests/support/test_support.h"
+#include "tests/ui/fake_user_interaction.h"
+#include "tests/ui/ui_test_rig.h"
+#include "ui/animation/animation_controller.h"
+#include "ui/document/character_document.h"
+#include "ui/main_window.h"
+#include "ui/viewport/viewport_widget.h"
+
+#include <QDir>
+#include <QImage>
+#include <QSet>
+#include <QSurfaceFormat>
+#include <QtTest>
+
+using namespace rigscope;
+using namespace rigscope::ui;
+
+namespace {
+
+struct FrameCheck {
+    int distinctColours = 0;
+    double centreDiffering = 0.0; // fraction of the centre region's pixels unlike the background
+};
+
+FrameCheck inspect(const QImage& image)
+{
+    FrameCheck check;
+    const QRgb background = image.pixel(2, 2);
+    QSet<QRgb> colours;
+    for (int y = 0; y < image.height(); y += 3)
+        for (int x = 0; x < image.width(); x += 3)
+            colours.insert(image.pixel(x, y));
+    check.distinctColours = int(colours.size());
+    const QRect centre(image.width() * 2 / 5, image.height() * 2 / 5, image.width() / 5, image.height() / 5);
+    int differing = 0;
+    int total = 0;
+    for (int y = centre.top(); y <= centre.bottom(); ++y)
+        for (int x = centre.left(); x <= centre.right(); ++x) {
+            const QRgb p = image.pixel(x, y);
+            const int d = std::abs(qRed(p) - qRed(background)) + std::abs(qGreen(p) - qGreen(background)) +
+                          std::abs(qBlue(p) - qBlue(background));
+            differing += d > 24;
+            ++total;
+        }
+    check.centreDiffering = double(differing) / double(total);
+    return check;
+}
+
+int differingPixels(const QImage& a, const QImage& b)
+{
+    int count = 0;
+    for (int y = 0; y < std::min(a.height(), b.height()); ++y)
+        for (int x = 0; x < std::min(a.width(), b.width()); ++x)
+            count += a.pixel(x, y) != b.pixel(x, y);
+    return count;
+}
+
+void save(const QImage& image, const QString& name)
+{
+    const QString path = QDir(QStringLiteral(RIGSCOPE_UI_TEST_OUTPUT)).filePath(name);
+    if (!image.save(path))
+        qWarning("could not save %s", qPrintable(path));
+    else
+        qInfo("frame saved to %s", qPrintable(path));
+}
+
+} // namespace
+
+class TestViewport : public QObject {
+    Q_OBJECT
+private Q_SLOTS:
+    void initTestCase();
+    void rendersTheTestRig();
+    void rendersTheSample();
+    void survivesReparenting();
+
+private:
+    QImage renderFrame(MainWindow& window);
+};
+
+void TestViewport::initTestCase()
+{
+    QStandardPaths::setTestModeEnabled(true);
+    QCoreApplication::setOrganizationName(QStringLiteral("RigScopeTests"));
+    QCoreApplication::setApplicationName(QStringLiteral("test_ui_viewport"));
+}
+
+QImage TestViewport::renderFrame(MainWindow& window)
+{
+    window.resize(1100, 760);
+    window.show();
+    if (!QTest::qWaitForWindowExposed(&window))
+        return {};
+    return window.viewport()->grabFramebuffer();
+}
+
+void TestViewport::rendersTheTestRig()
+{
+    MainWindow window(std::make_unique<test::FakeUserInteraction>());
+    window.document().setCharacter(test::makeUiTestRig(), QStringLiteral("rig.glb"));
+    const QImage rest = renderFrame(window);
+    QVERIFY2(window.viewport()->isGlReady(), qPrintable(window.viewport()->glError()));
+    QVERIFY(!rest.isNull());
+    save(rest, QStringLiteral("viewport_test_rig.png"));
+    const FrameCheck check = inspect(rest);
+    QVERIFY2(check.distinctColours > 8, qPrintable(QString::number(check.distinctColours)));
+    QVERIFY2(check.centreDiffering > 0.2, qPrintable(QString::number(check.centreDiffering)));
+
+    // Selecting a joint tints its skin and highlights it: the frame changes.
+    window.document().setSelectedJoint(2);
+    const QImage selected = window.viewport()->grabFramebuffer();
+    save(selected, QStringLiteral("viewport_test_rig_selected.png"));
+    QVERIFY(differingPixels(rest, selected) > 200);
+
+    // Posing the clip moves the mesh and the live bounds.
+    window.document().setSelectedJoint(-1);
+    window.animation().setClip(0);
+    window.animation().setTime(1.0f);
+    const QImage posed = window.viewport()->grabFramebuffer();
+    save(posed, QStringLiteral("viewport_test_rig_posed.png"));
+    QVERIFY(differingPixels(rest, posed) > 200);
+}
+
+void TestViewport::rendersTheSample()
+{
+    const QString sample = test::samplePath();
+    if (!QFileInfo::exists(sample))
+        QFAIL("the bundled sample is missing");
+    auto fake = std::make_unique<test::FakeUserInteraction>();
+    test::FakeUserInteraction* asked = fake.get();
+    MainWindow window(std::move(fake));
+    QVERIFY(window.openFile(sample));
+    QVERIFY(asked->errors.isEmpty());
+    const QImage frame = renderFrame(window);
+    QVERIFY2(window.viewport()->isGlReady(), qPrintable(window.viewport()->glError()));
+    save(frame, QStringLiteral("viewport_sample.png"));
+    const FrameCheck check = inspect(frame);
+    QVERIFY2(check.distinctColours > 32, qPrintable(QString::number(check.distinctColours)));
+    QVERIFY2(check.centreDiffering > 0.2, qPrintable(QString::number(check.centreDiffering)));
+    if (!window.document().character().clips.empty()) {
+        window.animation().setClip(0);
+        window.animation().setTime(window.animation().duration() * 0.5f);
+        save(window.viewport()->grabFramebuffer(), QStringLiteral("viewport_sample_posed.png"));
+    }
+}
+
+void TestViewport::survivesReparenting()
+{
+    // Re-parenting a QOpenGLWidget's top level recreates its context: resources must be released and
+    // created again without errors, and the next frame still shows the character.
+    MainWindow window(std::make_unique<test::FakeUserInteraction>());
+    window.document().setCharacter(test::makeUiTestRig(), QStringLiteral("rig.glb"));
+    const QImage before = renderFrame(window);
+    QVERIFY(!before.isNull());
+    ViewportWidget* viewport = window.viewport();
+    QWidget holder;
+    holder.resize(800, 600);
+    viewport->setParent(&holder);
+    viewport->resize(800, 600);
+    holder.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&holder));
+    const QImage after = viewport->grabFramebuffer();
+    QVERIFY2(viewport->isGlReady(), qPrintable(viewport->glError()));
+    QVERIFY(inspect(after).centreDiffering > 0.2);
+    window.setCentralWidget(viewport); // back home: the window's panels refer to it
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    QVERIFY(inspect(viewport->grabFramebuffer()).centreDiffering > 0.2);
+}
+
+QTEST_MAIN(TestViewport)
+#include "test_viewport.moc"
