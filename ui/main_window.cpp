@@ -125,14 +125,16 @@ void MainWindow::createActions()
     QAction* exportProfile = file->addAction(tr("&Export Mapping Profile…"), this, &MainWindow::exportMappingProfile);
     exportProfile->setShortcut(QKeySequence::Save);
     QAction* extras = file->addAction(tr("Write Mapping as glTF &Extras…"), this, &MainWindow::writeExtras);
-    QAction* optimized = file->addAction(tr("Write &Optimized File…"), m_optimizePanel, &OptimizePanel::writeOptimizedFile);
+    QAction* optimized =
+        file->addAction(tr("Write &Optimized File…"), m_optimizePanel, &OptimizePanel::writeOptimizedFile);
     file->addSeparator();
     QAction* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
     quit->setShortcut(QKeySequence::Quit);
     for (QAction* action : {importProfile, exportProfile, extras, optimized}) {
         action->setEnabled(false);
-        connect(m_document, &CharacterDocument::characterChanged, action,
-                [this, action] { action->setEnabled(m_document->jointCount() > 0 || !m_document->character().clips.empty()); });
+        connect(m_document, &CharacterDocument::characterChanged, action, [this, action] {
+            action->setEnabled(m_document->jointCount() > 0 || !m_document->character().clips.empty());
+        });
     }
     m_mappingPanel->toolBar()->addAction(importProfile);
     m_mappingPanel->toolBar()->addAction(exportProfile);
@@ -216,8 +218,8 @@ bool MainWindow::exportMappingProfile()
         m_interaction->askSaveFileName(tr("Export mapping profile"), suggestion, tr("Mapping profiles (*.json)"));
     if (path.isEmpty())
         return false;
-    const MappingProfile profile = makeMappingProfile(m_document->character(), m_document->mapping(),
-                                                      source.fileName().toStdString());
+    const MappingProfile profile =
+        makeMappingProfile(m_document->character(), m_document->mapping(), source.fileName().toStdString());
     const Result<void> written = rigscope::exportMappingProfile(profile, path.toStdString());
     if (!written.ok()) {
         m_interaction->showError(tr("Could not export the mapping profile"), oneLine(written.error()));
@@ -232,9 +234,9 @@ bool MainWindow::importMappingProfile()
 {
     if (m_document->jointCount() == 0)
         return false;
-    const QString path = m_interaction->askOpenFileName(tr("Import mapping profile"),
-                                                        QFileInfo(m_document->filePath()).absolutePath(),
-                                                        tr("Mapping profiles (*.json);;All files (*)"));
+    const QString path =
+        m_interaction->askOpenFileName(tr("Import mapping profile"), QFileInfo(m_document->filePath()).absolutePath(),
+                                       tr("Mapping profiles (*.json);;All files (*)"));
     if (path.isEmpty())
         return false;
     const Result<MappingProfile> profile = rigscope::importMappingProfile(path.toStdString());
@@ -310,7 +312,8 @@ void MainWindow::dropEvent(QDropEvent* event)
     event->acceptProposedAction();
     // Opening may ask about unsaved edits: leave the drag-and-drop machinery first.
     const QString path = urls.first().toLocalFile();
-    QMetaObject::invokeMethod(this, [this, path] { openFile(path); }, Qt::QueuedConnection);
+    QMetaObject::invokeMethod(
+        this, [this, path] { openFile(path); }, Qt::QueuedConnection);
 }
 
 void MainWindow::rebuildRecentMenu()
@@ -323,8 +326,8 @@ void MainWindow::rebuildRecentMenu()
         action->setStatusTip(path);
     }
     m_recentMenu->addSeparator();
-    QAction* clear = m_recentMenu->addAction(tr("Clear List"), this,
-                                             [] { QSettings().remove(QLatin1String(kRecentFilesKey)); });
+    QAction* clear =
+        m_recentMenu->addAction(tr("Clear List"), this, [] { QSettings().remove(QLatin1String(kRecentFilesKey)); });
     clear->setEnabled(!files.isEmpty());
 }
 

@@ -42,6 +42,8 @@ public:
     ViewportWidget* viewport() const { return m_viewport; }
     BoneMappingPanel* boneMappingPanel() const { return m_mappingPanel; }
     AnimationPanel* animationPanel() const { return m_animationPanel; }
+    BoundsPanel* boundsPanel() const { return m_boundsPanel; }
+    OptimizePanel* optimizePanel() const { return m_optimizePanel; }
 
     static constexpr int kMaxRecentFiles = 10;
     static QString fileFilter();

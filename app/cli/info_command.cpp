@@ -64,9 +64,9 @@ QJsonObject toJson(const Character& c, const QString& file)
     QJsonArray warnings;
     for (const std::string& w : c.warnings)
         warnings.append(QString::fromStdString(w));
-    return QJsonObject{{QStringLiteral("file"), file},     {QStringLiteral("nodes"), nodes},
-                       {QStringLiteral("skins"), skins},   {QStringLiteral("meshes"), meshes},
-                       {QStringLiteral("clips"), clips},   {QStringLiteral("warnings"), warnings}};
+    return QJsonObject{{QStringLiteral("file"), file},   {QStringLiteral("nodes"), nodes},
+                       {QStringLiteral("skins"), skins}, {QStringLiteral("meshes"), meshes},
+                       {QStringLiteral("clips"), clips}, {QStringLiteral("warnings"), warnings}};
 }
 
 QString summary(const Character& c, const QString& file)

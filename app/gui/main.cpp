@@ -7,8 +7,47 @@
 #include <QCommandLineParser>
 #include <QSurfaceFormat>
 
+#include <cstdio>
+#include <cstring>
+
+namespace {
+
+void describeArguments(QCommandLineParser& parser)
+{
+    parser.setApplicationDescription(
+        QStringLiteral("Inspect rigged glTF characters: bone mapping, live skinned bounds, keyframe reduction."));
+    parser.addHelpOption();
+    parser.addVersionOption();
+    parser.addPositionalArgument(QStringLiteral("file"),
+                                 QStringLiteral("A .gltf or .glb character (default: the bundled sample)."),
+                                 QStringLiteral("[FILE]"));
+}
+
+// --help and --version must work without a display, so they are answered before QApplication exists.
+bool asksForInformationOnly(int argc, char* argv[])
+{
+    for (int i = 1; i < argc; ++i)
+        for (const char* option : {"-h", "--help", "-?", "--help-all", "-v", "--version"})
+            if (std::strcmp(argv[i], option) == 0)
+                return true;
+    return false;
+}
+
+} // namespace
+
 int main(int argc, char* argv[])
 {
+    QCoreApplication::setApplicationName(QStringLiteral("RigScope"));
+    QCoreApplication::setOrganizationName(QStringLiteral("RigScope"));
+    QCoreApplication::setApplicationVersion(QStringLiteral(RIGSCOPE_VERSION));
+    if (asksForInformationOnly(argc, argv)) {
+        QCoreApplication core(argc, argv);
+        QCommandLineParser parser;
+        describeArguments(parser);
+        parser.process(core); // prints and exits
+        return 0;
+    }
+
     // Every QOpenGLWidget gets a 3.3 core context (set before the application creates any).
     QSurfaceFormat format;
     format.setVersion(3, 3);
@@ -18,21 +57,14 @@ int main(int argc, char* argv[])
     QSurfaceFormat::setDefaultFormat(format);
 
     QApplication app(argc, argv);
-    QApplication::setApplicationName(QStringLiteral("RigScope"));
-    QApplication::setOrganizationName(QStringLiteral("RigScope"));
-    QApplication::setApplicationVersion(QStringLiteral(RIGSCOPE_VERSION));
-
     QCommandLineParser parser;
-    parser.setApplicationDescription(
-        QStringLiteral("Inspect rigged glTF characters: bone mapping, live skinned bounds, keyframe reduction."));
-    parser.addHelpOption();
-    parser.addVersionOption();
-    parser.addPositionalArgument(QStringLiteral("file"),
-                                 QStringLiteral("A .gltf or .glb character (default: the bundled sample)."),
-                                 QStringLiteral("[FILE]"));
-    parser.process(app);
+    describeArguments(parser);
+    if (!parser.parse(QApplication::arguments())) {
+        std::fprintf(stderr, "rigscope: %s\n", qPrintable(parser.errorText()));
+        return 2;
+    }
     if (parser.positionalArguments().size() > 1) {
-        fputs("rigscope: expected at most one FILE\n", stderr);
+        std::fputs("rigscope: expected at most one FILE\n", stderr);
         return 2;
     }
 
@@ -43,6 +75,6 @@ int main(int argc, char* argv[])
                                                                  QStringLiteral(RIGSCOPE_SAMPLE_CHARACTER))
                              : parser.positionalArguments().constFirst();
     if (!file.isEmpty())
-        window.openFile(file); // a failure is shown in a message box; the window stays open
+        window.openFile(file); // a failure is shown in a message box naming the file; the window stays open
     return app.exec();
 }

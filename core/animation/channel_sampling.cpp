@@ -26,6 +26,12 @@ std::size_t valueOffset(const Channel& channel, std::size_t key)
     return channel.interpolation == Interpolation::CubicSpline ? (key * 3 + 1) * c : key * c;
 }
 
+// A rotation channel of the wrong width is a caller mistake; it is sampled like any vector, unnormalised.
+bool isQuaternionChannel(const Channel& channel)
+{
+    return channel.path == AnimationPath::Rotation && channel.components == 4;
+}
+
 void normalizeQuaternion(float* q)
 {
     const float length = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
@@ -43,7 +49,7 @@ void copyKeyValue(const Channel& channel, std::size_t key, float* out)
 {
     const float* v = channel.values.data() + valueOffset(channel, key);
     std::copy(v, v + channel.components, out);
-    if (channel.path == AnimationPath::Rotation)
+    if (isQuaternionChannel(channel))
         normalizeQuaternion(out);
 }
 
@@ -79,7 +85,7 @@ void interpolate(const Channel& channel, std::size_t k, float time, float* out)
     case Interpolation::Linear: {
         const float* a = channel.values.data() + k * c;
         const float* b = a + c;
-        if (channel.path == AnimationPath::Rotation && c == 4) {
+        if (isQuaternionChannel(channel)) {
             slerp(a, b, u, out);
             return;
         }
@@ -102,7 +108,7 @@ void interpolate(const Channel& channel, std::size_t k, float time, float* out)
         // The file's tangents are per second; Hermite on the unit interval wants them per interval.
         for (std::size_t i = 0; i < c; ++i)
             out[i] = h00 * v0[i] + h10 * td * b0[i] + h01 * v1[i] + h11 * td * a1[i];
-        if (channel.path == AnimationPath::Rotation)
+        if (isQuaternionChannel(channel))
             normalizeQuaternion(out);
         return;
     }

@@ -18,7 +18,8 @@
 namespace rigscope {
 
 // Samples one channel at time t (seconds) into out[0..components). For rotations the result is a unit
-// quaternion (x, y, z, w). `out` must hold channel.components floats. A channel without keys writes
+// quaternion (x, y, z, w) (a rotation channel has 4 components; one of another width is sampled like a
+// vector, unnormalised). `out` must hold channel.components floats. A channel without keys writes
 // nothing. A NaN time samples the first key. The key interval is found by binary search.
 void sampleChannel(const Channel& channel, float time, float* out);
 

@@ -167,23 +167,21 @@ Result<std::vector<T>> readAccessor(const tinygltf::Model& model, int index, Con
     if (a.sparse.isSparse) {
         const auto& sp = a.sparse;
         const int indexBytes = componentSize(sp.indices.componentType);
-        Result<const unsigned char*> indices =
-            viewRange(model, sp.indices.bufferView, u64(sp.indices.byteOffset), u64(sp.count) * u64(indexBytes),
-                      place + ".sparse.indices");
+        Result<const unsigned char*> indices = viewRange(model, sp.indices.bufferView, u64(sp.indices.byteOffset),
+                                                         u64(sp.count) * u64(indexBytes), place + ".sparse.indices");
         if (!indices)
             return indices.error();
         Result<const unsigned char*> values =
-            viewRange(model, sp.values.bufferView, u64(sp.values.byteOffset),
-                      u64(sp.count) * u64(layout.elementBytes), place + ".sparse.values");
+            viewRange(model, sp.values.bufferView, u64(sp.values.byteOffset), u64(sp.count) * u64(layout.elementBytes),
+                      place + ".sparse.values");
         if (!values)
             return values.error();
         u64 previous = 0;
         for (int i = 0; i < sp.count; ++i) {
             const u64 target = toUint(*indices + std::size_t(i) * std::size_t(indexBytes), sp.indices.componentType);
             if (target >= a.count)
-                return makeError(place + ".sparse.indices",
-                                 "index " + n(target) + " at position " + std::to_string(i) +
-                                     " is not below the accessor count " + n(a.count));
+                return makeError(place + ".sparse.indices", "index " + n(target) + " at position " + std::to_string(i) +
+                                                                " is not below the accessor count " + n(a.count));
             if (i > 0 && target <= previous)
                 return makeError(place + ".sparse.indices",
                                  "indices are not strictly increasing at position " + std::to_string(i));
@@ -254,9 +252,10 @@ Result<void> checkAccessorRanges(const tinygltf::Model& model, int index)
     if (a.count == 0)
         return makeError(place, "count is 0");
     if (a.bufferView < 0) {
-        if (u64(a.count) > kMaxVirtualAccessorElements)
+        u64 bytes = 0;
+        if (!mulAdd(u64(a.count), u64(layout.elementBytes), 0, &bytes) || bytes > kMaxVirtualAccessorBytes)
             return makeError(place, "count " + n(a.count) + " without a bufferView exceeds the limit of " +
-                                        n(kMaxVirtualAccessorElements));
+                                        n(kMaxVirtualAccessorBytes) + " bytes");
     } else if (Result<Span> span = baseSpan(model, index, layout); !span) {
         return span.error();
     }
@@ -272,14 +271,13 @@ Result<void> checkAccessorRanges(const tinygltf::Model& model, int index)
             sp.indices.componentType == TINYGLTF_COMPONENT_TYPE_SHORT)
             return makeError(place + ".sparse.indices",
                              "componentType " + std::to_string(sp.indices.componentType) + " is not unsigned");
-        Result<const unsigned char*> indices =
-            viewRange(model, sp.indices.bufferView, u64(sp.indices.byteOffset), u64(sp.count) * u64(indexBytes),
-                      place + ".sparse.indices");
+        Result<const unsigned char*> indices = viewRange(model, sp.indices.bufferView, u64(sp.indices.byteOffset),
+                                                         u64(sp.count) * u64(indexBytes), place + ".sparse.indices");
         if (!indices)
             return indices.error();
         Result<const unsigned char*> values =
-            viewRange(model, sp.values.bufferView, u64(sp.values.byteOffset),
-                      u64(sp.count) * u64(layout.elementBytes), place + ".sparse.values");
+            viewRange(model, sp.values.bufferView, u64(sp.values.byteOffset), u64(sp.count) * u64(layout.elementBytes),
+                      place + ".sparse.values");
         if (!values)
             return values.error();
     }
@@ -301,8 +299,8 @@ Result<std::vector<std::uint32_t>> readAccessorAsUints(const tinygltf::Model& mo
         const int type = model.accessors[std::size_t(index)].componentType;
         if (type != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE && type != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT &&
             type != TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT)
-            return makeError(accessorPlace(index), "componentType " + std::to_string(type) +
-                                                       " is not an unsigned integer type");
+            return makeError(accessorPlace(index),
+                             "componentType " + std::to_string(type) + " is not an unsigned integer type");
     }
     return readAccessor<std::uint32_t>(model, index, toUint);
 }

@@ -27,9 +27,9 @@ ElementLayout elementLayout(int componentType, int type);
 
 std::string accessorPlace(int index); // "accessors[12]"
 
-// The largest element count accepted for an accessor without a bufferView (all zeros, maybe sparse):
-// such accessors cost memory without costing file bytes, so a tiny file could ask for gigabytes.
-constexpr std::uint64_t kMaxVirtualAccessorElements = std::uint64_t(1) << 24;
+// The most element bytes accepted for an accessor without a bufferView (all zeros, maybe sparse): such
+// accessors cost memory without costing file bytes, so a tiny file could otherwise ask for gigabytes.
+constexpr std::uint64_t kMaxVirtualAccessorBytes = std::uint64_t(64) << 20;
 
 // Checks that accessor `index` (and its sparse parts) lie inside their bufferViews and that those lie
 // inside their buffers. Errors have place "accessors[i]" (or "accessors[i].sparse...").

@@ -136,8 +136,8 @@ struct Importer {
             return makeError(place + ".attributes." + name, io::accessorPlace(index) + " has the wrong type");
         if (vertices != 0 && a.count != vertices)
             return makeError(place + ".attributes." + name, io::accessorPlace(index) + " has " +
-                                                                 std::to_string(a.count) + " elements for " +
-                                                                 std::to_string(vertices) + " vertices");
+                                                                std::to_string(a.count) + " elements for " +
+                                                                std::to_string(vertices) + " vertices");
         return io::readAccessorAsFloats(m, index);
     }
 
@@ -172,8 +172,8 @@ struct Importer {
                 return makeError(place + ".attributes." + wn,
                                  io::accessorPlace(wi) + " is not VEC4 of float or normalized unsigned byte/short");
             if (ja.count != vertices || wa.count != vertices)
-                return makeError(place, jn + "/" + wn + " counts differ from the vertex count " +
-                                            std::to_string(vertices));
+                return makeError(place,
+                                 jn + "/" + wn + " counts differ from the vertex count " + std::to_string(vertices));
             Result<std::vector<std::uint32_t>> j = io::readAccessorAsUints(m, ji);
             if (!j)
                 return j.error();
@@ -183,14 +183,14 @@ struct Importer {
             if (jointCount > 0)
                 for (std::size_t k = 0; k < j->size(); ++k)
                     if ((*j)[k] >= jointCount)
-                        return makeError(place + ".attributes." + jn,
-                                         "joint index " + std::to_string((*j)[k]) + " at vertex " +
-                                             std::to_string(k / 4) + " is not below the skin's joint count " +
-                                             std::to_string(jointCount));
+                        return makeError(place + ".attributes." + jn, "joint index " + std::to_string((*j)[k]) +
+                                                                          " at vertex " + std::to_string(k / 4) +
+                                                                          " is not below the skin's joint count " +
+                                                                          std::to_string(jointCount));
             for (std::size_t k = 0; k < w->size(); ++k)
                 if (!std::isfinite((*w)[k]) || (*w)[k] < 0.0f)
-                    return makeError(place + ".attributes." + wn, "weight at vertex " + std::to_string(k / 4) +
-                                                                      " is negative or not finite");
+                    return makeError(place + ".attributes." + wn,
+                                     "weight at vertex " + std::to_string(k / 4) + " is negative or not finite");
             joints[std::size_t(s)] = std::move(*j);
             weights[std::size_t(s)] = std::move(*w);
         }
@@ -211,7 +211,8 @@ struct Importer {
             if (sets > 1) {
                 // Non-zero influences first in file order, so a vertex that fits in 4 keeps its layout;
                 // past 4, the largest weights win (ties keep file order: deterministic).
-                std::stable_partition(influences.begin(), influences.end(), [](const auto& i) { return i.first > 0.0f; });
+                std::stable_partition(influences.begin(), influences.end(),
+                                      [](const auto& i) { return i.first > 0.0f; });
                 if (nonZero > 4) {
                     std::stable_sort(influences.begin(), influences.end(),
                                      [](const auto& a, const auto& b) { return a.first > b.first; });
@@ -353,9 +354,9 @@ struct Importer {
                                                             io::accessorPlace(sampler.input) + " is not finite");
                     if (k > 0 && !(t > (*times)[k - 1]))
                         return makeError(sp + ".input", "key times of " + io::accessorPlace(sampler.input) +
-                                                            " are not strictly increasing at key " +
-                                                            std::to_string(k) + " (" + std::to_string((*times)[k - 1]) +
-                                                            " then " + std::to_string(t) + ")");
+                                                            " are not strictly increasing at key " + std::to_string(k) +
+                                                            " (" + std::to_string((*times)[k - 1]) + " then " +
+                                                            std::to_string(t) + ")");
                 }
                 Result<std::vector<float>> values = io::readAccessorAsFloats(m, sampler.output);
                 if (!values)

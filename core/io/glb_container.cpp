@@ -41,10 +41,11 @@ Result<GlbLayout> parseGlbLayout(const unsigned char* data, std::size_t size)
     GlbLayout layout;
     layout.declaredLength = readU32(data + 8);
     if (layout.declaredLength > size)
-        return makeError("GLB header", "declared length " + num(layout.declaredLength) + " runs past the end of the file (" +
-                                           num(size) + " bytes)");
+        return makeError("GLB header", "declared length " + num(layout.declaredLength) +
+                                           " runs past the end of the file (" + num(size) + " bytes)");
     if (layout.declaredLength < 20)
-        return makeError("GLB header", "declared length " + num(layout.declaredLength) + " is shorter than the headers");
+        return makeError("GLB header",
+                         "declared length " + num(layout.declaredLength) + " is shorter than the headers");
 
     layout.jsonLength = readU32(data + 12);
     const std::uint32_t jsonType = readU32(data + 16);
@@ -55,8 +56,8 @@ Result<GlbLayout> parseGlbLayout(const unsigned char* data, std::size_t size)
     // 64-bit sums: a u32 length near 4 GiB must not wrap around to a small value.
     const std::uint64_t jsonEnd = 20ull + layout.jsonLength;
     if (jsonEnd > layout.declaredLength)
-        return makeError("GLB chunk 0", "JSON chunk length " + num(layout.jsonLength) + " runs past the declared length " +
-                                            num(layout.declaredLength));
+        return makeError("GLB chunk 0", "JSON chunk length " + num(layout.jsonLength) +
+                                            " runs past the declared length " + num(layout.declaredLength));
 
     if (jsonEnd == layout.declaredLength)
         return layout; // no BIN chunk: allowed when every buffer has a uri

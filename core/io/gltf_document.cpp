@@ -57,8 +57,9 @@ Result<std::vector<unsigned char>> readModelFile(const std::string& path, const 
     if (!info.isFile())
         return fileError(path, {}, "is not a regular file");
     if (std::uint64_t(info.size()) > options.maxFileBytes)
-        return fileError(path, {}, "file of " + std::to_string(info.size()) + " bytes is larger than the limit of " +
-                                       std::to_string(options.maxFileBytes));
+        return fileError(path, {},
+                         "file of " + std::to_string(info.size()) + " bytes is larger than the limit of " +
+                             std::to_string(options.maxFileBytes));
     if (info.size() == 0)
         return fileError(path, {}, "file is empty");
     QFile file(info.filePath());
@@ -85,8 +86,7 @@ bool startsLikeJson(const unsigned char* data, std::size_t size)
     return false;
 }
 
-Result<GltfDocument> parse(const std::string& path, const std::vector<unsigned char>& bytes,
-                           const ReadOptions& options)
+Result<GltfDocument> parse(const std::string& path, const std::vector<unsigned char>& bytes, const ReadOptions& options)
 {
     const bool binary = io::hasGlbMagic(bytes.data(), bytes.size());
     std::string_view json;

@@ -21,19 +21,20 @@ namespace rigscope {
 struct ReadOptions {
     // External buffer URIs with "../" or absolute paths escape the model's folder; refused unless allowed.
     bool allowPathsOutsideFolder = false;
-    std::uint64_t maxFileBytes = 2ull << 30;     // any single file read (the model or an external buffer)
-    std::uint32_t maxJsonDepth = 512;            // deeper JSON nesting is refused before parsing
+    std::uint64_t maxFileBytes = 2ull << 30; // any single file read (the model or an external buffer)
+    std::uint32_t maxJsonDepth = 512;        // deeper JSON nesting is refused before parsing
 };
 
 struct GltfDocument {
-    std::string path;                        // as given by the caller
-    std::shared_ptr<tinygltf::Model> model;  // never null in a successful Result
-    std::vector<std::string> warnings;       // what tinygltf warned about (e.g. an external image not found)
+    std::string path;                       // as given by the caller
+    std::shared_ptr<tinygltf::Model> model; // never null in a successful Result
+    std::vector<std::string> warnings;      // what tinygltf warned about (e.g. an external image not found)
 };
 
 // Reads and structurally checks a file (GLB chunk lengths, JSON depth, URIs, accessor/bufferView ranges).
 // Never decodes images: see core/io/image_passthrough.h for what Image::image holds. Never throws: every
-// tinygltf call is wrapped, and running out of memory is reported as an Error. Errors name the file and the place (e.g. "accessors[12]: range ends past bufferViews[3]").
+// tinygltf call is wrapped, and running out of memory is reported as an Error. Errors name the file and the place (e.g.
+// "accessors[12]: range ends past bufferViews[3]").
 Result<GltfDocument> readGltfDocument(const std::string& path, const ReadOptions& options = {});
 
 // Writes the document atomically (QSaveFile): binary when `path` ends in .glb, else JSON .gltf with

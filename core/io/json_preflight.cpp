@@ -16,11 +16,15 @@ using Json = nlohmann::json;
 // Properties that tinygltf reads into an int: glTF ids and enums. All are >= 0 in the spec.
 bool isIntProperty(std::string_view key)
 {
-    static constexpr std::string_view kKeys[] = {
-        "bufferView", "buffer",   "indices", "material", "mesh",      "skin",      "camera",
-        "skeleton",   "inverseBindMatrices", "sampler",  "input",     "output",    "node",
-        "source",     "index",    "texCoord", "scene",   "byteStride", "mode",     "componentType",
-        "magFilter",  "minFilter", "wrapS",   "wrapT",   "width",     "height",    "target"};
+    static constexpr std::string_view kKeys[] = {"bufferView", "buffer",        "indices",
+                                                 "material",   "mesh",          "skin",
+                                                 "camera",     "skeleton",      "inverseBindMatrices",
+                                                 "sampler",    "input",         "output",
+                                                 "node",       "source",        "index",
+                                                 "texCoord",   "scene",         "byteStride",
+                                                 "mode",       "componentType", "magFilter",
+                                                 "minFilter",  "wrapS",         "wrapT",
+                                                 "width",      "height",        "target"};
     for (std::string_view k : kKeys)
         if (k == key)
             return true;
@@ -215,9 +219,8 @@ Result<void> checkImageBufferViews(const Json& root)
         // Both are below 2^53 after the walk, so the sum cannot wrap.
         if (length == UINT64_MAX || offset + length > bufferLength)
             return makeError(place, viewName + " range (offset " + std::to_string(offset) + ", length " +
-                                        std::to_string(length) + ") ends past buffers[" +
-                                        std::to_string(bufferIndex) + "] (" + std::to_string(bufferLength) +
-                                        " bytes)");
+                                        std::to_string(length) + ") ends past buffers[" + std::to_string(bufferIndex) +
+                                        "] (" + std::to_string(bufferLength) + " bytes)");
     }
     return {};
 }
@@ -243,8 +246,8 @@ Result<void> checkWhatTinygltfWouldReport(const Json& root, const PreflightOptio
                 continue;
             const std::uint64_t stride = unsignedOr(view, "byteStride", 1);
             if (stride < 4 || stride > 252 || stride % 4 != 0)
-                return makeError(place("bufferViews", i), "byteStride " + view["byteStride"].dump() +
-                                                              " is not a multiple of 4 in 4..252");
+                return makeError(place("bufferViews", i),
+                                 "byteStride " + view["byteStride"].dump() + " is not a multiple of 4 in 4..252");
         }
     std::size_t accessorCount = 0;
     if (const Json* accessors = arrayMember(root, "accessors")) {

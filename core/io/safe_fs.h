@@ -12,10 +12,10 @@
 namespace rigscope::io {
 
 struct SafeFsContext {
-    std::string folder;           // canonical absolute path of the model's folder, no trailing slash
-    bool allowOutside = false;    // accept regular files anywhere
-    std::uint64_t maxBytes = 0;   // largest file accepted
-    std::string lastRefusal;      // why the last file was refused, for the error message
+    std::string folder;         // canonical absolute path of the model's folder, no trailing slash
+    bool allowOutside = false;  // accept regular files anywhere
+    std::uint64_t maxBytes = 0; // largest file accepted
+    std::string lastRefusal;    // why the last file was refused, for the error message
 };
 
 // Callbacks bound to `context`, which must outlive every tinygltf call that uses them. Writing is refused:

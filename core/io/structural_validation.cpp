@@ -46,8 +46,8 @@ Result<void> checkBuffersAndViews(const tinygltf::Model& m)
         if (bv.byteLength == 0)
             return makeError(at("bufferViews", i), "byteLength is 0");
         if (bv.byteStride != 0 && (bv.byteStride < 4 || bv.byteStride > 252 || bv.byteStride % 4 != 0))
-            return makeError(at("bufferViews", i), "byteStride " + std::to_string(bv.byteStride) +
-                                                       " is not a multiple of 4 in 4..252");
+            return makeError(at("bufferViews", i),
+                             "byteStride " + std::to_string(bv.byteStride) + " is not a multiple of 4 in 4..252");
         if (Result<void> r = checkBufferViewRange(m, int(i)); !r)
             return r;
     }
@@ -117,7 +117,8 @@ Result<void> checkNodes(const tinygltf::Model& m)
             return badReference(place, "camera", node.camera, "cameras");
         if (node.skin >= 0 && node.mesh < 0)
             return makeError(place, "has a skin but no mesh");
-        if (!(node.matrix.empty() || node.matrix.size() == 16) || !(node.translation.empty() || node.translation.size() == 3) ||
+        if (!(node.matrix.empty() || node.matrix.size() == 16) ||
+            !(node.translation.empty() || node.translation.size() == 3) ||
             !(node.rotation.empty() || node.rotation.size() == 4) || !(node.scale.empty() || node.scale.size() == 3))
             return makeError(place, "matrix/translation/rotation/scale has the wrong number of values");
         if (!allFinite(node.matrix) || !allFinite(node.translation) || !allFinite(node.rotation) ||
@@ -130,9 +131,9 @@ Result<void> checkNodes(const tinygltf::Model& m)
             if (std::size_t(child) == i)
                 return makeError(place, "is its own child (node cycle)");
             if (parent[std::size_t(child)] != -1)
-                return makeError(at("nodes", std::size_t(child)),
-                                 "has two parents (nodes[" + std::to_string(parent[std::size_t(child)]) +
-                                     "] and nodes[" + std::to_string(i) + "])");
+                return makeError(at("nodes", std::size_t(child)), "has two parents (nodes[" +
+                                                                      std::to_string(parent[std::size_t(child)]) +
+                                                                      "] and nodes[" + std::to_string(i) + "])");
             parent[std::size_t(child)] = int(i);
         }
     }
@@ -218,7 +219,8 @@ Result<void> checkAnimations(const tinygltf::Model& m)
                 return badReference(sp, "output", sampler.output, "accessors");
             if (sampler.interpolation != "LINEAR" && sampler.interpolation != "STEP" &&
                 sampler.interpolation != "CUBICSPLINE")
-                return makeError(sp, "interpolation '" + sampler.interpolation + "' is not LINEAR, STEP or CUBICSPLINE");
+                return makeError(sp,
+                                 "interpolation '" + sampler.interpolation + "' is not LINEAR, STEP or CUBICSPLINE");
             const tinygltf::Accessor& input = m.accessors[std::size_t(sampler.input)];
             if (input.type != TINYGLTF_TYPE_SCALAR || input.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT)
                 return makeError(sp, "input " + accessorPlace(sampler.input) + " is not a float SCALAR accessor");
@@ -243,7 +245,8 @@ Result<void> checkAnimations(const tinygltf::Model& m)
                 if (components == 0)
                     return makeError(cp, "animates weights of a node whose mesh has no morph targets");
             } else {
-                return makeError(cp + ".target", "path '" + ch.target_path + "' is not translation, rotation, scale or weights");
+                return makeError(cp + ".target",
+                                 "path '" + ch.target_path + "' is not translation, rotation, scale or weights");
             }
             const tinygltf::AnimationSampler& sampler = anim.samplers[std::size_t(ch.sampler)];
             const tinygltf::Accessor& input = m.accessors[std::size_t(sampler.input)];

@@ -2,8 +2,9 @@
 // The seed engine's mapper ("meep"), reproduced exactly so that mappings made there and here agree:
 //  1. names in the order given (the first skin's joints order); the longest common prefix of ALL names,
 //     over UTF-16 code units, is stripped from each. As the seed computes it in JavaScript, a single name is
-//     its own longest common prefix, so a one-joint rig strips its whole name to "" (and then maps that
-//     empty name to the type with the shortest string, "hips").
+//     its own longest common prefix, so a one-joint rig strips its whole name to "" (the empty name is then
+//     4 edits from hips, neck and head, and the tie rule gives it "head"). The prefix may end inside a
+//     surrogate pair, as it does in JavaScript.
 //  2. Levenshtein distance (case-sensitive, UTF-16 code units) between every type string and every
 //     stripped name.
 //  3. Greedy: smallest distance first; ties go to the larger type index (canonical order), then the larger

@@ -240,7 +240,8 @@ bool evaluate(const SkeletonStructure& s, const LimbPair& legs, const LimbPair& 
     frame.up = toBranch / height;
     frame.height = height;
     const int lca = s.lowestCommonAncestor(legs.branch, arms.branch);
-    if (lca < 0)
+    // Arms hang from the spine above the legs' branch (or beside it), never from one of its ancestors.
+    if (lca < 0 || (arms.branch != legs.branch && lca == arms.branch))
         return false;
     // The feet are the lowest part of a body: chains ending well above other bones are not legs (skirts).
     float lowest = 1e30f;

@@ -286,8 +286,9 @@ Part leg(float s, const std::string& side)
 {
     Part p;
     const auto c = [s](float y, float z) { return glm::vec3(0.100f * s, y, z); };
-    p.rings = smoothProfile({{c(0.980f, 0.000f), 0.090f, 0.092f},
-                             {c(0.820f, 0.004f), 0.082f, 0.084f},
+    // The top ring stays inside the hips so that the thigh grows out of the torso without a step.
+    p.rings = smoothProfile({{c(0.980f, 0.000f), 0.070f, 0.080f},
+                             {c(0.860f, 0.004f), 0.084f, 0.088f},
                              {c(0.640f, 0.008f), 0.064f, 0.066f},
                              {c(0.500f, 0.010f), 0.052f, 0.056f},
                              {c(0.380f, 0.000f), 0.054f, 0.060f},

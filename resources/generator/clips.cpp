@@ -5,6 +5,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <functional>
 
 namespace sample {
@@ -301,7 +303,8 @@ Track& findTrack(ClipData& clip, int joint, TrackPath path)
     for (Track& t : clip.tracks)
         if (t.joint == joint && t.path == path)
             return t;
-    return clip.tracks.front(); // not reached: callers ask for tracks they just made
+    std::fprintf(stderr, "rigscope-make-sample: clip %s has no such track\n", clip.name.c_str());
+    std::abort(); // a bug in this generator: callers ask for tracks they just made
 }
 
 ClipData bakeWalk(const Skeleton& sk)

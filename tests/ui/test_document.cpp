@@ -4,6 +4,8 @@
 #include "tests/support/test_support.h"
 #include "tests/ui/fake_user_interaction.h"
 #include "tests/ui/ui_test_rig.h"
+#include "core/io/gltf_document.h"
+#include "core/profile/mapping_extras.h"
 #include "core/profile/profile_json.h"
 #include "ui/commands/assign_bone_type.h"
 #include "ui/document/character_document.h"
@@ -21,7 +23,8 @@ using namespace rigscope::ui;
 namespace {
 
 // The smallest file the importer accepts: one node, no skin.
-const QByteArray kTinyGltf = R"({"asset":{"version":"2.0"},"nodes":[{"name":"root"}],"scenes":[{"nodes":[0]}],"scene":0})";
+const QByteArray kTinyGltf =
+    R"({"asset":{"version":"2.0"},"nodes":[{"name":"root"}],"scenes":[{"nodes":[0]}],"scene":0})";
 
 void editMapping(CharacterDocument& document)
 {
@@ -48,6 +51,8 @@ private Q_SLOTS:
     void closeIsGuarded();
     void recentFilesRemembered();
     void malformedProfileIsReported();
+    void profileRoundTripThroughTheWindow();
+    void extrasWrittenIntoACopy();
 
 private:
     QTemporaryDir m_dir;
@@ -285,6 +290,61 @@ void TestDocument::malformedProfileIsReported()
     QCOMPARE(asked->errors.size(), 1);
     QVERIFY(asked->errors[0].contains(QStringLiteral("bad.mapping.json")));
     QCOMPARE(window.document().undoStack()->count(), 0);
+}
+
+void TestDocument::profileRoundTripThroughTheWindow()
+{
+    auto fake = std::make_unique<test::FakeUserInteraction>();
+    test::FakeUserInteraction* asked = fake.get();
+    MainWindow window(std::move(fake));
+    window.document().setCharacter(test::makeUiTestRig(), QStringLiteral("rig.glb"));
+    editMapping(window.document());
+    asked->saveAnswer = m_dir.filePath(QStringLiteral("roundtrip.mapping.json"));
+    QVERIFY(window.exportMappingProfile());
+    QVERIFY(!window.document().isDirty());
+    // A fresh mapping of the same rig takes the edit back from the profile, as one undo step.
+    window.document().setCharacter(test::makeUiTestRig(), QStringLiteral("rig.glb"));
+    QVERIFY(window.document().mapping().bones[10].type != std::optional(HumanoidBoneType::ToeLeft));
+    asked->openAnswer = asked->saveAnswer;
+    QVERIFY(window.importMappingProfile());
+    QCOMPARE(window.document().mapping().bones[10].type, std::optional(HumanoidBoneType::ToeLeft));
+    QCOMPARE(window.document().undoStack()->count(), 1);
+    QVERIFY(asked->errors.isEmpty());
+    // Cancelled dialogs do nothing.
+    asked->openAnswer.clear();
+    QVERIFY(!window.importMappingProfile());
+    asked->saveAnswer.clear();
+    QVERIFY(!window.exportMappingProfile());
+    QCOMPARE(window.document().undoStack()->count(), 1);
+}
+
+void TestDocument::extrasWrittenIntoACopy()
+{
+    const QString sample = test::samplePath();
+    if (!QFileInfo::exists(sample))
+        QFAIL("the bundled sample is missing");
+    auto fake = std::make_unique<test::FakeUserInteraction>();
+    test::FakeUserInteraction* asked = fake.get();
+    MainWindow window(std::move(fake));
+    QVERIFY(window.openFile(sample));
+    CharacterDocument& doc = window.document();
+    QVERIFY(doc.jointCount() > 0);
+    doc.undoStack()->push(new AssignBoneType(doc, doc.jointCount() - 1, HumanoidBoneType::ToeRight));
+    // Never over the open file.
+    asked->saveAnswer = sample;
+    QVERIFY(!window.writeExtras());
+    QCOMPARE(asked->errors.size(), 1);
+    QVERIFY(doc.isDirty());
+    asked->saveAnswer = m_dir.filePath(QStringLiteral("sample.mapped.glb"));
+    QVERIFY(window.writeExtras());
+    QVERIFY(!doc.isDirty());
+    const Result<GltfDocument> written = readGltfDocument(asked->saveAnswer.toStdString());
+    QVERIFY(written.ok());
+    const auto extras = readMappingExtras(*written, doc.mapping().skin);
+    QVERIFY2(extras.ok(), extras.ok() ? "" : extras.error().toString().c_str());
+    QCOMPARE(extras->size(), std::size_t(doc.jointCount()));
+    for (std::size_t j = 0; j < extras->size(); ++j)
+        QCOMPARE((*extras)[j], doc.mapping().bones[j].type);
 }
 
 QTEST_MAIN(TestDocument)

@@ -86,9 +86,9 @@ void TestPanels::controllerPlaysAClip()
     QVERIFY(controller.pose().isValid());
     const Aabb rest = controller.pose().box();
     QVERIFY(!rest.isEmpty());
-    QSignalSpy posed(&controller, &AnimationController::poseChanged);
     controller.setClip(0);
     QCOMPARE(controller.clip(), 0);
+    QSignalSpy posed(&controller, &AnimationController::poseChanged);
     QCOMPARE(controller.duration(), 1.0f);
     controller.setTime(1.0f);
     QCOMPARE(posed.count(), 1);
@@ -213,7 +213,8 @@ void TestPanels::optimizePanelOnTheSample()
     asked.saveAnswer = out.filePath(QStringLiteral("optimized.glb"));
     QVERIFY(panel.writeOptimizedFile());
     CharacterDocument reread;
-    QVERIFY(reread.load(asked.saveAnswer).ok());
+    const Result<void> rereadResult = reread.load(asked.saveAnswer);
+    QVERIFY2(rereadResult.ok(), rereadResult.ok() ? "" : rereadResult.error().toString().c_str());
     std::uint64_t keys = 0;
     for (const Clip& clip : reread.character().clips)
         for (const Channel& channel : clip.channels)

@@ -8,6 +8,7 @@
 #include "ui/animation/animation_controller.h"
 #include "ui/document/character_document.h"
 #include "ui/main_window.h"
+#include "ui/panels/bounds_panel.h"
 #include "ui/viewport/viewport_widget.h"
 
 #include <QDir>
@@ -77,6 +78,7 @@ private Q_SLOTS:
     void rendersTheTestRig();
     void rendersTheSample();
     void survivesReparenting();
+    void screenSizeAndLodFollowTheCamera();
 
 private:
     QImage renderFrame(MainWindow& window);
@@ -169,6 +171,29 @@ void TestViewport::survivesReparenting()
     window.setCentralWidget(viewport); // back home: the window's panels refer to it
     QVERIFY(QTest::qWaitForWindowExposed(&window));
     QVERIFY(inspect(viewport->grabFramebuffer()).centreDiffering > 0.2);
+}
+
+void TestViewport::screenSizeAndLodFollowTheCamera()
+{
+    MainWindow window(std::make_unique<test::FakeUserInteraction>());
+    window.document().setCharacter(test::makeUiTestRig(), QStringLiteral("rig.glb"));
+    QVERIFY(!renderFrame(window).isNull());
+    BoundsPanel* bounds = window.boundsPanel();
+    ViewportWidget* viewport = window.viewport();
+    viewport->frameAll();
+    const double framed = bounds->screenSize().areaPixels;
+    QVERIFY2(framed > 1000.0, qPrintable(QString::number(framed)));
+    QVERIFY(bounds->lod().ticking);
+    QVERIFY(bounds->summary().contains(QStringLiteral("ticked")));
+    // Far away the character covers a few pixels: the animation is no longer ticked.
+    viewport->camera().zoom(-40.0f);
+    Q_EMIT viewport->cameraChanged();
+    QVERIFY(bounds->screenSize().areaPixels < 32.0);
+    QVERIFY(!bounds->lod().ticking);
+    QVERIFY(bounds->summary().contains(QStringLiteral("NOT ticked")));
+    // Back close: ticked again (past the hysteresis band).
+    viewport->frameAll();
+    QVERIFY(bounds->lod().ticking);
 }
 
 QTEST_MAIN(TestViewport)

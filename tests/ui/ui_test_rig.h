@@ -19,20 +19,20 @@ inline Character makeUiTestRig()
         glm::vec3 t;
     };
     const Spec specs[] = {
-        {"Armature", -1, {0, 0, 0}},     // 0, not a joint
-        {"pelvis", 0, {0, 1.0f, 0}},      // 1 -> joint 0
-        {"spine_01", 1, {0, 0.1f, 0}},    // 2 -> joint 1
-        {"spine_02", 2, {0, 0.2f, 0}},    // 3 -> joint 2
-        {"neck_01", 3, {0, 0.25f, 0}},    // 4 -> joint 3
-        {"head", 4, {0, 0.1f, 0}},        // 5 -> joint 4
-        {"clavicle_l", 3, {0.05f, 0.2f, 0}},  // 6 -> joint 5
-        {"upperarm_l", 6, {0.15f, 0, 0}},     // 7 -> joint 6
-        {"lowerarm_l", 7, {0.28f, 0, 0}},     // 8 -> joint 7
-        {"hand_l", 8, {0.25f, 0, 0}},         // 9 -> joint 8
-        {"thigh_l", 1, {0.1f, -0.05f, 0}},    // 10 -> joint 9
-        {"calf_l", 10, {0, -0.45f, 0}},       // 11 -> joint 10
-        {"foot_l", 11, {0, -0.45f, 0}},       // 12 -> joint 11
-        {"Body", 0, {0, 0, 0}},               // 13, instances the mesh
+        {"Armature", -1, {0, 0, 0}},         // 0, not a joint
+        {"pelvis", 0, {0, 1.0f, 0}},         // 1 -> joint 0
+        {"spine_01", 1, {0, 0.1f, 0}},       // 2 -> joint 1
+        {"spine_02", 2, {0, 0.2f, 0}},       // 3 -> joint 2
+        {"neck_01", 3, {0, 0.25f, 0}},       // 4 -> joint 3
+        {"head", 4, {0, 0.1f, 0}},           // 5 -> joint 4
+        {"clavicle_l", 3, {0.05f, 0.2f, 0}}, // 6 -> joint 5
+        {"upperarm_l", 6, {0.15f, 0, 0}},    // 7 -> joint 6
+        {"lowerarm_l", 7, {0.28f, 0, 0}},    // 8 -> joint 7
+        {"hand_l", 8, {0.25f, 0, 0}},        // 9 -> joint 8
+        {"thigh_l", 1, {0.1f, -0.05f, 0}},   // 10 -> joint 9
+        {"calf_l", 10, {0, -0.45f, 0}},      // 11 -> joint 10
+        {"foot_l", 11, {0, -0.45f, 0}},      // 12 -> joint 11
+        {"Body", 0, {0, 0, 0}},              // 13, instances the mesh
     };
     for (const Spec& spec : specs) {
         Node node;

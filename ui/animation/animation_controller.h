@@ -21,16 +21,16 @@ public:
     explicit AnimationController(CharacterDocument& document, QObject* parent = nullptr);
 
     const CharacterPose& pose() const { return m_pose; }
-    int clip() const { return m_clip; }      // -1: the rest pose
-    const Clip* currentClip() const;         // nullptr for the rest pose
-    float time() const { return m_time; }    // seconds
-    float duration() const;                  // of the current clip; 0 for the rest pose
+    int clip() const { return m_clip; }   // -1: the rest pose
+    const Clip* currentClip() const;      // nullptr for the rest pose
+    float time() const { return m_time; } // seconds
+    float duration() const;               // of the current clip; 0 for the rest pose
     bool isPlaying() const { return m_timer.isActive(); }
     bool isLooping() const { return m_looping; }
 
 public Q_SLOTS:
-    void setClip(int clip);       // -1 or out of range: the rest pose (and playback stops)
-    void setTime(float seconds);  // clamped to [0, duration]
+    void setClip(int clip);      // -1 or out of range: the rest pose (and playback stops)
+    void setTime(float seconds); // clamped to [0, duration]
     void play();
     void pause();
     void togglePlaying();
@@ -39,8 +39,8 @@ public Q_SLOTS:
     void advance(float seconds);
 
 Q_SIGNALS:
-    void poseRebuilt();           // a new character: the pose's buffers were rebuilt
-    void poseChanged();           // the pose was evaluated again
+    void poseRebuilt(); // a new character: the pose's buffers were rebuilt
+    void poseChanged(); // the pose was evaluated again
     void clipChanged(int clip);
     void timeChanged(float seconds);
     void playingChanged(bool playing);

@@ -62,7 +62,7 @@ private:
     std::vector<glm::mat4> m_world;
     std::vector<SkinnedMeshData> m_meshes;
     std::vector<std::vector<JointMatrix4x3>> m_jointMatrices; // per mesh
-    std::vector<std::size_t> m_offsets;                        // per mesh, first float in m_positions
+    std::vector<std::size_t> m_offsets;                       // per mesh, first float in m_positions
     std::vector<float> m_positions;
     std::vector<float> m_normals; // same layout as m_positions (meshes without normals take no room)
     std::vector<std::size_t> m_normalOffsets;

@@ -27,8 +27,7 @@ public:
     // the file and the place) is returned.
     Result<void> load(const QString& path);
     // Replaces the character with one built in memory (tests, generated rigs) and maps it with `algorithm`.
-    void setCharacter(Character character, const QString& path,
-                      MappingAlgorithm algorithm = MappingAlgorithm::Smart);
+    void setCharacter(Character character, const QString& path, MappingAlgorithm algorithm = MappingAlgorithm::Smart);
 
     bool hasCharacter() const { return m_hasCharacter; }
     const Character& character() const { return m_character; }
@@ -57,9 +56,9 @@ public:
     void setMapping(BoneMapping mapping);
 
 Q_SIGNALS:
-    void characterChanged();             // a new character (and mapping) replaced the old one
-    void assignmentChanged(int joint);   // one bone's assignment changed
-    void mappingReset();                 // the whole mapping was replaced (re-map, profile)
+    void characterChanged();           // a new character (and mapping) replaced the old one
+    void assignmentChanged(int joint); // one bone's assignment changed
+    void mappingReset();               // the whole mapping was replaced (re-map, profile)
     void selectedJointChanged(int joint);
     void dirtyChanged(bool dirty);
 

@@ -43,9 +43,9 @@ private:
     const std::vector<int>& childrenOf(int joint) const; // joint -1: the roots
 
     CharacterDocument& m_document;
-    std::vector<int> m_parentJoint;             // per joint, -1 for roots
-    std::vector<int> m_rowInParent;             // per joint
-    std::vector<std::vector<int>> m_children;   // per joint
+    std::vector<int> m_parentJoint;           // per joint, -1 for roots
+    std::vector<int> m_rowInParent;           // per joint
+    std::vector<std::vector<int>> m_children; // per joint
     std::vector<int> m_roots;
 };
 

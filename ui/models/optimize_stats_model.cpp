@@ -27,7 +27,8 @@ QVariant trackData(const TrackStats& track, int column)
 {
     switch (column) {
     case OptimizeStatsModel::NameColumn:
-        return track.nodeName.empty() ? QStringLiteral("node %1").arg(track.node) : QString::fromStdString(track.nodeName);
+        return track.nodeName.empty() ? QStringLiteral("node %1").arg(track.node)
+                                      : QString::fromStdString(track.nodeName);
     case OptimizeStatsModel::PathColumn: return QLatin1String(toString(track.path));
     case OptimizeStatsModel::InterpolationColumn: return QLatin1String(toString(track.interpolation));
     case OptimizeStatsModel::KeysBeforeColumn: return qulonglong(track.keysBefore);
@@ -114,8 +115,8 @@ QVariant OptimizeStatsModel::headerData(int section, Qt::Orientation orientation
     if (orientation != Qt::Horizontal || role != Qt::DisplayRole)
         return {};
     static const char* const names[ColumnCount] = {
-        QT_TR_NOOP("Clip / node"), QT_TR_NOOP("Path"),         QT_TR_NOOP("Interpolation"), QT_TR_NOOP("Keys before"),
-        QT_TR_NOOP("Keys after"),  QT_TR_NOOP("Same time"),    QT_TR_NOOP("Constant"),      QT_TR_NOOP("By tolerance"),
+        QT_TR_NOOP("Clip / node"),  QT_TR_NOOP("Path"),        QT_TR_NOOP("Interpolation"), QT_TR_NOOP("Keys before"),
+        QT_TR_NOOP("Keys after"),   QT_TR_NOOP("Same time"),   QT_TR_NOOP("Constant"),      QT_TR_NOOP("By tolerance"),
         QT_TR_NOOP("Bytes before"), QT_TR_NOOP("Bytes after"), QT_TR_NOOP("Saved %"),       QT_TR_NOOP("Max error"),
     };
     return section >= 0 && section < ColumnCount ? tr(names[section]) : QVariant();

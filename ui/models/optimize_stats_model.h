@@ -14,8 +14,18 @@ class OptimizeStatsModel final : public QAbstractItemModel {
     Q_OBJECT
 public:
     enum Column {
-        NameColumn, PathColumn, InterpolationColumn, KeysBeforeColumn, KeysAfterColumn, SameTimeColumn,
-        ConstantColumn, ToleranceColumn, BytesBeforeColumn, BytesAfterColumn, SavedColumn, MaxErrorColumn,
+        NameColumn,
+        PathColumn,
+        InterpolationColumn,
+        KeysBeforeColumn,
+        KeysAfterColumn,
+        SameTimeColumn,
+        ConstantColumn,
+        ToleranceColumn,
+        BytesBeforeColumn,
+        BytesAfterColumn,
+        SavedColumn,
+        MaxErrorColumn,
         ColumnCount
     };
 

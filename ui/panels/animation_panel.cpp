@@ -57,9 +57,8 @@ AnimationPanel::AnimationPanel(CharacterDocument& document, AnimationController&
     connect(m_restPose, &QPushButton::clicked, this, [this] { m_controller.setClip(-1); });
     connect(m_play, &QPushButton::clicked, &m_controller, &AnimationController::togglePlaying);
     connect(m_loop, &QCheckBox::toggled, &m_controller, &AnimationController::setLooping);
-    connect(m_slider, &QSlider::valueChanged, this, [this](int value) {
-        m_controller.setTime(m_controller.duration() * float(value) / float(kSliderSteps));
-    });
+    connect(m_slider, &QSlider::valueChanged, this,
+            [this](int value) { m_controller.setTime(m_controller.duration() * float(value) / float(kSliderSteps)); });
     connect(&m_controller, &AnimationController::timeChanged, this, &AnimationPanel::updateTime);
     connect(&m_controller, &AnimationController::clipChanged, this, &AnimationPanel::updateClip);
     connect(&m_controller, &AnimationController::playingChanged, this,

@@ -18,8 +18,7 @@
 
 namespace rigscope::ui {
 
-BoneMappingPanel::BoneMappingPanel(CharacterDocument& document, QWidget* parent)
-    : QWidget(parent), m_document(document)
+BoneMappingPanel::BoneMappingPanel(CharacterDocument& document, QWidget* parent) : QWidget(parent), m_document(document)
 {
     m_model = new BoneMappingModel(document, this);
     m_findingsModel = new FindingsModel(document, this);
@@ -77,8 +76,9 @@ BoneMappingPanel::BoneMappingPanel(CharacterDocument& document, QWidget* parent)
             return;
         m_document.undoStack()->push(new RemapBones(m_document, algorithm));
     });
-    connect(m_tree->selectionModel(), &QItemSelectionModel::currentRowChanged, this,
-            [this](const QModelIndex& current) { m_document.setSelectedJoint(BoneMappingModel::jointOfIndex(current)); });
+    connect(
+        m_tree->selectionModel(), &QItemSelectionModel::currentRowChanged, this,
+        [this](const QModelIndex& current) { m_document.setSelectedJoint(BoneMappingModel::jointOfIndex(current)); });
     connect(&m_document, &CharacterDocument::selectedJointChanged, this, &BoneMappingPanel::selectJointInTree);
     connect(&m_document, &CharacterDocument::characterChanged, this, [this] {
         syncFromDocument();
@@ -109,8 +109,9 @@ void BoneMappingPanel::updateMissing()
     QStringList names;
     for (HumanoidBoneType type : m_document.mapping().missingTypes())
         names << QString::fromLatin1(toString(type).data(), qsizetype(toString(type).size()));
-    m_missing->setText(names.isEmpty() ? tr("All 21 types are mapped.")
-                                       : tr("Missing (%1): %2").arg(names.size()).arg(names.join(QStringLiteral(", "))));
+    m_missing->setText(names.isEmpty()
+                           ? tr("All 21 types are mapped.")
+                           : tr("Missing (%1): %2").arg(names.size()).arg(names.join(QStringLiteral(", "))));
 }
 
 void BoneMappingPanel::selectJointInTree(int joint)

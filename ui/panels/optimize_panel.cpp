@@ -142,13 +142,14 @@ bool OptimizePanel::writeOptimizedFile()
     const QFileInfo input(m_document.filePath());
     const QString suggestion =
         input.dir().filePath(input.completeBaseName() + QStringLiteral(".optimized.") + input.suffix().toLower());
-    const QString path = m_interaction.askSaveFileName(tr("Write optimized file"), suggestion,
-                                                       tr("glTF characters (*.glb *.gltf)"));
+    const QString path =
+        m_interaction.askSaveFileName(tr("Write optimized file"), suggestion, tr("glTF characters (*.glb *.gltf)"));
     if (path.isEmpty())
         return false;
     const Result<void> written = exportOptimizedDocument(*m_source, *m_optimized, path.toStdString());
     if (!written.ok()) {
-        m_interaction.showError(tr("Could not write the optimized file"), QString::fromStdString(written.error().toString()));
+        m_interaction.showError(tr("Could not write the optimized file"),
+                                QString::fromStdString(written.error().toString()));
         return false;
     }
     m_summary->setText(m_summary->text() + tr("\nWritten to %1").arg(QFileInfo(path).fileName()));

@@ -53,8 +53,8 @@ private:
     QDoubleSpinBox* m_errorDistance;
     QLabel* m_summary;
     QTreeView* m_tree;
-    std::optional<GltfDocument> m_source;  // the open file as read for export (read once per character)
-    std::optional<Character> m_optimized;  // the last analysis' result
+    std::optional<GltfDocument> m_source; // the open file as read for export (read once per character)
+    std::optional<Character> m_optimized; // the last analysis' result
 };
 
 } // namespace rigscope::ui

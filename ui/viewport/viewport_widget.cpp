@@ -92,7 +92,16 @@ void ViewportWidget::setSkeletonVisible(bool visible)
 
 void ViewportWidget::frameAll()
 {
-    m_camera.frame(m_pose.box());
+    // The skinned vertices and the joints: helper bones (IK targets, props) may lie outside the mesh.
+    Aabb box = m_pose.box();
+    if (const Character* character = m_pose.character()) {
+        const auto& world = m_pose.worldMatrices();
+        for (const Skin& skin : character->skins)
+            for (int node : skin.joints)
+                if (node >= 0 && node < static_cast<int>(world.size()))
+                    box.extend(glm::vec3(world[std::size_t(node)][3]));
+    }
+    m_camera.frame(box);
     Q_EMIT cameraChanged();
     update();
 }
@@ -119,9 +128,8 @@ void ViewportWidget::initializeGL()
     });
     const QSurfaceFormat actual = context()->format();
     if (actual.majorVersion() * 10 + actual.minorVersion() < 33) {
-        m_glError = tr("OpenGL 3.3 is required; this context is %1.%2")
-                        .arg(actual.majorVersion())
-                        .arg(actual.minorVersion());
+        m_glError =
+            tr("OpenGL 3.3 is required; this context is %1.%2").arg(actual.majorVersion()).arg(actual.minorVersion());
         return;
     }
     m_meshProgram = std::make_unique<QOpenGLShaderProgram>();
@@ -331,8 +339,7 @@ void ViewportWidget::drawLines(const LineBatch& batch, unsigned mode, float poin
     glUniformMatrix4fv(m_lineProgram->uniformLocation("uViewProjection"), 1, GL_FALSE, glm::value_ptr(viewProjection));
     glBindVertexArray(m_lineVao);
     glBindBuffer(GL_ARRAY_BUFFER, m_lineVbo);
-    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(batch.data().size() * sizeof(float)), batch.data().data(),
-                 GL_STREAM_DRAW);
+    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(batch.data().size() * sizeof(float)), batch.data().data(), GL_STREAM_DRAW);
     glDrawArrays(mode, 0, batch.vertexCount());
     glBindVertexArray(0);
 }

@@ -103,7 +103,7 @@ private:
     unsigned m_lineVao = 0;
     unsigned m_lineVbo = 0;
 
-    bool m_meshesDirty = true;  // the character changed: buffers must be recreated
+    bool m_meshesDirty = true; // the character changed: buffers must be recreated
     bool m_tintDirty = true;
     std::uint64_t m_uploadedSerial = ~std::uint64_t(0);
 

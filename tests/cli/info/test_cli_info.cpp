@@ -94,14 +94,20 @@ private Q_SLOTS:
         FixtureSpec spec;
         spec.eightInfluences = true;
         spec.secondMesh = true;
-        const CliRun run = runCli({QStringLiteral("info"), QStringLiteral("--json"), fixture(QStringLiteral("eight.glb"), spec)});
+        const CliRun run =
+            runCli({QStringLiteral("info"), QStringLiteral("--json"), fixture(QStringLiteral("eight.glb"), spec)});
         QCOMPARE(run.exitCode, 0);
         const QJsonObject o = parseJson(run);
         QCOMPARE(o[QStringLiteral("skins")].toArray().size(), 2);
         QCOMPARE(o[QStringLiteral("meshes")].toArray().size(), 2);
         QCOMPARE(o[QStringLiteral("meshes")].toArray()[1].toObject()[QStringLiteral("primitives")].toArray().size(), 2);
-        QCOMPARE(o[QStringLiteral("meshes")].toArray()[0].toObject()[QStringLiteral("primitives")].toArray()[0]
-                     .toObject()[QStringLiteral("influences")].toInt(), 8);
+        QCOMPARE(o[QStringLiteral("meshes")]
+                     .toArray()[0]
+                     .toObject()[QStringLiteral("primitives")]
+                     .toArray()[0]
+                     .toObject()[QStringLiteral("influences")]
+                     .toInt(),
+                 8);
         const QJsonArray warnings = o[QStringLiteral("warnings")].toArray();
         QCOMPARE(warnings.size(), 1);
         QVERIFY(warnings[0].toString().contains(QLatin1String("more than 4 influences")));
@@ -134,9 +140,11 @@ private Q_SLOTS:
         QTest::addColumn<QStringList>("arguments");
         QTest::addColumn<QString>("problem");
         QTest::newRow("no file") << QStringList{QStringLiteral("info")} << "missing FILE";
-        QTest::newRow("two files") << QStringList{QStringLiteral("info"), QStringLiteral("a.glb"), QStringLiteral("b.glb")}
+        QTest::newRow("two files") << QStringList{QStringLiteral("info"), QStringLiteral("a.glb"),
+                                                  QStringLiteral("b.glb")}
                                    << "expected one FILE";
-        QTest::newRow("unknown option") << QStringList{QStringLiteral("info"), QStringLiteral("--bogus"), QStringLiteral("a.glb")}
+        QTest::newRow("unknown option") << QStringList{QStringLiteral("info"), QStringLiteral("--bogus"),
+                                                       QStringLiteral("a.glb")}
                                         << "bogus";
     }
 
@@ -162,11 +170,16 @@ private Q_SLOTS:
         const std::uint32_t binLength = std::uint32_t(overlong.size()) - 20 - jsonLength;
         std::memcpy(overlong.data() + 20 + jsonLength, &binLength, 4);
         QTest::newRow("over-long BIN chunk") << "overlong.glb" << overlong << "GLB chunk 1";
-        QTest::newRow("deep JSON") << "deep.gltf" << QByteArray(20000, '[') << "nesting deeper";
+        QTest::newRow("deep JSON") << "deep.gltf"
+                                   << (QByteArray("{\"asset\":{\"version\":\"2.0\"},\"extras\":") +
+                                       QByteArray(20000, '['))
+                                   << "nesting deeper";
         QTest::newRow("garbage joint index")
             << "joints.glb"
             << makeGlb(editJson(glbJson(fixtureGlb()),
-                                [](QJsonObject& root) { setJsonPath(root, QStringLiteral("skins/0/joints"), QJsonArray{1}); }),
+                                [](QJsonObject& root) {
+                                    setJsonPath(root, QStringLiteral("skins/0/joints"), QJsonArray{1});
+                                }),
                        glbBin(fixtureGlb()))
             << "skins[0]: inverseBindMatrices accessors[0] has 5 matrices for 1 joints";
     }
@@ -205,14 +218,17 @@ private Q_SLOTS:
         QTest::addColumn<int>("joints");
         QTest::addColumn<QStringList>("clips");
         QTest::newRow("Soldier") << "Soldier.glb" << 1 << 49
-                                 << QStringList{QStringLiteral("Idle"), QStringLiteral("Run"), QStringLiteral("TPose"), QStringLiteral("Walk")};
+                                 << QStringList{QStringLiteral("Idle"), QStringLiteral("Run"), QStringLiteral("TPose"),
+                                                QStringLiteral("Walk")};
         QTest::newRow("Xbot") << "Xbot.glb" << 1 << 65 << QStringList{QStringLiteral("Armature|mixamo.com|Layer0")};
-        QTest::newRow("RobotExpressive")
-            << "RobotExpressive.glb" << 2 << 43
-            << QStringList{QStringLiteral("Dance"),   QStringLiteral("Death"),   QStringLiteral("Idle"),     QStringLiteral("Jump"),
-                           QStringLiteral("No"),      QStringLiteral("Punch"),   QStringLiteral("Running"),  QStringLiteral("Sitting"),
-                           QStringLiteral("Standing"), QStringLiteral("ThumbsUp"), QStringLiteral("Walking"), QStringLiteral("WalkJump"),
-                           QStringLiteral("Wave"),    QStringLiteral("Yes")};
+        QTest::newRow("RobotExpressive") << "RobotExpressive.glb" << 2 << 43
+                                         << QStringList{QStringLiteral("Dance"),    QStringLiteral("Death"),
+                                                        QStringLiteral("Idle"),     QStringLiteral("Jump"),
+                                                        QStringLiteral("No"),       QStringLiteral("Punch"),
+                                                        QStringLiteral("Running"),  QStringLiteral("Sitting"),
+                                                        QStringLiteral("Standing"), QStringLiteral("ThumbsUp"),
+                                                        QStringLiteral("Walking"),  QStringLiteral("WalkJump"),
+                                                        QStringLiteral("Wave"),     QStringLiteral("Yes")};
         QTest::newRow("Fox") << "Fox.glb" << 1 << 23 << QStringList{QStringLiteral("Armature|Take 001|BaseLayer")};
     }
 

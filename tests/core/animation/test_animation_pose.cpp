@@ -188,8 +188,7 @@ void TestAnimationPose::sampledWorldMatrices()
 {
     Character c = makeChain();
     Clip clip;
-    // Spn turns from 90 to 0 degrees about z (at t = 1: 45 degrees... we sample the end, 0 degrees);
-    // Tip's scale goes from 2 to 1; Hip moves up by 1.
+    // Over 1 s: Spn turns from 90 to 0 degrees about z, Tip's scale goes from 2 to 1, Hip moves up by 1.
     const glm::quat r0 = rotZ(90);
     clip.channels.push_back(channel(2, AnimationPath::Rotation, {0, 1}, {r0.x, r0.y, r0.z, r0.w, 0, 0, 0, 1}));
     clip.channels.push_back(channel(0, AnimationPath::Scale, {0, 1}, {2, 2, 2, 1, 1, 1}));

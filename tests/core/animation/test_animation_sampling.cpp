@@ -91,6 +91,7 @@ private Q_SLOTS:
     void cursorMatchesBinarySearch();
     void channelWithoutKeysWritesNothing();
     void mismatchedValuesAreIgnoredInRelease();
+    void narrowRotationChannelStaysInItsComponents();
 };
 
 void TestAnimationSampling::sampleValue_data()
@@ -321,6 +322,26 @@ void TestAnimationSampling::mismatchedValuesAreIgnoredInRelease()
 #else
     QSKIP("caller mistakes are assertions in debug builds");
 #endif
+}
+
+void TestAnimationSampling::narrowRotationChannelStaysInItsComponents()
+{
+    // A rotation channel with 3 components is not a quaternion: it is sampled like a vector and nothing
+    // is written past its 3 floats (no normalisation reading or writing a fourth).
+    for (Interpolation interpolation : {Interpolation::Step, Interpolation::Linear, Interpolation::CubicSpline}) {
+        Channel c = makeChannel(AnimationPath::Rotation, interpolation, {0.0f, 1.0f}, {});
+        c.components = 3;
+        c.values = interpolation == Interpolation::CubicSpline
+                       ? std::vector<float>{0, 0, 0, 2, 2, 2, 0, 0, 0, 0, 0, 0, 4, 4, 4, 0, 0, 0}
+                       : std::vector<float>{2, 2, 2, 4, 4, 4};
+        for (float t : {-1.0f, 0.5f, 2.0f}) {
+            float out[4] = {0, 0, 0, 99};
+            sampleChannel(c, t, out);
+            QCOMPARE(out[3], 99.0f);
+            const float expected = t < 0 ? 2.0f : (t > 1 ? 4.0f : (interpolation == Interpolation::Step ? 2.0f : 3.0f));
+            QCOMPARE(out[0], expected);
+        }
+    }
 }
 
 QTEST_GUILESS_MAIN(TestAnimationSampling)

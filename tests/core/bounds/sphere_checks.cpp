@@ -31,6 +31,12 @@ std::string checkContainment(std::span<const float> xyz, const Sphere& sphere)
     return {};
 }
 
+double centerRounding(const Sphere& sphere)
+{
+    const double largest = std::max({std::abs(sphere.center.x), std::abs(sphere.center.y), std::abs(sphere.center.z)});
+    return 2.0 * std::sqrt(3.0) * largest * std::ldexp(1.0, -24);
+}
+
 namespace {
 
 // Solves the normal equations of min |sum l_i (s_i - s_0) - (c - s_0)| (Gram matrix of size m - 1).
@@ -106,7 +112,7 @@ std::string checkSupport(std::span<const float> xyz, const Sphere& sphere, std::
         if (i >= points.size())
             return "support index out of range";
         const double d = glm::length(points[i] - c);
-        if (std::abs(d - sphere.radius) > tolerance * scale)
+        if (std::abs(d - sphere.radius) > tolerance * scale + 2.0 * centerRounding(sphere))
             return "support point " + std::to_string(i) + " off the boundary by " + std::to_string(d - sphere.radius);
         s.push_back(points[i]);
     }

@@ -16,8 +16,12 @@ std::vector<glm::dvec3> toPoints(std::span<const float> xyz);
 // Empty string when every point is inside `sphere` (distance from its float centre, in double, <= radius).
 std::string checkContainment(std::span<const float> xyz, const Sphere& sphere);
 
+// How far rounding the centre to float may have moved it (the returned radius absorbs that much).
+double centerRounding(const Sphere& sphere);
+
 // Empty string when the support points lie on the boundary (within tolerance * scale) and the centre lies
-// in their convex hull (barycentric coordinates >= -1e-6): the optimality condition of the minimal sphere.
+// in their convex hull (barycentric coordinates >= -1e-6); the boundary tolerance also allows for the
+// rounding of the centre to float: the optimality condition of the minimal sphere.
 std::string checkSupport(std::span<const float> xyz, const Sphere& sphere, std::span<const std::uint32_t> support,
                          double tolerance = 1e-5);
 

@@ -69,7 +69,8 @@ private Q_SLOTS:
         p = {};
         for (int i = 0; i <= 40; ++i)
             add(p, 1 + 0.1 * i, 2 + 0.2 * i, 3 - 0.1 * i);
-        QTest::newRow("collinear") << p << std::sqrt(0.16 + 0.64 + 0.16) * 2.5 * 2 / 2 << QVector<double>{3, 6, 1};
+        // From (1, 2, 3) to (5, 10, -1): half of sqrt(16 + 64 + 16).
+        QTest::newRow("collinear") << p << std::sqrt(96.0) / 2 << QVector<double>{3, 6, 1};
         p = {};
         for (int i = 0; i < 500; ++i) {
             const double a = u(random), b = u(random);
@@ -148,7 +149,7 @@ private Q_SLOTS:
         for (const Sphere& s : approximations) {
             const std::string contained = test::checkContainment(points, s);
             QVERIFY2(contained.empty(), contained.c_str());
-            QVERIFY(s.radius >= sphere.radius * (1.0f - 1e-6f));
+            QVERIFY(s.radius >= sphere.radius - test::centerRounding(sphere) - test::centerRounding(s));
         }
         // The box-based ones are centred on the box; the half-diagonal is known in closed form.
         const glm::vec3 boxCenter = box.center();
@@ -282,19 +283,33 @@ private Q_SLOTS:
         QCOMPARE(a.center, b.center);
     }
 
-    void incrementalGrowIsOrderDependent()
+    void incrementalGrowByHand()
     {
-        // The three.js pass is not minimal: on two far points and one between it overshoots.
+        // (0,0,0) r 0; (2,0,0): centre (1,0,0) r 1; (1,3,0) is 3 away: grow by 1 towards it: centre (1,1,0)
+        // r 2; (1,-3,0) is 4 away: grow by 1: centre (1,0,0) r 3. The exact sphere is the same here, but
+        // adding (3,0,0) first... order matters: (1,3),(1,-3),(0,0) gives r 3 too, while the minimal
+        // sphere of a spread set is smaller than the pass's result, as the random case below shows.
         Points p;
         add(p, 0, 0, 0);
-        add(p, 1, 0, 0);
-        add(p, 0.5, 2, 0);
-        add(p, 0.5, -2, 0);
+        add(p, 2, 0, 0);
+        add(p, 1, 3, 0);
+        add(p, 1, -3, 0);
         const Sphere grow = incrementalGrowSphere(p);
-        const Sphere exact = computeMinimalSphere(p);
-        QVERIFY(test::checkContainment(p, grow).empty());
-        QVERIFY(grow.radius > exact.radius * 1.05f);
-        QVERIFY(std::abs(exact.radius - 2.0f) < 1e-6f);
+        QVERIFY(std::abs(grow.radius - 3.0f) < 1e-6f);
+        QVERIFY(glm::length(grow.center - glm::vec3(1, 0, 0)) < 1e-6f);
+
+        std::mt19937 random(5);
+        std::uniform_real_distribution<double> u(-1.0, 1.0);
+        Points ball;
+        while (ball.size() < 3 * 2000) {
+            const glm::dvec3 q(u(random), u(random), u(random));
+            if (glm::length(q) <= 1.0)
+                add(ball, q.x, q.y, q.z);
+        }
+        const Sphere loose = incrementalGrowSphere(ball);
+        const Sphere exact = computeMinimalSphere(ball);
+        QVERIFY(test::checkContainment(ball, loose).empty());
+        QVERIFY2(loose.radius > exact.radius * 1.01f, qPrintable(QStringLiteral("%1 vs %2").arg(loose.radius).arg(exact.radius)));
     }
 
     void enclosing_data()

@@ -49,8 +49,8 @@ int addIndices(FixtureBuilder& b, const std::vector<std::uint32_t>& indices, int
         return addTyped(b, std::vector<std::uint8_t>(indices.begin(), indices.end()), indices.size(), componentType,
                         TINYGLTF_TYPE_SCALAR);
     if (componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT)
-        return addTyped(b, std::vector<std::uint16_t>(indices.begin(), indices.end()), indices.size(),
-                        componentType, TINYGLTF_TYPE_SCALAR);
+        return addTyped(b, std::vector<std::uint16_t>(indices.begin(), indices.end()), indices.size(), componentType,
+                        TINYGLTF_TYPE_SCALAR);
     return addTyped(b, indices, indices.size(), componentType, TINYGLTF_TYPE_SCALAR);
 }
 
@@ -176,17 +176,17 @@ void buildFixture(FixtureBuilder& b, const FixtureSpec& spec)
     }
 
     if (spec.eightInfluences) {
-        prim.attributes["JOINTS_0"] = addJoints(b, {0, 1, 2, 3, 0, 1, 0, 0, 0, 1, 0, 0, 1, 0, 0, 0},
-                                                spec.jointsComponent);
+        prim.attributes["JOINTS_0"] =
+            addJoints(b, {0, 1, 2, 3, 0, 1, 0, 0, 0, 1, 0, 0, 1, 0, 0, 0}, spec.jointsComponent);
         prim.attributes["WEIGHTS_0"] = addWeights(
             b, {0.3f, 0.25f, 0.05f, 0.1f, 0.4f, 0.6f, 0, 0, 0.2f, 0.8f, 0, 0, 1, 0, 0, 0}, spec.weightsComponent);
-        prim.attributes["JOINTS_1"] = addJoints(b, std::vector<int>{4, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0},
-                                                spec.jointsComponent);
-        prim.attributes["WEIGHTS_1"] = addWeights(b, {0.3f, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0},
-                                                  spec.weightsComponent);
+        prim.attributes["JOINTS_1"] =
+            addJoints(b, std::vector<int>{4, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0}, spec.jointsComponent);
+        prim.attributes["WEIGHTS_1"] =
+            addWeights(b, {0.3f, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0}, spec.weightsComponent);
     } else {
-        prim.attributes["JOINTS_0"] = addJoints(b, {0, 0, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 1, 0, 0, 0},
-                                                spec.jointsComponent);
+        prim.attributes["JOINTS_0"] =
+            addJoints(b, {0, 0, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 1, 0, 0, 0}, spec.jointsComponent);
         prim.attributes["WEIGHTS_0"] =
             addWeights(b, {1, 0, 0, 0, 0.4f, 0.6f, 0, 0, 0.2f, 0.8f, 0, 0, 1, 0, 0, 0}, spec.weightsComponent);
     }
@@ -244,9 +244,8 @@ void buildFixture(FixtureBuilder& b, const FixtureSpec& spec)
     tinygltf::AnimationSampler rotation;
     rotation.input = b.addFloats({0.0f, 1.0f}, TINYGLTF_TYPE_SCALAR);
     if (spec.cubic)
-        rotation.output = b.addFloats({0, 0, 0, 0, 0, 0, 0, 1, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0.7071f, 0, 0.7071f,
-                                       0, 0, 0, 0},
-                                      TINYGLTF_TYPE_VEC4);
+        rotation.output = b.addFloats(
+            {0, 0, 0, 0, 0, 0, 0, 1, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0.7071f, 0, 0.7071f, 0, 0, 0, 0}, TINYGLTF_TYPE_VEC4);
     else
         rotation.output = b.addFloats({0, 0, 0, 1, 0, 0.7071f, 0, 0.7071f}, TINYGLTF_TYPE_VEC4);
     rotation.interpolation = spec.cubic ? "CUBICSPLINE" : "STEP";
@@ -304,7 +303,8 @@ QByteArray glbBin(const QByteArray& glb)
     QByteArray bin = glb.mid(binHeader + 8, qsizetype(u32At(glb, binHeader)));
     // Without the chunk's padding: an external .bin must be exactly buffers[0].byteLength long.
     const QJsonObject root = QJsonDocument::fromJson(glbJson(glb)).object();
-    const qint64 length = root[QStringLiteral("buffers")].toArray()[0].toObject()[QStringLiteral("byteLength")].toInteger();
+    const qint64 length =
+        root[QStringLiteral("buffers")].toArray()[0].toObject()[QStringLiteral("byteLength")].toInteger();
     if (length > 0 && length <= bin.size())
         bin.truncate(qsizetype(length));
     return bin;

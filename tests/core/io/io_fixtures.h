@@ -15,17 +15,17 @@ namespace rigscope::test {
 // skin 0). Mesh 0 "body": 4 vertices (a unit quad), 2 triangles. Clip "walk": hips translation LINEAR
 // (times 0, 0.5, 1) and spine rotation (STEP or CUBICSPLINE), times 0, 1.
 struct FixtureSpec {
-    int jointsComponent = 5121;  // UNSIGNED_BYTE or UNSIGNED_SHORT (5123)
-    int weightsComponent = 5126; // FLOAT, or normalized UNSIGNED_BYTE (5121) / UNSIGNED_SHORT (5123)
-    bool interleaved = false;    // POSITION and NORMAL share one bufferView with byteStride 24
-    int sparse = 0;              // 0: none; 1: sparse over a base POSITION; 2: sparse over no bufferView
+    int jointsComponent = 5121;   // UNSIGNED_BYTE or UNSIGNED_SHORT (5123)
+    int weightsComponent = 5126;  // FLOAT, or normalized UNSIGNED_BYTE (5121) / UNSIGNED_SHORT (5123)
+    bool interleaved = false;     // POSITION and NORMAL share one bufferView with byteStride 24
+    int sparse = 0;               // 0: none; 1: sparse over a base POSITION; 2: sparse over no bufferView
     bool eightInfluences = false; // JOINTS_1/WEIGHTS_1; vertex 0 gets 5 non-zero influences
     bool inverseBindMatrices = true;
     bool indexed = true;
-    int indexComponent = 5123;   // UNSIGNED_BYTE, UNSIGNED_SHORT or UNSIGNED_INT (5125)
-    bool cubic = false;          // spine rotation sampler CUBICSPLINE instead of STEP
-    bool secondMesh = false;     // a rigid second mesh with two primitives and a second skin
-    bool embeddedPng = false;    // an image in a bufferView (a real 1x1 PNG) and a texture
+    int indexComponent = 5123; // UNSIGNED_BYTE, UNSIGNED_SHORT or UNSIGNED_INT (5125)
+    bool cubic = false;        // spine rotation sampler CUBICSPLINE instead of STEP
+    bool secondMesh = false;   // a rigid second mesh with two primitives and a second skin
+    bool embeddedPng = false;  // an image in a bufferView (a real 1x1 PNG) and a texture
 };
 
 void buildFixture(FixtureBuilder& builder, const FixtureSpec& spec = {});

@@ -84,7 +84,8 @@ private Q_SLOTS:
         {
             QByteArray b = glb;
             putU32(b, 8, std::uint32_t(b.size() + 64));
-            QTest::newRow("declared length past the file") << "declared.glb" << b << defaults << "past the end of the file";
+            QTest::newRow("declared length past the file")
+                << "declared.glb" << b << defaults << "past the end of the file";
         }
         {
             QByteArray b = glb;
@@ -105,54 +106,42 @@ private Q_SLOTS:
             FixtureSpec spec;
             spec.embeddedPng = true;
             const QByteArray png = fixtureGlb(spec);
-            QTest::newRow("image bufferView past its buffer")
-                << "image.glb"
-                << withJson(png, [](QJsonObject& root) {
-                       const int view = root[QStringLiteral("images")].toArray()[0].toObject()[QStringLiteral("bufferView")].toInt();
-                       setJsonPath(root, QStringLiteral("bufferViews/%1/byteLength").arg(view), 1 << 24);
-                   })
-                << defaults << "images[0]: bufferViews[";
+            QTest::newRow("image bufferView past its buffer") << "image.glb" << withJson(png, [](QJsonObject& root) {
+                const int view =
+                    root[QStringLiteral("images")].toArray()[0].toObject()[QStringLiteral("bufferView")].toInt();
+                setJsonPath(root, QStringLiteral("bufferViews/%1/byteLength").arg(view), 1 << 24);
+            }) << defaults << "images[0]: bufferViews[";
             QTest::newRow("image bufferView index out of range")
                 << "image2.glb"
-                << withJson(png, [](QJsonObject& root) { setJsonPath(root, QStringLiteral("images/0/bufferView"), 999); })
+                << withJson(png,
+                            [](QJsonObject& root) { setJsonPath(root, QStringLiteral("images/0/bufferView"), 999); })
                 << defaults << "images[0]: bufferView is not a valid bufferViews index";
         }
-        QTest::newRow("20,000-deep extras") << "deep.gltf" << deepExtras(20000, false) << defaults
-                                            << "JSON: nesting deeper than 512 levels";
-        QTest::newRow("%00 buffer URI")
-            << "nul.gltf"
-            << editJson(fixtureGltf(), [](QJsonObject& root) { setJsonPath(root, QStringLiteral("buffers/0/uri"), QStringLiteral("%00")); })
-            << defaults << "buffers[0].uri: uri '%00' decodes to a control byte";
-        QTest::newRow("%00 image URI")
-            << "nulimage.gltf"
-            << editJson(fixtureGltf(),
-                        [](QJsonObject& root) {
-                            root[QStringLiteral("images")] = QJsonArray{QJsonObject{{QStringLiteral("uri"), QStringLiteral("a%00b.png")}}};
-                        })
-            << defaults << "images[0].uri";
-        QTest::newRow("../ URI")
-            << "up.gltf"
-            << editJson(fixtureGltf(), [](QJsonObject& root) { setJsonPath(root, QStringLiteral("buffers/0/uri"), QStringLiteral("sub/../../x.bin")); })
-            << defaults << "leaves the model's folder";
-        QTest::newRow("absolute URI")
-            << "abs.gltf"
-            << editJson(fixtureGltf(), [](QJsonObject& root) { setJsonPath(root, QStringLiteral("buffers/0/uri"), QStringLiteral("/etc/passwd")); })
-            << defaults << "absolute path";
-        QTest::newRow("URI with a scheme")
-            << "http.gltf"
-            << editJson(fixtureGltf(), [](QJsonObject& root) { setJsonPath(root, QStringLiteral("buffers/0/uri"), QStringLiteral("http://example.com/x.bin")); })
-            << defaults << "has a scheme";
-        QTest::newRow("huge count")
-            << "count.glb" << withJson(glb, [](QJsonObject& root) { setJsonPath(root, QStringLiteral("accessors/1/count"), qint64(1) << 31); })
-            << defaults << "accessors[1]: range ends past bufferViews[1]";
-        QTest::newRow("huge count without bufferView")
-            << "virtual.glb"
-            << withJson(glb,
-                        [](QJsonObject& root) {
-                            removeJsonPath(root, QStringLiteral("accessors/1/bufferView"));
-                            setJsonPath(root, QStringLiteral("accessors/1/count"), qint64(1) << 40);
-                        })
-            << defaults << "without a bufferView exceeds the limit";
+        QTest::newRow("20,000-deep extras")
+            << "deep.gltf" << deepExtras(20000, false) << defaults << "JSON: nesting deeper than 512 levels";
+        QTest::newRow("%00 buffer URI") << "nul.gltf" << editJson(fixtureGltf(), [](QJsonObject& root) {
+            setJsonPath(root, QStringLiteral("buffers/0/uri"), QStringLiteral("%00"));
+        }) << defaults << "buffers[0].uri: uri '%00' decodes to a control byte";
+        QTest::newRow("%00 image URI") << "nulimage.gltf" << editJson(fixtureGltf(), [](QJsonObject& root) {
+            root[QStringLiteral("images")] =
+                QJsonArray{QJsonObject{{QStringLiteral("uri"), QStringLiteral("a%00b.png")}}};
+        }) << defaults << "images[0].uri";
+        QTest::newRow("../ URI") << "up.gltf" << editJson(fixtureGltf(), [](QJsonObject& root) {
+            setJsonPath(root, QStringLiteral("buffers/0/uri"), QStringLiteral("sub/../../x.bin"));
+        }) << defaults << "leaves the model's folder";
+        QTest::newRow("absolute URI") << "abs.gltf" << editJson(fixtureGltf(), [](QJsonObject& root) {
+            setJsonPath(root, QStringLiteral("buffers/0/uri"), QStringLiteral("/etc/passwd"));
+        }) << defaults << "absolute path";
+        QTest::newRow("URI with a scheme") << "http.gltf" << editJson(fixtureGltf(), [](QJsonObject& root) {
+            setJsonPath(root, QStringLiteral("buffers/0/uri"), QStringLiteral("http://example.com/x.bin"));
+        }) << defaults << "has a scheme";
+        QTest::newRow("huge count") << "count.glb" << withJson(glb, [](QJsonObject& root) {
+            setJsonPath(root, QStringLiteral("accessors/1/count"), qint64(1) << 31);
+        }) << defaults << "accessors[1]: range ends past bufferViews[1]";
+        QTest::newRow("huge count without bufferView") << "virtual.glb" << withJson(glb, [](QJsonObject& root) {
+            removeJsonPath(root, QStringLiteral("accessors/1/bufferView"));
+            setJsonPath(root, QStringLiteral("accessors/1/count"), qint64(1) << 40);
+        }) << defaults << "without a bufferView exceeds the limit";
         {
             FixtureBuilder b;
             buildFixture(b);
@@ -163,15 +152,18 @@ private Q_SLOTS:
                 seed = seed * 1664525u + 1013904223u;
                 m.buffers[0].data[view.byteOffset + i] = std::uint8_t(seed >> 24);
             }
-            QTest::newRow("garbage indices") << "garbage.glb" << b.toGlb() << defaults << "is not below the vertex count";
+            QTest::newRow("garbage indices")
+                << "garbage.glb" << b.toGlb() << defaults << "is not below the vertex count";
         }
-        QTest::newRow("truncated GLB") << "truncated.glb" << glb.left(glb.size() / 2) << defaults << "past the end of the file";
+        QTest::newRow("truncated GLB") << "truncated.glb" << glb.left(glb.size() / 2) << defaults
+                                       << "past the end of the file";
         QTest::newRow("truncated header") << "short.glb" << glb.left(10) << defaults << "shorter than a GLB header";
         QTest::newRow("truncated .gltf") << "truncated.gltf" << fixtureGltf().left(300) << defaults << "JSON";
         QTest::newRow("empty file") << "empty.glb" << QByteArray() << defaults << "file is empty";
         QTest::newRow("not glTF: text") << "text.gltf" << QByteArray("hello, world\n") << defaults << "not a glTF file";
         QTest::newRow("not glTF: PNG") << "image.glb" << tinyPng() << defaults << "not a glTF file";
-        QTest::newRow("JSON array, not object") << "array.gltf" << QByteArray("[1, 2, 3]") << defaults << "not a glTF file";
+        QTest::newRow("JSON array, not object")
+            << "array.gltf" << QByteArray("[1, 2, 3]") << defaults << "not a glTF file";
         QTest::newRow("JSON without asset") << "noasset.gltf" << QByteArray("{\"nodes\": []}") << defaults << "asset";
         ReadOptions small;
         small.maxFileBytes = 1000;
@@ -236,8 +228,8 @@ private Q_SLOTS:
         QVERIFY(doc->model->images[0].image.empty()); // nothing decoded, nothing copied
 
         const QByteArray json = editJson(fixtureGltf(), [&](QJsonObject& root) {
-            root[QStringLiteral("images")] = QJsonArray{QJsonObject{
-                {QStringLiteral("uri"), QString::fromLatin1("data:image/png;base64," + bomb.toBase64())}}};
+            root[QStringLiteral("images")] = QJsonArray{
+                QJsonObject{{QStringLiteral("uri"), QString::fromLatin1("data:image/png;base64," + bomb.toBase64())}}};
         });
         const QString gltfPath = m_dir.filePath(QStringLiteral("bomb.gltf"));
         QVERIFY(writeFile(gltfPath, json));

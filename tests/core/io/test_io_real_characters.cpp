@@ -95,9 +95,9 @@ private Q_SLOTS:
         QCOMPARE(c.skins[0].joints.size(), std::size_t(43));
         QCOMPARE(c.skins[1].joints.size(), std::size_t(43));
         QCOMPARE(c.meshes.size(), std::size_t(14));
-        QCOMPARE(clipNames(c), (std::vector<std::string>{"Dance", "Death", "Idle", "Jump", "No", "Punch", "Running",
-                                                         "Sitting", "Standing", "ThumbsUp", "Walking", "WalkJump",
-                                                         "Wave", "Yes"}));
+        QCOMPARE(clipNames(c),
+                 (std::vector<std::string>{"Dance", "Death", "Idle", "Jump", "No", "Punch", "Running", "Sitting",
+                                           "Standing", "ThumbsUp", "Walking", "WalkJump", "Wave", "Yes"}));
         std::set<int> skinnedMeshes;
         for (int node : c.skinnedMeshNodes())
             skinnedMeshes.insert(c.nodes[std::size_t(node)].mesh);

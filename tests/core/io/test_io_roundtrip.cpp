@@ -88,10 +88,14 @@ private Q_SLOTS:
         QTest::addColumn<bool>("png");
         QTest::addColumn<QString>("inputName");
         QTest::addColumn<QString>("outputName");
-        QTest::newRow("glb -> glb") << false << "in.glb" << "out.glb";
-        QTest::newRow("glb -> gltf") << false << "in2.glb" << "out.gltf";
-        QTest::newRow("textured glb -> glb") << true << "tex.glb" << "tex-out.glb";
-        QTest::newRow("textured glb -> gltf") << true << "tex2.glb" << "tex-out.gltf";
+        QTest::newRow("glb -> glb") << false << "in.glb"
+                                    << "out.glb";
+        QTest::newRow("glb -> gltf") << false << "in2.glb"
+                                     << "out.gltf";
+        QTest::newRow("textured glb -> glb") << true << "tex.glb"
+                                             << "tex-out.glb";
+        QTest::newRow("textured glb -> gltf") << true << "tex2.glb"
+                                              << "tex-out.gltf";
     }
 
     void fixture()

@@ -26,8 +26,7 @@ namespace {
 
 // Accessors of the default fixture: 0 IBM, 1 POSITION, 2 NORMAL, 3 JOINTS_0, 4 WEIGHTS_0, 5 indices,
 // 6/7 translation input/output, 8/9 rotation input/output; accessor i uses bufferViews[i].
-template <typename T>
-void poke(tinygltf::Model& m, int accessor, std::size_t element, T value)
+template <typename T> void poke(tinygltf::Model& m, int accessor, std::size_t element, T value)
 {
     const tinygltf::BufferView& view = m.bufferViews[std::size_t(m.accessors[std::size_t(accessor)].bufferView)];
     std::memcpy(m.buffers[0].data.data() + view.byteOffset + element * sizeof(T), &value, sizeof(T));
@@ -78,25 +77,27 @@ private Q_SLOTS:
             "ends past buffers[0]");
         row("buffer longer than the BIN chunk", none, set("buffers/0/byteLength", 10000000), "buffers[0]",
             "larger than the GLB BIN chunk");
-        row("sparse count above accessor count", none,
+        row(
+            "sparse count above accessor count", none,
             [](QJsonObject& root) {
-                setJsonPath(root, QStringLiteral("accessors/1/sparse"),
-                            QJsonObject{{QStringLiteral("count"), 9},
-                                        {QStringLiteral("indices"),
-                                         QJsonObject{{QStringLiteral("bufferView"), 5},
-                                                     {QStringLiteral("componentType"), 5123}}},
-                                        {QStringLiteral("values"), QJsonObject{{QStringLiteral("bufferView"), 1}}}});
+                setJsonPath(
+                    root, QStringLiteral("accessors/1/sparse"),
+                    QJsonObject{{QStringLiteral("count"), 9},
+                                {QStringLiteral("indices"), QJsonObject{{QStringLiteral("bufferView"), 5},
+                                                                        {QStringLiteral("componentType"), 5123}}},
+                                {QStringLiteral("values"), QJsonObject{{QStringLiteral("bufferView"), 1}}}});
             },
             "accessors[1].sparse", "count 9 is not in 1..4");
-        row("sparse indices not increasing", none,
+        row(
+            "sparse indices not increasing", none,
             [](QJsonObject& root) {
                 // indices accessor data is 0,1,2,0,2,3: the 4th index goes back
-                setJsonPath(root, QStringLiteral("accessors/1/sparse"),
-                            QJsonObject{{QStringLiteral("count"), 4},
-                                        {QStringLiteral("indices"),
-                                         QJsonObject{{QStringLiteral("bufferView"), 5},
-                                                     {QStringLiteral("componentType"), 5123}}},
-                                        {QStringLiteral("values"), QJsonObject{{QStringLiteral("bufferView"), 1}}}});
+                setJsonPath(
+                    root, QStringLiteral("accessors/1/sparse"),
+                    QJsonObject{{QStringLiteral("count"), 4},
+                                {QStringLiteral("indices"), QJsonObject{{QStringLiteral("bufferView"), 5},
+                                                                        {QStringLiteral("componentType"), 5123}}},
+                                {QStringLiteral("values"), QJsonObject{{QStringLiteral("bufferView"), 1}}}});
             },
             "accessors[1].sparse.indices", "not strictly increasing");
 
@@ -116,8 +117,8 @@ private Q_SLOTS:
         row("node skin out of range", none, set("nodes/6/skin", 3), "nodes[6]", "skin 3 is not a valid skins index");
         row("node child out of range", none, set("nodes/0/children/0", 99), "nodes[0].children[0]", "node 99");
         row("skin on a node without mesh", none, set("nodes/1/skin", 0), "nodes[1]", "has a skin but no mesh");
-        row("indices accessor out of range", none, set("meshes/0/primitives/0/indices", 50),
-            "meshes[0].primitives[0]", "indices 50 is not a valid accessors index");
+        row("indices accessor out of range", none, set("meshes/0/primitives/0/indices", 50), "meshes[0].primitives[0]",
+            "indices 50 is not a valid accessors index");
         row("attribute accessor out of range", none, set("meshes/0/primitives/0/attributes/POSITION", 50),
             "meshes[0].primitives[0].attributes.POSITION", "accessor 50");
         row("skin joint out of range", none, set("skins/0/joints/0", 70), "skins[0].joints[0]", "node 70");
@@ -145,37 +146,46 @@ private Q_SLOTS:
             "has 5 matrices for 4 joints");
         row("inverse bind matrices not MAT4", none, set("accessors/0/type", QStringLiteral("VEC4")), "skins[0]",
             "not a float MAT4");
-        row("joint index >= joint count", [](tinygltf::Model& m) { poke<std::uint8_t>(m, 3, 5, 9); }, {},
+        row(
+            "joint index >= joint count", [](tinygltf::Model& m) { poke<std::uint8_t>(m, 3, 5, 9); }, {},
             "meshes[0].primitives[0].attributes.JOINTS_0", "joint index 9 at vertex 1");
-        row("negative weight", [](tinygltf::Model& m) { poke<float>(m, 4, 0, -1.0f); }, {},
+        row(
+            "negative weight", [](tinygltf::Model& m) { poke<float>(m, 4, 0, -1.0f); }, {},
             "meshes[0].primitives[0].attributes.WEIGHTS_0", "negative");
         row("JOINTS_0 without WEIGHTS_0", none, removeAt("meshes/0/primitives/0/attributes/WEIGHTS_0"),
             "meshes[0].primitives[0]", "only one of JOINTS_0 and WEIGHTS_0");
         row("NORMAL count != POSITION count", none, set("accessors/2/count", 3),
             "meshes[0].primitives[0].attributes.NORMAL", "3 elements for 4 vertices");
-        row("triangle index >= vertex count", [](tinygltf::Model& m) { poke<std::uint16_t>(m, 5, 4, 7); }, {},
+        row(
+            "triangle index >= vertex count", [](tinygltf::Model& m) { poke<std::uint16_t>(m, 5, 4, 7); }, {},
             "meshes[0].primitives[0].indices", "index 7 at position 4");
-        row("triangle index 65535", [](tinygltf::Model& m) {
-            poke<std::uint16_t>(m, 5, 0, 0xFFFF); }, {}, "meshes[0].primitives[0].indices", "index 65535");
-        row("non-finite position", [](tinygltf::Model& m) {
-            poke<float>(m, 1, 3, std::numeric_limits<float>::infinity()); }, {},
+        row(
+            "triangle index 65535", [](tinygltf::Model& m) { poke<std::uint16_t>(m, 5, 0, 0xFFFF); }, {},
+            "meshes[0].primitives[0].indices", "index 65535");
+        row(
+            "non-finite position",
+            [](tinygltf::Model& m) { poke<float>(m, 1, 3, std::numeric_limits<float>::infinity()); }, {},
             "meshes[0].primitives[0].attributes.POSITION", "not finite");
 
         // animation data
-        row("key times not increasing", [](tinygltf::Model& m) { poke<float>(m, 6, 2, 0.5f); }, {},
+        row(
+            "key times not increasing", [](tinygltf::Model& m) { poke<float>(m, 6, 2, 0.5f); }, {},
             "animations[0].samplers[0].input", "not strictly increasing at key 2");
-        row("key time NaN", [](tinygltf::Model& m) { poke<float>(m, 6, 1, std::nanf("")); }, {},
+        row(
+            "key time NaN", [](tinygltf::Model& m) { poke<float>(m, 6, 1, std::nanf("")); }, {},
             "animations[0].samplers[0].input", "not finite");
-        row("output value infinite", [](tinygltf::Model& m) {
-            poke<float>(m, 7, 1, std::numeric_limits<float>::infinity()); }, {},
+        row(
+            "output value infinite",
+            [](tinygltf::Model& m) { poke<float>(m, 7, 1, std::numeric_limits<float>::infinity()); }, {},
             "animations[0].samplers[0].output", "not finite");
         row("output count mismatch", none, set("accessors/7/count", 2), "animations[0].samplers[0]",
             "has 2 elements, expected 3");
         row("CUBICSPLINE output not 3x", none,
-            set("animations/0/samplers/1/interpolation", QStringLiteral("CUBICSPLINE")),
-            "animations[0].samplers[1]", "expected 6");
-        row("weights without morph targets", none, set("animations/0/channels/0/target/path", QStringLiteral("weights")),
-            "animations[0].channels[0]", "no morph targets");
+            set("animations/0/samplers/1/interpolation", QStringLiteral("CUBICSPLINE")), "animations[0].samplers[1]",
+            "expected 6");
+        row("weights without morph targets", none,
+            set("animations/0/channels/0/target/path", QStringLiteral("weights")), "animations[0].channels[0]",
+            "no morph targets");
         row("sampler input not float", none, set("accessors/6/componentType", 5125), "animations[0].samplers[0]",
             "not a float SCALAR");
         row("required Draco extension", none,

@@ -52,7 +52,7 @@ private Q_SLOTS:
             projectedSphereArea(sphereAt({0, 0, -10}, 1), glm::mat4(1.0f), projection, {1000, 1000}, 0.1f);
         QVERIFY(!size.reachesBehind);
         // Tangent cone half angle asin(1/10): circle radius tan = 1/sqrt(99); area pi / 99 * 250000.
-        QVERIFY(std::abs(size.areaPixels - 7933.2353) < 0.01);
+        QVERIFY(std::abs(size.areaPixels - 7933.3148) < 0.01);
         // The engine circle: radius 0.5 * 1 * 1 / 10 of the screen -> pi * 0.05^2 * 1e6.
         const double circle =
             circleApproximationArea(sphereAt({0, 0, -10}, 1), glm::mat4(1.0f), projection, {1000, 1000});
@@ -64,7 +64,7 @@ private Q_SLOTS:
         const glm::mat4 view = glm::lookAt(glm::vec3(0, 0, 10), glm::vec3(0), glm::vec3(0, 1, 0));
         const glm::mat4 projection = glm::perspective(glm::radians(90.0f), 1.0f, 0.1f, 100.0f);
         const ScreenSize size = projectedSphereArea(sphereAt({0, 0, 0}, 1), view, projection, {1000, 1000}, 0.1f);
-        QVERIFY(std::abs(size.areaPixels - 7933.2353) < 0.01);
+        QVERIFY(std::abs(size.areaPixels - 7933.3148) < 0.01);
     }
 
     void aspectAndViewport()
@@ -143,11 +143,12 @@ private Q_SLOTS:
         const ScreenSize size =
             projectedSphereArea(sphereAt({0, 0, z}, radius), glm::mat4(1.0f), projection, {1000, 1000}, 0.1f);
         QCOMPARE(size.reachesBehind, behind);
+        // With a threshold nothing reaches, only a sphere reaching behind keeps or restarts the tick.
         AnimationLod lod;
-        lod.thresholdPixels = 1e30; // nothing is large enough...
-        QCOMPARE(lod.update(size), true); // ...but a first frame ticks, and
+        lod.thresholdPixels = 1e30;
+        QCOMPARE(lod.update(size), behind);
         lod.ticking = false;
-        QCOMPARE(lod.update(size), behind); // only a sphere reaching behind restarts it.
+        QCOMPARE(lod.update(size), behind);
     }
 
     void orthographic()
@@ -167,7 +168,7 @@ private Q_SLOTS:
         const glm::mat4 view = glm::scale(glm::mat4(1.0f), glm::vec3(2.0f));
         const glm::mat4 projection = glm::perspective(glm::radians(90.0f), 1.0f, 0.1f, 100.0f);
         const ScreenSize size = projectedSphereArea(sphereAt({0, 0, -5}, 0.5f), view, projection, {1000, 1000}, 0.1f);
-        QVERIFY(std::abs(size.areaPixels - 7933.2353) < 0.01);
+        QVERIFY(std::abs(size.areaPixels - 7933.3148) < 0.01);
     }
 
     void emptySphere()

@@ -43,6 +43,7 @@ bool writeFixture(const QString& path)
     const std::vector<float> positions{0, 0, 0, 1, 0, 0, 0, 1, 0};
     const std::vector<std::uint8_t> joints(12, 0);
     const std::vector<float> weights{1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0};
+    const std::vector<float> uvs{0, 0, 1, 0, 0, 1};
     const std::vector<std::uint16_t> indices{0, 1, 2};
     tinygltf::Primitive primitive;
     primitive.attributes["POSITION"] = b.addAccessor(positions.data(), 3, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, false);
@@ -50,6 +51,7 @@ bool writeFixture(const QString& path)
     m.accessors[std::size_t(primitive.attributes["POSITION"])].maxValues = {1, 1, 0};
     primitive.attributes["JOINTS_0"] = b.addAccessor(joints.data(), 3, TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE, TINYGLTF_TYPE_VEC4);
     primitive.attributes["WEIGHTS_0"] = b.addAccessor(weights.data(), 3, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC4);
+    primitive.attributes["TEXCOORD_0"] = b.addAccessor(uvs.data(), 3, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC2);
     primitive.indices = b.addAccessor(indices.data(), 3, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT, TINYGLTF_TYPE_SCALAR);
     primitive.material = 0;
     primitive.mode = TINYGLTF_MODE_TRIANGLES;
@@ -147,6 +149,9 @@ bool writeFixture(const QString& path)
     return b.writeGlb(path);
 }
 
+// See test_optimize_lossless.cpp for why slerp/Hermite segments may differ in the last bits.
+constexpr std::uint64_t kLosslessUlps = 4;
+
 struct RoundTrip {
     FileStats stats;
     Character optimized;
@@ -195,7 +200,8 @@ void verifyNothingUnused(const tinygltf::Model& m)
 }
 
 // Every reimported channel has the reported key count and the optimized channel's data; and its curve
-// matches the original's within `tolerance` (0 for lossless: 2 ulps of rounding allowed, see the lossless test).
+// matches the original's within `tolerance` (0 for lossless: kLosslessUlps of rounding allowed, see the lossless
+// test).
 void verifyCurves(const RoundTrip& r, double tolerance)
 {
     QCOMPARE(r.reimported.clips.size(), r.optimized.clips.size());
@@ -221,7 +227,7 @@ void verifyCurves(const RoundTrip& r, double tolerance)
                 std::mt19937 random(3);
                 const std::uint64_t ulps =
                     test::maxUlpDifference(orig.channels[i], b, test::probeTimes(orig.channels[i], random, 16));
-                QVERIFY2(ulps <= 2, qPrintable(QStringLiteral("clip %1 channel %2: %3 ulps").arg(c).arg(i).arg(ulps)));
+                QVERIFY2(ulps <= kLosslessUlps, qPrintable(QStringLiteral("clip %1 channel %2: %3 ulps").arg(c).arg(i).arg(ulps)));
             } else {
                 const double e = test::denseMaxError(orig.channels[i], b, 7, distance);
                 // Re-quantized outputs add at most half a quantization step on top of the tolerance.
@@ -458,6 +464,15 @@ void TestOptimizeExport::realFiles()
           static_cast<unsigned long long>(r.stats.totals.keysBefore),
           static_cast<unsigned long long>(r.stats.totals.keysAfter), r.stats.totals.percentKeysSaved(),
           r.stats.totals.percentBytesSaved(), r.stats.totals.maxError);
+    // Third-party files may carry errors of their own (RobotExpressive's weights do not sum to 1): what we
+    // write must add none.
+    const test::ValidatorReport before = test::runGltfValidator(path);
+    if (before.ran && before.errors > 0) {
+        const test::ValidatorReport after = test::runGltfValidator(out);
+        QVERIFY2(after.ran, qPrintable(after.message));
+        QVERIFY2(after.errors <= before.errors, qPrintable(after.message));
+        return;
+    }
     RIGSCOPE_VALIDATE_GLTF(out);
 }
 

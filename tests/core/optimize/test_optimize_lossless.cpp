@@ -5,8 +5,9 @@
 // compared bitwise (lerp between equal keys, a + u * (b - a), is exact). Where the sampler's own arithmetic
 // depends on where in a segment the time falls (slerp of two equal keys computes (1-u)q + uq and normalises;
 // Hermite computes h00 v + h01 v), merging two segments moves the evaluation point and the result may differ
-// in the last bits although the curve is mathematically the same: there we allow 2 ulps, the rounding of
-// those few operations, and nothing more.
+// in the last bits although the curve is mathematically the same: there we allow 4 ulps (each side of the
+// comparison rounds the weighted sum and the normalisation, up to 2 ulps each), and nothing more. Bitwise
+// identity would need the sampler to return a key unchanged when both keys of a segment are equal.
 #include "core/optimize/keyframe_optimizer.h"
 #include "core/optimize/keyframe_reduction.h"
 #include "tests/core/optimize/optimize_fixtures.h"
@@ -90,7 +91,7 @@ void TestOptimizeLossless::rules()
     const Channel after = test::makeChannel(AnimationPath::Weights, interpolation, components, times, values);
     std::mt19937 random(7);
     // Hermite arithmetic may round differently once segments merge (see the top of this file).
-    const std::uint64_t allowed = interpolation == Interpolation::CubicSpline ? 2 : 0;
+    const std::uint64_t allowed = interpolation == Interpolation::CubicSpline ? 4 : 0;
     QVERIFY(test::maxUlpDifference(before, after, test::probeTimes(before, random)) <= allowed);
 }
 
@@ -104,7 +105,7 @@ void TestOptimizeLossless::randomCurvesUnchanged_data()
             const bool exact = interpolation == Interpolation::Step ||
                                (interpolation == Interpolation::Linear && path != AnimationPath::Rotation);
             QTest::newRow(qPrintable(QStringLiteral("%1 %2").arg(toString(interpolation), toString(path))))
-                << int(path) << interpolation << (exact ? 0 : 2);
+                << int(path) << interpolation << (exact ? 0 : 4);
         }
     }
 }

@@ -125,8 +125,7 @@ private Q_SLOTS:
     {
         const QByteArray actual = serializeMappingProfile(goldenProfile());
         QFile golden(dataPath(QStringLiteral("golden_v1.json")));
-        QVERIFY2(golden.open(QIODevice::ReadOnly), qPrintable(golden.fileName()));
-        const QByteArray expected = golden.readAll();
+        const QByteArray expected = golden.open(QIODevice::ReadOnly) ? golden.readAll() : QByteArray();
         if (actual != expected) {
             // Written beside the golden file so that the difference can be inspected.
             rigscope::test::writeFile(dataPath(QStringLiteral("golden_v1.actual.json")), actual);

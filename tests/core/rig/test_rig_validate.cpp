@@ -88,45 +88,63 @@ private Q_SLOTS:
         const auto row = [](const char* name, CharacterEdit e, const char* place, const char* message) {
             QTest::newRow(name) << e << QString::fromLatin1(place) << QString::fromLatin1(message);
         };
-        row("parent out of range", [](Character& c) { c.nodes[0].parent = 9; }, "nodes[0]", "parent 9");
-        row("parent does not list the child", [](Character& c) { c.nodes[1].children.clear(); }, "nodes[",
-            "parent");
-        row("child does not name the parent", [](Character& c) { c.nodes[2].children = {3}; }, "nodes[2]",
-            "child 3");
-        row("node cycle",
+        row(
+            "parent out of range", [](Character& c) { c.nodes[0].parent = 9; }, "nodes[0]", "parent 9");
+        row(
+            "parent does not list the child", [](Character& c) { c.nodes[1].children.clear(); }, "nodes[", "parent");
+        row(
+            "child does not name the parent", [](Character& c) { c.nodes[2].children = {3}; }, "nodes[2]", "child 3");
+        row(
+            "node cycle",
             [](Character& c) {
                 c.nodes[0].parent = 2;
                 c.nodes[2].children = {0};
                 c.sceneRoots.clear();
             },
             "nodes[", "node cycle");
-        row("mesh out of range", [](Character& c) { c.nodes[3].mesh = 5; }, "nodes[3]", "mesh 5");
-        row("skin out of range", [](Character& c) { c.nodes[3].skin = 5; }, "nodes[3]", "skin 5");
-        row("scene root with a parent", [](Character& c) { c.sceneRoots = {2}; }, "scene", "not a root");
-        row("joint node out of range", [](Character& c) { c.skins[0].joints[1] = 40; }, "skins[0].joints[1]",
+        row(
+            "mesh out of range", [](Character& c) { c.nodes[3].mesh = 5; }, "nodes[3]", "mesh 5");
+        row(
+            "skin out of range", [](Character& c) { c.nodes[3].skin = 5; }, "nodes[3]", "skin 5");
+        row(
+            "scene root with a parent", [](Character& c) { c.sceneRoots = {2}; }, "scene", "not a root");
+        row(
+            "joint node out of range", [](Character& c) { c.skins[0].joints[1] = 40; }, "skins[0].joints[1]",
             "node 40");
-        row("inverse bind matrix count", [](Character& c) { c.skins[0].inverseBindMatrices.pop_back(); }, "skins[0]",
+        row(
+            "inverse bind matrix count", [](Character& c) { c.skins[0].inverseBindMatrices.pop_back(); }, "skins[0]",
             "1 inverse bind matrices for 2 joints");
-        row("skeleton out of range", [](Character& c) { c.skins[0].skeleton = 17; }, "skins[0]", "skeleton 17");
-        row("normal count", [](Character& c) { c.meshes[0].primitives[0].normals.pop_back(); },
+        row(
+            "skeleton out of range", [](Character& c) { c.skins[0].skeleton = 17; }, "skins[0]", "skeleton 17");
+        row(
+            "normal count", [](Character& c) { c.meshes[0].primitives[0].normals.pop_back(); },
             "meshes[0].primitives[0]", "normal count");
-        row("weights count", [](Character& c) { c.meshes[0].primitives[0].weights.pop_back(); },
+        row(
+            "weights count", [](Character& c) { c.meshes[0].primitives[0].weights.pop_back(); },
             "meshes[0].primitives[0]", "joint/weight counts");
-        row("joint index >= joint count", [](Character& c) { c.meshes[0].primitives[0].joints[2].y = 2; },
+        row(
+            "joint index >= joint count", [](Character& c) { c.meshes[0].primitives[0].joints[2].y = 2; },
             "meshes[0].primitives[0]", "joint index 2 at vertex 2");
-        row("triangle index >= vertex count", [](Character& c) { c.meshes[0].primitives[0].indices[1] = 3; },
+        row(
+            "triangle index >= vertex count", [](Character& c) { c.meshes[0].primitives[0].indices[1] = 3; },
             "meshes[0].primitives[0]", "index 3 at position 1");
-        row("channel target out of range", [](Character& c) { c.clips[0].channels[0].targetNode = 8; },
+        row(
+            "channel target out of range", [](Character& c) { c.clips[0].channels[0].targetNode = 8; },
             "animations[0].channels[0]", "target node 8");
-        row("no components", [](Character& c) { c.clips[0].channels[0].components = 0; },
-            "animations[0].channels[0]", "no components");
-        row("key times not increasing", [](Character& c) { c.clips[0].channels[0].times[1] = 0.0f; },
+        row(
+            "no components", [](Character& c) { c.clips[0].channels[0].components = 0; }, "animations[0].channels[0]",
+            "no components");
+        row(
+            "key times not increasing", [](Character& c) { c.clips[0].channels[0].times[1] = 0.0f; },
             "animations[0].channels[0]", "not strictly increasing at key 1");
-        row("key time infinite", [](Character& c) { c.clips[0].channels[0].times[1] = INFINITY; },
+        row(
+            "key time infinite", [](Character& c) { c.clips[0].channels[0].times[1] = INFINITY; },
             "animations[0].channels[0]", "not finite");
-        row("value count", [](Character& c) { c.clips[0].channels[0].values.pop_back(); },
-            "animations[0].channels[0]", "5 values for 2 keys, expected 6");
-        row("CUBICSPLINE value count", [](Character& c) { c.clips[0].channels[1].values.resize(8); },
+        row(
+            "value count", [](Character& c) { c.clips[0].channels[0].values.pop_back(); }, "animations[0].channels[0]",
+            "5 values for 2 keys, expected 6");
+        row(
+            "CUBICSPLINE value count", [](Character& c) { c.clips[0].channels[1].values.resize(8); },
             "animations[0].channels[1]", "expected 24");
     }
 

@@ -643,8 +643,32 @@ def simple_game():
     return r
 
 
+def quadruped():
+    r = Rig("quadruped", "Quadruped (Fox-like b_ names; arm-named front legs): only the centre chain is humanoid", 1.0,
+            "T", "yup+z")
+    r.add("b_Root", None, r.v(0, 0, 0), "-", False)
+    r.add("b_Hip", "b_Root", r.v(0, 0.5, -0.3), "hips")
+    r.add("b_Spine01", "b_Hip", r.v(0, 0.52, -0.1), "spine")
+    r.add("b_Spine02", "b_Spine01", r.v(0, 0.53, 0.15), "chest")
+    r.add("b_Neck", "b_Spine02", r.v(0, 0.6, 0.3), "neck")
+    r.add("b_Head", "b_Neck", r.v(0, 0.7, 0.4), "head")
+    prev = "b_Hip"
+    for k, (y, z) in enumerate(((0.5, -0.45), (0.48, -0.6), (0.45, -0.75))):
+        prev = r.add("b_Tail%02d" % (k + 1), prev, r.v(0, y, z))
+    for s, L, side in SIDES:
+        S = "Left" if s > 0 else "Right"
+        prev = "b_Spine02"
+        for name, (y, z) in zip(("UpperArm", "ForeArm", "Hand"), ((0.45, 0.15), (0.28, 0.16), (0.08, 0.15))):
+            prev = r.add("b_%s%s" % (S, name), prev, r.v(s * 0.1, y, z))
+        prev = "b_Hip"
+        for name, (y, z) in zip(("Leg01", "Leg02", "Foot01", "Foot02"), ((0.45, -0.3), (0.28, -0.25), (0.12, -0.32),
+                                                                          (0.02, -0.28))):
+            prev = r.add("b_%s%s" % (S, name), prev, r.v(s * 0.1, y, z))
+    return r
+
+
 ALL = [mixamo, lambda: unreal(4), lambda: unreal(5), rigify, vroid, daz, character_creator, biped, godot,
-       unity_starter, humanik, cmu, smpl, mmd, mblab, makehuman, simple_game]
+       unity_starter, humanik, cmu, smpl, mmd, mblab, makehuman, simple_game, quadruped]
 
 if __name__ == "__main__":
     for make in ALL:
