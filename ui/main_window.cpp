@@ -130,12 +130,15 @@ void MainWindow::createActions()
     file->addSeparator();
     QAction* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
     quit->setShortcut(QKeySequence::Quit);
-    for (QAction* action : {importProfile, exportProfile, extras, optimized}) {
+    // Mapping actions need a skin; writing an optimized file needs clips.
+    for (QAction* action : {importProfile, exportProfile, extras, optimized})
         action->setEnabled(false);
-        connect(m_document, &CharacterDocument::characterChanged, action, [this, action] {
-            action->setEnabled(m_document->jointCount() > 0 || !m_document->character().clips.empty());
-        });
-    }
+    connect(m_document, &CharacterDocument::characterChanged, this, [=, this] {
+        const bool hasSkin = m_document->jointCount() > 0;
+        for (QAction* action : {importProfile, exportProfile, extras})
+            action->setEnabled(hasSkin);
+        optimized->setEnabled(!m_document->character().clips.empty());
+    });
     m_mappingPanel->toolBar()->addAction(importProfile);
     m_mappingPanel->toolBar()->addAction(exportProfile);
     m_mappingPanel->toolBar()->addAction(extras);
@@ -151,7 +154,7 @@ void MainWindow::createActions()
     m_viewMenu = menuBar()->addMenu(tr("&View"));
     QAction* frame = m_viewMenu->addAction(tr("&Frame All"), m_viewport, &ViewportWidget::frameAll);
     frame->setShortcut(Qt::Key_F);
-    frame->setShortcutContext(Qt::WidgetWithChildrenShortcut); // F in the tree's editor must not frame
+    frame->setShortcutContext(Qt::WidgetShortcut); // only while the viewport has focus: F is text elsewhere
     m_viewport->addAction(frame);
     QAction* skeleton = m_viewMenu->addAction(tr("Show &Skeleton"));
     skeleton->setCheckable(true);

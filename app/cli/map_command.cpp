@@ -137,13 +137,14 @@ QString toTable(const MapRun& run, const QString& file)
         const QString confidence = bone.type ? QString::number(roundedConfidence(bone.confidence), 'f', 3) +
                                                    (bone.setByHand ? QStringLiteral(" (by hand)") : QString())
                                              : QString();
-        out += QStringLiteral("%1  %2  %3  %4\n")
-                   .arg(int(i), 4)
-                   .arg(qs(run.character.nodes[std::size_t(joints[i])].name), -nameWidth)
-                   .arg(type, -14)
-                   .arg(confidence)
-                   .trimmed() +
-               QLatin1Char('\n');
+        QString line = QStringLiteral("%1  %2  %3  %4")
+                           .arg(int(i), 4)
+                           .arg(qs(run.character.nodes[std::size_t(joints[i])].name), -nameWidth)
+                           .arg(type, -14)
+                           .arg(confidence);
+        while (line.endsWith(QLatin1Char(' '))) // unassigned rows end in padding
+            line.chop(1);
+        out += line + QLatin1Char('\n');
     }
     QStringList missing;
     for (HumanoidBoneType type : run.mapping.missingTypes())

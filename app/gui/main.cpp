@@ -5,6 +5,7 @@
 
 #include <QApplication>
 #include <QCommandLineParser>
+#include <QStatusBar>
 #include <QSurfaceFormat>
 
 #include <cstdio>
@@ -76,5 +77,7 @@ int main(int argc, char* argv[])
                              : parser.positionalArguments().constFirst();
     if (!file.isEmpty())
         window.openFile(file); // a failure is shown in a message box naming the file; the window stays open
+    else
+        window.statusBar()->showMessage(QStringLiteral("No bundled sample found: open a character with File > Open."));
     return app.exec();
 }

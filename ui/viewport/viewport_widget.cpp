@@ -231,6 +231,13 @@ void ViewportWidget::createMeshBuffers()
     m_tintDirty = true;
     m_uploadedSerial = ~std::uint64_t(0);
 
+    m_isJoint.assign(m_pose.worldMatrices().size(), 0);
+    if (const Character* character = m_pose.character())
+        for (const Skin& skin : character->skins)
+            for (int node : skin.joints)
+                if (node >= 0 && node < static_cast<int>(m_isJoint.size()))
+                    m_isJoint[std::size_t(node)] = 1;
+
     // The grid sits under the character's feet in the pose it was loaded in.
     m_grid.clear();
     const Aabb& box = m_pose.box();
@@ -307,11 +314,7 @@ void ViewportWidget::rebuildOverlayLines()
         return;
     const auto& world = m_pose.worldMatrices();
     const int selectedNode = m_document.nodeOfJoint(m_document.selectedJoint());
-    std::vector<bool> isJoint(character->nodes.size(), false);
-    for (const Skin& skin : character->skins)
-        for (int node : skin.joints)
-            if (node >= 0 && node < static_cast<int>(isJoint.size()))
-                isJoint[std::size_t(node)] = true;
+    const std::vector<char>& isJoint = m_isJoint;
     for (std::size_t node = 0; node < isJoint.size() && node < world.size(); ++node) {
         if (!isJoint[node])
             continue;

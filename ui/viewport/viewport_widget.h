@@ -114,6 +114,7 @@ private:
     LineBatch m_jointPoints;
     LineBatch m_selectedPoints;
     std::vector<float> m_tintScratch;
+    std::vector<char> m_isJoint; // per node: a joint of some skin (built with the mesh buffers)
 
     QPoint m_lastMouse;
     enum class Drag { None, Orbit, Pan } m_drag = Drag::None;

@@ -229,6 +229,7 @@ private Q_SLOTS:
         } else {
             FixtureBuilder builder;
             builder.addNode("just a node");
+            builder.addFloats({0.0f}, TINYGLTF_TYPE_SCALAR); // a GLB needs a non-empty BIN chunk
             path = QDir(m_dir.path()).filePath(QStringLiteral("noskin.glb"));
             QVERIFY(builder.writeGlb(path));
         }
@@ -338,6 +339,7 @@ private Q_SLOTS:
     {
         FixtureBuilder builder;
         builder.addNode("just a node");
+        builder.addFloats({0.0f}, TINYGLTF_TYPE_SCALAR); // a GLB needs a non-empty BIN chunk
         const QString path = QDir(m_dir.path()).filePath(QStringLiteral("plain.glb"));
         QVERIFY(builder.writeGlb(path));
         const CliRun run = runCli({QStringLiteral("map"), path, QStringLiteral("--json")});

@@ -125,7 +125,7 @@ std::string checkSupport(std::span<const float> xyz, const Sphere& sphere, std::
             return "centre outside the hull of the support (coordinate " + std::to_string(lambda[i]) + ")";
         rebuilt += lambda[i] * s[i];
     }
-    if (glm::length(rebuilt - c) > tolerance * scale)
+    if (glm::length(rebuilt - c) > tolerance * scale + 2.0 * centerRounding(sphere))
         return "centre not in the affine hull of the support";
     return {};
 }
@@ -154,14 +154,14 @@ bool circumsphere(const std::vector<glm::dvec3>& s, glm::dvec3& center, double& 
     double size2 = 0.0;
     for (std::size_t i = 1; i < m; ++i)
         size2 = std::max(size2, glm::dot(s[i] - s[0], s[i] - s[0]));
-    if (std::abs(det) < 1e-12 * std::pow(size2, double(k)))
+    if (size2 == 0.0 || !(std::abs(det) >= 1e-12 * std::pow(size2, double(k))))
         return false;
     const glm::dvec3 a = glm::inverse(g) * b;
     center = s[0];
     for (std::size_t i = 0; i < k; ++i)
         center += a[i] * (s[i + 1] - s[0]);
     radius = glm::length(center - s[0]);
-    return true;
+    return std::isfinite(radius);
 }
 
 } // namespace

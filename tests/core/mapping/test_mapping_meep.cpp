@@ -153,17 +153,17 @@ private Q_SLOTS:
     void caseSensitive()
     {
         const std::vector<BoneAssignment> bones = mapNamesMeep({"Hips", "hips"});
-        QCOMPARE(bones[1].type, std::optional(HumanoidBoneType::Hips));
+        QVERIFY((bones[1].type) == (std::optional(HumanoidBoneType::Hips)));
         QCOMPARE(bones[1].confidence, 1.0f);
         QVERIFY(bones[0].type != std::optional(HumanoidBoneType::Hips));
-        QCOMPARE(typesOf(bones), seedReference({"Hips", "hips"}));
+        QVERIFY((typesOf(bones)) == (seedReference({"Hips", "hips"})));
     }
 
     void confidences()
     {
         // "Spine1" vs spine: 2 edits over max(5, 6) units -> 1 - 2/6.
         const std::vector<BoneAssignment> bones = mapNamesMeep({"Spine1", "hips"});
-        QCOMPARE(bones[0].type, std::optional(HumanoidBoneType::Spine));
+        QVERIFY((bones[0].type) == (std::optional(HumanoidBoneType::Spine)));
         QVERIFY(qAbs(bones[0].confidence - (1.0f - 2.0f / 6.0f)) < 1e-6f);
         QCOMPARE(bones[1].confidence, 1.0f);
         // Single-name rig: "" vs head = 4 edits over 4 -> 0.
@@ -189,7 +189,7 @@ private Q_SLOTS:
             QVERIFY(bone.confidence >= 0.0f && bone.confidence <= 1.0f);
         }
         QCOMPARE(assigned, kHumanoidBoneTypeCount);
-        QCOMPARE(typesOf(bones), seedReference(names));
+        QVERIFY((typesOf(bones)) == (seedReference(names)));
     }
 
     void fewerNamesThanTypes()
@@ -238,11 +238,11 @@ private Q_SLOTS:
         skin.joints = {2, 1, 0};
         character.skins.push_back(skin);
         const BoneMapping mapping = mapBones(character, MappingAlgorithm::Meep);
-        QCOMPARE(mapping.algorithm, MappingAlgorithm::Meep);
+        QVERIFY((mapping.algorithm) == (MappingAlgorithm::Meep));
         QCOMPARE(mapping.bones.size(), std::size_t(3));
-        QCOMPARE(mapping.bones[0].type, std::optional(HumanoidBoneType::Head));
-        QCOMPARE(mapping.bones[1].type, std::optional(HumanoidBoneType::Hips));
-        QCOMPARE(mapping.bones[2].type, std::optional(HumanoidBoneType::Spine));
+        QVERIFY((mapping.bones[0].type) == (std::optional(HumanoidBoneType::Head)));
+        QVERIFY((mapping.bones[1].type) == (std::optional(HumanoidBoneType::Hips)));
+        QVERIFY((mapping.bones[2].type) == (std::optional(HumanoidBoneType::Spine)));
         QCOMPARE(mapping.jointOf(HumanoidBoneType::Hips), 1);
     }
 };

@@ -72,7 +72,7 @@ private Q_SLOTS:
         QFETCH(BodySide, side);
         const NormalizedName n = normalizeBoneName(name.toStdString());
         QCOMPARE(joined(n), tokens);
-        QCOMPARE(n.side, side);
+        QVERIFY((n.side) == (side));
         QCOMPARE(n.sideFromName, side != BodySide::Center);
         QVERIFY(!n.sideConflict);
     }
@@ -82,7 +82,7 @@ private Q_SLOTS:
         const NormalizedName n = normalizeBoneName("Left_Hand_R");
         QVERIFY(n.sideConflict);
         QVERIFY(!n.sideFromName);
-        QCOMPARE(n.side, BodySide::Center);
+        QVERIFY((n.side) == (BodySide::Center));
     }
 
     void commonLeadingTokens()
@@ -166,7 +166,7 @@ private Q_SLOTS:
     void roleTypeRoundTrip()
     {
         for (HumanoidBoneType type : allHumanoidBoneTypes())
-            QCOMPARE(typeOf(roleOf(type), sideOf(type)), type);
+            QVERIFY((typeOf(roleOf(type), sideOf(type))) == (type));
     }
 };
 

@@ -14,7 +14,7 @@
 #include "core/io/character_import.h"
 #include "core/mapping/bone_mapping.h"
 
-#include "support/test_support.h"
+#include "tests/support/test_support.h"
 
 #include <QtTest>
 

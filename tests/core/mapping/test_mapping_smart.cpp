@@ -93,7 +93,7 @@ private Q_SLOTS:
         QVERIFY2(loaded.ok(), loaded.ok() ? "" : loaded.error().toString().c_str());
         const BenchmarkRig rig = variant ? anonymised(loaded.value(), unsigned(variant)) : loaded.value();
         const BoneMapping mapping = mapBones(rig.character);
-        QCOMPARE(mapping.algorithm, MappingAlgorithm::Smart);
+        QVERIFY((mapping.algorithm) == (MappingAlgorithm::Smart));
         QCOMPARE(mapping.bones.size(), rig.truth.size());
         const QString violation = treeViolation(rig.character, mapping);
         QVERIFY2(violation.isEmpty(), qPrintable(violation));
@@ -255,9 +255,9 @@ private Q_SLOTS:
         view.restWorld = {glm::vec3(0, 1, 0), glm::vec3(0, 1.2f, 0), glm::vec3(0, 1.6f, 0), glm::vec3(0.5f, 1.4f, 0)};
         view.weighted = {1, 1, 1, 1};
         const SmartMappingResult result = mapSkeletonSmart(view);
-        QCOMPARE(result.bones[0].type, std::optional(HumanoidBoneType::Hips));
-        QCOMPARE(result.bones[1].type, std::optional(HumanoidBoneType::Spine));
-        QCOMPARE(result.bones[2].type, std::optional(HumanoidBoneType::Head));
+        QVERIFY((result.bones[0].type) == (std::optional(HumanoidBoneType::Hips)));
+        QVERIFY((result.bones[1].type) == (std::optional(HumanoidBoneType::Spine)));
+        QVERIFY((result.bones[2].type) == (std::optional(HumanoidBoneType::Head)));
         QVERIFY(!result.bones[3].type); // hand-left without forearm... is allowed by the tree, but the hand
                                         // must descend from the chest/spine chain it is not below
         QVERIFY(std::any_of(result.findings.begin(), result.findings.end(),
@@ -325,7 +325,7 @@ private Q_SLOTS:
         const SkeletonView view = buildSkeletonView(c, 0);
         QCOMPARE(view.parent[0], 1);
         QCOMPARE(view.parent[1], -1);
-        QCOMPARE(view.restWorld[0], glm::vec3(1, 2, 0));
+        QVERIFY(view.restWorld[0] == glm::vec3(1, 2, 0));
         QCOMPARE(view.names[0], std::string("b"));
     }
 

@@ -23,7 +23,7 @@ private Q_SLOTS:
             QCOMPARE(toIndex(type), i);
             QCOMPARE(QString::fromUtf8(toString(type).data(), qsizetype(toString(type).size())),
                      QString::fromUtf8(expected[i]));
-            QCOMPARE(parseHumanoidBoneType(expected[i]), std::optional<HumanoidBoneType>(type));
+            QVERIFY((parseHumanoidBoneType(expected[i])) == (std::optional<HumanoidBoneType>(type)));
         }
     }
 
@@ -91,15 +91,15 @@ private Q_SLOTS:
             const std::string name(toString(type));
             const BodySide side = sideOf(type);
             if (name.ends_with("-left"))
-                QCOMPARE(side, BodySide::Left);
+                QVERIFY((side) == (BodySide::Left));
             else if (name.ends_with("-right"))
-                QCOMPARE(side, BodySide::Right);
+                QVERIFY((side) == (BodySide::Right));
             else
-                QCOMPARE(side, BodySide::Center);
+                QVERIFY((side) == (BodySide::Center));
             const HumanoidBoneType other = mirrored(type);
-            QCOMPARE(mirrored(other), type);
+            QVERIFY((mirrored(other)) == (type));
             if (side == BodySide::Center) {
-                QCOMPARE(other, type);
+                QVERIFY((other) == (type));
             } else {
                 QVERIFY(sideOf(other) != side && sideOf(other) != BodySide::Center);
                 const std::string stem = name.substr(0, name.rfind('-'));
@@ -112,8 +112,8 @@ private Q_SLOTS:
     {
         QCOMPARE(QString(toString(MappingAlgorithm::Smart)), QStringLiteral("smart"));
         QCOMPARE(QString(toString(MappingAlgorithm::Meep)), QStringLiteral("meep"));
-        QCOMPARE(parseMappingAlgorithm("smart"), std::optional<MappingAlgorithm>(MappingAlgorithm::Smart));
-        QCOMPARE(parseMappingAlgorithm("meep"), std::optional<MappingAlgorithm>(MappingAlgorithm::Meep));
+        QVERIFY((parseMappingAlgorithm("smart")) == (std::optional<MappingAlgorithm>(MappingAlgorithm::Smart)));
+        QVERIFY((parseMappingAlgorithm("meep")) == (std::optional<MappingAlgorithm>(MappingAlgorithm::Meep)));
         for (const char* bad : {"", "Smart", "MEEP", "fuzzy", "smart "})
             QVERIFY(!parseMappingAlgorithm(bad));
     }
@@ -131,8 +131,8 @@ private Q_SLOTS:
         QCOMPARE(mapping.jointOf(HumanoidBoneType::Spine), -1);
         const std::vector<HumanoidBoneType> missing = mapping.missingTypes();
         QCOMPARE(int(missing.size()), kHumanoidBoneTypeCount - 2);
-        QCOMPARE(missing.front(), HumanoidBoneType::Spine);
-        QCOMPARE(missing.back(), HumanoidBoneType::ToeLeft);
+        QVERIFY((missing.front()) == (HumanoidBoneType::Spine));
+        QVERIFY((missing.back()) == (HumanoidBoneType::ToeLeft));
         QVERIFY(std::is_sorted(missing.begin(), missing.end(),
                                [](auto a, auto b) { return toIndex(a) < toIndex(b); }));
     }
@@ -144,7 +144,7 @@ private Q_SLOTS:
         for (MappingAlgorithm algorithm : {MappingAlgorithm::Smart, MappingAlgorithm::Meep}) {
             const BoneMapping mapping = mapBones(character, algorithm);
             QVERIFY(mapping.bones.empty());
-            QCOMPARE(mapping.algorithm, algorithm);
+            QVERIFY((mapping.algorithm) == (algorithm));
             QCOMPARE(int(mapping.missingTypes().size()), kHumanoidBoneTypeCount);
         }
     }

@@ -44,7 +44,8 @@ GltfDocument fixtureDocument(const QString& folder, bool nonObjectJointExtras = 
     model.nodes[std::size_t(fixture.jointNodes[3])].extras = tinygltf::Value(tailExtras);
     model.nodes[std::size_t(fixture.meshNode)].extras = tinygltf::Value(std::string("a string"));
     if (nonObjectJointExtras)
-        model.nodes[std::size_t(fixture.jointNodes[1])].extras = tinygltf::Value(tinygltf::Value::Array{});
+        model.nodes[std::size_t(fixture.jointNodes[1])].extras =
+            tinygltf::Value(tinygltf::Value::Array{tinygltf::Value(1)});
     tinygltf::Value::Object assetExtras;
     assetExtras["title"] = tinygltf::Value(std::string("fixture"));
     model.asset.extras = tinygltf::Value(assetExtras);

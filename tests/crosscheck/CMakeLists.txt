@@ -1,0 +1,23 @@
+# Cross-checks of rigscope-cli against three.js (npm `three`, pinned by package-lock.json), run by node.
+# They need node and `npm ci` in this folder; without node_modules they report "Skipped" (exit 77),
+# without node they are registered as skipped too, so the suite passes either way.
+
+find_program(RIGSCOPE_NODE node)
+set(_crosscheck_dir ${CMAKE_CURRENT_SOURCE_DIR})
+
+function(rigscope_add_crosscheck name)
+  if(RIGSCOPE_NODE)
+    add_test(NAME ${name} COMMAND ${RIGSCOPE_NODE} ${_crosscheck_dir}/run.mjs ${ARGN})
+  else()
+    add_test(NAME ${name} COMMAND sh -c "echo 'SKIP: node not found: the three.js cross-checks need node 18+'; exit 77")
+  endif()
+  set_tests_properties(${name} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 LABELS "crosscheck"
+                                          ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+endfunction()
+
+set(_cli $<TARGET_FILE:rigscope-cli>)
+rigscope_add_crosscheck(crosscheck_optimize_meep_sample optimize_meep.mjs --cli ${_cli} --sample ${RIGSCOPE_SAMPLE_CHARACTER})
+rigscope_add_crosscheck(crosscheck_optimize_meep_synthetic optimize_meep.mjs --cli ${_cli} --synthetic)
+rigscope_add_crosscheck(crosscheck_optimize_meep_assets optimize_meep.mjs --cli ${_cli} --assets ${RIGSCOPE_TEST_ASSETS})
+rigscope_add_crosscheck(crosscheck_bounds_sample bounds_three.mjs --cli ${_cli} --sample ${RIGSCOPE_SAMPLE_CHARACTER})
+rigscope_add_crosscheck(crosscheck_bounds_assets bounds_three.mjs --cli ${_cli} --assets ${RIGSCOPE_TEST_ASSETS})

@@ -1,0 +1,203 @@
+// Cross-check of `rigscope-cli bounds --clip C --samples N --json` against three.js's own skinned bounds.
+//
+//   node bounds_three.mjs --cli PATH (--sample FILE | --assets DIR) [--samples N]
+//   node bounds_three.mjs --cli PATH --timing FILE [--clip NAME] [--frames 600]
+//
+// Per clip and sampled time, three.js poses the character (its interpolants, Object3D.updateMatrixWorld)
+// and skins it (SkinnedMesh.getVertexPosition / computeBoundingBox / computeBoundingSphere). With eps =
+// 1e-4 of the rest-pose box diagonal:
+//  - RigScope's per-frame box equals three.js's within eps;
+//  - RigScope's sphere contains every vertex three.js skinned (within eps), is no larger than three.js's
+//    grow-by-point sphere (+eps), and no smaller than half the farthest pair found from an extreme vertex;
+//  - RigScope's outsideBindPose fraction lies between the fractions of vertices outside its bind-pose box
+//    by more than eps and by more than -eps;
+//  - the clip box equals the union of the frame boxes, the clip sphere contains every frame's vertices.
+// --timing measures three.js doing the whole job for --frames evenly spaced frames (read, build, pose,
+// computeBoundingBox + computeBoundingSphere) against the CLI's wall time for --samples frames; it prints
+// the numbers and asserts nothing about them.
+// Exit 0 all checks hold, 1 a mismatch, 2 bad usage, 77 (skip) when the real characters are absent.
+
+import { basename } from 'node:path';
+
+import { assetFiles, Checker, parseArgs, requireCli, runCli, runCliJson, skip } from './common.mjs';
+import { readGlb } from './glb.mjs';
+import { ThreeCharacter } from './three_scene.mjs';
+
+const ASSETS = ['Soldier.glb', 'Xbot.glb', 'RobotExpressive.glb', 'Fox.glb'];
+
+function clipArgument(animations, a) {
+    const name = animations[a].name;
+    const unique = name && animations.filter((x) => x.name === name).length === 1 && !/^\d+$/.test(name);
+    return unique ? name : String(a);
+}
+
+function maxAbsDiff(a, b) {
+    return Math.max(...a.map((x, i) => Math.abs(x - b[i])));
+}
+
+// Half the distance of the farthest pair reached from an extreme vertex: a lower bound of any enclosing
+// sphere's radius.
+function halfDiameterLowerBound(v, n) {
+    let far = 0;
+    let best = -1;
+    for (let i = 0; i < n; ++i) {
+        const d = v[3 * i] * v[3 * i] + v[3 * i + 1] * v[3 * i + 1] + v[3 * i + 2] * v[3 * i + 2];
+        if (d > best) { best = d; far = i; }
+    }
+    best = 0;
+    for (let i = 0; i < n; ++i) {
+        const dx = v[3 * i] - v[3 * far];
+        const dy = v[3 * i + 1] - v[3 * far + 1];
+        const dz = v[3 * i + 2] - v[3 * far + 2];
+        best = Math.max(best, dx * dx + dy * dy + dz * dz);
+    }
+    return Math.sqrt(best) / 2;
+}
+
+function maxDistanceFrom(v, n, c) {
+    let best = 0;
+    for (let i = 0; i < n; ++i) {
+        const dx = v[3 * i] - c[0];
+        const dy = v[3 * i + 1] - c[1];
+        const dz = v[3 * i + 2] - c[2];
+        best = Math.max(best, dx * dx + dy * dy + dz * dz);
+    }
+    return Math.sqrt(best);
+}
+
+function outsideCount(v, n, box, margin) {
+    let count = 0;
+    for (let i = 0; i < n; ++i) {
+        for (let k = 0; k < 3; ++k) {
+            const x = v[3 * i + k];
+            if (x < box.min[k] - margin || x > box.max[k] + margin) { ++count; break; }
+        }
+    }
+    return count;
+}
+
+function checkFile(cli, file, samples, checker) {
+    const tag = basename(file);
+    const gltf = readGlb(file);
+    const character = new ThreeCharacter(gltf);
+    if (!checker.check(character.meshes.length > 0, `${tag}: no skinned mesh`)) return;
+    const rest = character.computeBounds();
+    const eps = 1e-4 * rest.box.min.distanceTo(rest.box.max);
+    const n = character.vertexCount;
+    const verts = new Float64Array(3 * n);
+    const ratios = [];
+    let frames = 0;
+    let worstBox = 0;
+    const animations = gltf.json.animations ?? [];
+    animations.forEach((anim, a) => {
+        const clip = clipArgument(animations, a);
+        const where = `${tag} clip '${clip}'`;
+        const { json } = runCliJson(cli, ['bounds', file, '--clip', clip, '--samples', String(samples), '--json']);
+        if (!checker.check(json.samples.length === samples, `${where}: ${json.samples.length} samples, asked ${samples}`)) return;
+        const pose = character.clipSampler(a);
+        const union = { min: [Infinity, Infinity, Infinity], max: [-Infinity, -Infinity, -Infinity] };
+        let clipSphereWorst = 0;
+        for (const s of json.samples) {
+            const at = `${where} t=${s.time}`;
+            pose(s.time);
+            const { box, sphere } = character.computeBounds();
+            character.skinnedVertices(verts);
+            ++frames;
+            const boxDiff = Math.max(maxAbsDiff(s.aabb.min, box.min.toArray()), maxAbsDiff(s.aabb.max, box.max.toArray()));
+            worstBox = Math.max(worstBox, boxDiff);
+            checker.check(boxDiff <= eps, `${at}: box differs from three.js's by ${boxDiff} (eps ${eps}): ` +
+                `rigscope ${JSON.stringify(s.aabb)} three ${JSON.stringify({ min: box.min.toArray(), max: box.max.toArray() })}`);
+            for (let k = 0; k < 3; ++k) {
+                union.min[k] = Math.min(union.min[k], box.min.getComponent(k));
+                union.max[k] = Math.max(union.max[k], box.max.getComponent(k));
+            }
+            const threeReach = maxDistanceFrom(verts, n, sphere.center.toArray());
+            checker.check(threeReach <= sphere.radius + eps, `${at}: three.js's sphere misses a vertex by ${threeReach - sphere.radius}`);
+            const reach = maxDistanceFrom(verts, n, s.sphere.center);
+            checker.check(reach <= s.sphere.radius + eps,
+                `${at}: rigscope's sphere (r ${s.sphere.radius}) misses a vertex at distance ${reach}`);
+            checker.check(s.sphere.radius <= sphere.radius + eps,
+                `${at}: rigscope's radius ${s.sphere.radius} exceeds three.js's grow-by-point radius ${sphere.radius}`);
+            const lower = halfDiameterLowerBound(verts, n);
+            checker.check(s.sphere.radius >= lower - eps, `${at}: rigscope's radius ${s.sphere.radius} is below ` +
+                `half a vertex pair's distance ${lower}: it cannot contain both`);
+            ratios.push(s.sphere.radius / sphere.radius);
+            const lo = outsideCount(verts, n, json.bindPose.aabb, eps) / n;
+            const hi = outsideCount(verts, n, json.bindPose.aabb, -eps) / n;
+            // The CLI reports the fraction in single precision.
+            checker.check(s.outsideBindPose >= lo - 1e-6 && s.outsideBindPose <= hi + 1e-6,
+                `${at}: outsideBindPose ${s.outsideBindPose} not within [${lo}, ${hi}] counted from three.js's vertices`);
+            clipSphereWorst = Math.max(clipSphereWorst, maxDistanceFrom(verts, n, json.clipBounds.sphere.center) - json.clipBounds.sphere.radius);
+        }
+        const clipDiff = Math.max(maxAbsDiff(json.clipBounds.aabb.min, union.min), maxAbsDiff(json.clipBounds.aabb.max, union.max));
+        checker.check(clipDiff <= eps, `${where}: clip box differs from the union of three.js's frame boxes by ${clipDiff}`);
+        checker.check(clipSphereWorst <= eps, `${where}: clip sphere misses a sampled vertex by ${clipSphereWorst}`);
+    });
+    ratios.sort((x, y) => x - y);
+    const mean = ratios.reduce((s, r) => s + r, 0) / Math.max(1, ratios.length);
+    console.log(`${tag}: ${character.meshes.length} skinned primitives, ${n} vertices, ${animations.length} clips, ` +
+        `${frames} frames; max box difference ${worstBox.toExponential(2)} (eps ${eps.toExponential(2)}); ` +
+        `rigscope radius / three.js radius: min ${ratios[0]?.toFixed(4)} mean ${mean.toFixed(4)} ` +
+        `max ${ratios[ratios.length - 1]?.toFixed(4)}`);
+}
+
+function timing(cli, file, clipName, frames) {
+    const gltf0 = readGlb(file);
+    const animations = gltf0.json.animations ?? [];
+    const a = clipName === undefined ? 0 : animations.findIndex((x) => x.name === clipName);
+    if (a < 0 || a >= animations.length) {
+        console.error(`crosscheck: ${file} has no clip '${clipName}'`);
+        process.exit(2);
+    }
+    const clip = clipArgument(animations, a);
+    const cliArgs = ['bounds', file, '--clip', clip, '--samples', String(frames), '--json'];
+    const cliMs = [];
+    for (let r = 0; r < 5; ++r) {
+        const result = runCli(cli, cliArgs);
+        if (result.status !== 0) throw new Error(`rigscope-cli ${cliArgs.join(' ')} exited ${result.status}: ${result.stderr}`);
+        cliMs.push(result.ms);
+    }
+    const t0 = process.hrtime.bigint();
+    const gltf = readGlb(file);
+    const character = new ThreeCharacter(gltf);
+    const pose = character.clipSampler(a);
+    let duration = 0;
+    for (const ch of gltf.json.animations[a].channels) {
+        const input = gltf.json.accessors[gltf.json.animations[a].samplers[ch.sampler].input];
+        duration = Math.max(duration, input.max?.[0] ?? 0);
+    }
+    let checksum = 0;
+    for (let i = 0; i < frames; ++i) {
+        pose(frames > 1 ? (duration * i) / (frames - 1) : 0);
+        const { box, sphere } = character.computeBounds();
+        checksum += box.max.x + sphere.radius;
+    }
+    const threeMs = Number(process.hrtime.bigint() - t0) / 1e6;
+    const best = Math.min(...cliMs);
+    console.log(`${basename(file)} clip '${clip}', ${character.vertexCount} vertices, ${frames} frames (checksum ${checksum.toFixed(3)})`);
+    console.log(`  three.js ${threeMs.toFixed(0)} ms (read + build + per frame pose, computeBoundingBox, computeBoundingSphere)`);
+    console.log(`  rigscope-cli ${cliArgs.join(' ')} > (pipe): best ${best.toFixed(1)} ms of 5 ` +
+        `[${cliMs.map((m) => m.toFixed(1)).join(', ')}]`);
+    console.log(`  rigscope-cli is ${(threeMs / best).toFixed(1)}x faster end to end`);
+}
+
+function main() {
+    const args = parseArgs(process.argv.slice(2));
+    const cli = requireCli(args);
+    if (args.timing) {
+        timing(cli, args.timing, args.clip, Number(args.frames ?? 600));
+        return;
+    }
+    const samples = Number(args.samples ?? 24);
+    const checker = new Checker('crosscheck bounds');
+    if (args.sample) {
+        checkFile(cli, args.sample, samples, checker);
+    } else {
+        const files = assetFiles(args, ASSETS);
+        if (files.length === 0) skip('real characters not found (set RIGSCOPE_TEST_ASSETS or pass --assets DIR)');
+        for (const f of files) checkFile(cli, f, samples, checker);
+    }
+    checker.finish();
+}
+
+main();
