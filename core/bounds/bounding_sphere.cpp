@@ -1,5 +1,7 @@
 #include "core/bounds/bounding_sphere.h"
 
+#include "core/bounds/point_scan.h"
+
 #include <algorithm>
 #include <cassert>
 #include <cmath>
@@ -120,40 +122,6 @@ struct MoveToFront {
     }
 };
 
-// The point farthest from `center` (coordinates relative to `origin`); returns its squared distance.
-double farthestPoint(std::span<const float> xyz, const double* origin, const double* center, std::uint32_t& index)
-{
-    const double cx = origin[0] + center[0], cy = origin[1] + center[1], cz = origin[2] + center[2];
-    const std::size_t n = xyz.size() / 3;
-    const float* p = xyz.data();
-    double best = -1.0;
-    std::size_t bestIndex = 0;
-    // Blocks keep the inner loop a plain max-reduction the compiler vectorises; the index is looked up
-    // only in the rare block that beats the best so far.
-    constexpr std::size_t kBlock = 64;
-    for (std::size_t begin = 0; begin < n; begin += kBlock) {
-        const std::size_t end = std::min(n, begin + kBlock);
-        double blockBest = -1.0;
-        for (std::size_t i = begin; i < end; ++i) {
-            const double dx = double(p[3 * i]) - cx, dy = double(p[3 * i + 1]) - cy, dz = double(p[3 * i + 2]) - cz;
-            const double d2 = dx * dx + dy * dy + dz * dz;
-            blockBest = d2 > blockBest ? d2 : blockBest;
-        }
-        if (blockBest <= best)
-            continue;
-        for (std::size_t i = begin; i < end; ++i) {
-            const double dx = double(p[3 * i]) - cx, dy = double(p[3 * i + 1]) - cy, dz = double(p[3 * i + 2]) - cz;
-            if (dx * dx + dy * dy + dz * dz == blockBest) {
-                bestIndex = i;
-                break;
-            }
-        }
-        best = blockBest;
-    }
-    index = static_cast<std::uint32_t>(bestIndex);
-    return best;
-}
-
 Sphere finish(const double* origin, const double* center, double radius2, double farthest2)
 {
     const double c[3] = {origin[0] + center[0], origin[1] + center[1], origin[2] + center[2]};
@@ -249,8 +217,11 @@ Sphere computeMinimalSphere(std::span<const float> xyz, const Aabb& box, Minimal
         ball.clear(scale2);
         mtf.supportCount = 0;
         mtf.run(working.size());
+        // Only points that may lie outside are measured in double; the rest are provably inside.
+        const detail::ScanCenter center = detail::makeScanCenter(
+            origin[0] + ball.center()[0], origin[1] + ball.center()[1], origin[2] + ball.center()[2]);
         std::uint32_t far = 0;
-        farthest2 = farthestPoint(xyz, origin, ball.center(), far);
+        farthest2 = detail::farthestAbove(xyz, center, detail::insideThreshold(ball.radius2(), center), far);
         ++context.m_lastScans;
         if (farthest2 - ball.radius2() <= kScanTolerance * scale2) {
             converged = true;
@@ -280,8 +251,10 @@ Sphere computeMinimalSphere(std::span<const float> xyz, const Aabb& box, Minimal
         ball.clear(scale2);
         mtf.supportCount = 0;
         mtf.run(working.size());
+        const detail::ScanCenter center = detail::makeScanCenter(
+            origin[0] + ball.center()[0], origin[1] + ball.center()[1], origin[2] + ball.center()[2]);
         std::uint32_t far = 0;
-        farthest2 = farthestPoint(xyz, origin, ball.center(), far);
+        farthest2 = detail::farthestAbove(xyz, center, detail::insideThreshold(ball.radius2(), center), far);
         ++context.m_lastScans;
     }
     std::copy(mtf.support, mtf.support + mtf.supportCount, context.m_support);
@@ -305,7 +278,7 @@ Sphere boxCenterSphere(std::span<const float> xyz, const Aabb& box)
     const double origin[3] = {0.0, 0.0, 0.0};
     const double center[3] = {c.x, c.y, c.z};
     std::uint32_t far = 0;
-    const double farthest2 = farthestPoint(xyz, origin, center, far);
+    const double farthest2 = detail::farthestPoint(xyz, detail::makeScanCenter(c.x, c.y, c.z), far);
     return finish(origin, center, 0.0, farthest2);
 }
 
@@ -343,7 +316,7 @@ Sphere incrementalGrowSphere(std::span<const float> xyz)
     const double origin[3] = {0.0, 0.0, 0.0};
     const double center[3] = {c.x, c.y, c.z};
     std::uint32_t far = 0;
-    return finish(origin, center, r * r, farthestPoint(xyz, origin, center, far));
+    return finish(origin, center, r * r, detail::farthestPoint(xyz, detail::makeScanCenter(c.x, c.y, c.z), far));
 }
 
 Sphere enclosingSphere(const Sphere& a, const Sphere& b)

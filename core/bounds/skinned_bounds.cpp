@@ -1,5 +1,7 @@
 #include "core/bounds/skinned_bounds.h"
 
+#include "core/bounds/point_scan.h"
+
 #include <algorithm>
 #include <cassert>
 #include <cmath>
@@ -106,21 +108,13 @@ bool absorbFrame(std::span<const float> xyz, std::vector<float>& points, Sphere&
     bool changed = false;
     const std::size_t n = xyz.size() / 3;
     for (;;) {
-        const glm::dvec3 c(sphere.center);
-        double best = -1.0;
-        std::size_t bestIndex = 0;
-        for (std::size_t i = 0; i < n; ++i) {
-            const double dx = double(xyz[3 * i]) - c.x, dy = double(xyz[3 * i + 1]) - c.y,
-                         dz = double(xyz[3 * i + 2]) - c.z;
-            const double d2 = dx * dx + dy * dy + dz * dz;
-            if (d2 > best) {
-                best = d2;
-                bestIndex = i;
-            }
-        }
-        if (n == 0 || (!sphere.isEmpty() && best <= double(sphere.radius) * double(sphere.radius)))
+        const detail::ScanCenter center = detail::makeScanCenter(sphere.center.x, sphere.center.y, sphere.center.z);
+        const double r2 = sphere.isEmpty() ? -1.0 : double(sphere.radius) * double(sphere.radius);
+        std::uint32_t bestIndex = 0;
+        const double best = detail::farthestAbove(xyz, center, detail::insideThreshold(r2, center), bestIndex);
+        if (n == 0 || (!sphere.isEmpty() && best <= r2))
             return changed;
-        points.insert(points.end(), xyz.begin() + 3 * bestIndex, xyz.begin() + 3 * bestIndex + 3);
+        points.insert(points.end(), xyz.begin() + 3 * std::ptrdiff_t(bestIndex), xyz.begin() + 3 * std::ptrdiff_t(bestIndex) + 3);
         sphere = computeMinimalSphere(points);
         changed = true;
     }

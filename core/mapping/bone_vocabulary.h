@@ -31,7 +31,19 @@ namespace rigscope {
 
 // A sideless position in the humanoid: the 21 types folded by side.
 enum class BoneRole : std::uint8_t {
-    Hips, Spine, Chest, Neck, Head, Shoulder, UpperArm, Forearm, Hand, Thigh, Shin, Foot, Toe,
+    Hips,
+    Spine,
+    Chest,
+    Neck,
+    Head,
+    Shoulder,
+    UpperArm,
+    Forearm,
+    Hand,
+    Thigh,
+    Shin,
+    Foot,
+    Toe,
 };
 inline constexpr int kBoneRoleCount = 13;
 
@@ -40,7 +52,7 @@ BoneRole roleOf(HumanoidBoneType type);
 HumanoidBoneType typeOf(BoneRole role, BodySide side);
 
 struct NameEvidence {
-    bool known = false; // some body word was recognised
+    bool known = false;  // some body word was recognised
     bool helper = false; // a word of something that is none of the 21: twist, finger, IK, nub, eye, prop, spring...
     std::array<float, kBoneRoleCount> role{}; // evidence per role in [-1, 1]; all 0 when nothing is known
 };

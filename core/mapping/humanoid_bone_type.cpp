@@ -7,10 +7,10 @@ namespace rigscope {
 namespace {
 
 constexpr std::array<std::string_view, kHumanoidBoneTypeCount> kNames = {
-    "hips",           "spine",         "chest",          "neck",         "head",       "shoulder-left",
+    "hips",           "spine",          "chest",           "neck",         "head",          "shoulder-left",
     "shoulder-right", "upper-arm-left", "upper-arm-right", "forearm-left", "forearm-right", "hand-left",
-    "hand-right",     "thigh-left",    "thigh-right",    "shin-left",    "shin-right", "foot-left",
-    "foot-right",     "toe-left",      "toe-right",
+    "hand-right",     "thigh-left",     "thigh-right",     "shin-left",    "shin-right",    "foot-left",
+    "foot-right",     "toe-left",       "toe-right",
 };
 
 constexpr std::array<HumanoidBoneType, kHumanoidBoneTypeCount> makeAll()

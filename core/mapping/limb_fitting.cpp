@@ -130,8 +130,8 @@ LegFit fitLeg(const SkeletonStructure& s, int root, int branch, const BodyFrame&
                     const int foot = hasFoot ? at(f) : -1;
                     const int toe = hasToe ? at(o) : -1;
                     const float thighLength = glm::length(s.pos(shin) - s.pos(thigh));
-                    const float shinLength = hasFoot ? glm::length(s.pos(foot) - s.pos(shin))
-                                                     : s.fullReach[static_cast<std::size_t>(shin)];
+                    const float shinLength =
+                        hasFoot ? glm::length(s.pos(foot) - s.pos(shin)) : s.fullReach[static_cast<std::size_t>(shin)];
                     const float legLength = thighLength + shinLength;
                     float cost = ratioCost(thighLength, shinLength, 1.05f);
                     if (glm::length(s.pos(thigh) - s.pos(branch)) < tiny)

@@ -11,22 +11,42 @@ namespace {
 
 // Japanese body words of MMD rigs, longest first so that 足首 wins over 足 and 首.
 constexpr std::array<std::pair<std::string_view, std::string_view>, 30> kJapanese = {{
-    {"全ての親", " master "},   {"上半身", " upper body "}, {"下半身", " lower body "},
-    {"キャンセル", " cancel "}, {"センター", " center "},  {"グルーブ", " groove "},
-    {"人差指", " index "},      {"人指", " index "},       {"親指", " thumb "},
-    {"中指", " middle "},       {"薬指", " ring "},        {"小指", " pinky "},
-    {"手首", " wrist "},        {"足首", " ankle "},       {"つま先", " toe "},
-    {"ひじ", " elbow "},        {"ひざ", " knee "},        {"両目", " eyes "},
-    {"捩", " twist "},          {"肩", " shoulder "},      {"腕", " arm "},
-    {"手", " hand "},           {"足", " leg "},           {"首", " neck "},
-    {"頭", " head "},           {"目", " eye "},           {"腰", " waist "},
-    {"先", " tip "},            {"左", " left "},          {"右", " right "},
+    {"全ての親", " master "},
+    {"上半身", " upper body "},
+    {"下半身", " lower body "},
+    {"キャンセル", " cancel "},
+    {"センター", " center "},
+    {"グルーブ", " groove "},
+    {"人差指", " index "},
+    {"人指", " index "},
+    {"親指", " thumb "},
+    {"中指", " middle "},
+    {"薬指", " ring "},
+    {"小指", " pinky "},
+    {"手首", " wrist "},
+    {"足首", " ankle "},
+    {"つま先", " toe "},
+    {"ひじ", " elbow "},
+    {"ひざ", " knee "},
+    {"両目", " eyes "},
+    {"捩", " twist "},
+    {"肩", " shoulder "},
+    {"腕", " arm "},
+    {"手", " hand "},
+    {"足", " leg "},
+    {"首", " neck "},
+    {"頭", " head "},
+    {"目", " eye "},
+    {"腰", " waist "},
+    {"先", " tip "},
+    {"左", " left "},
+    {"右", " right "},
 }};
 
 // Body words a glued l/r prefix may stand before (`lthigh`, `rhand`, `lshldr`).
 constexpr std::array<std::string_view, 22> kGluable = {
-    "thigh", "shin",  "calf",  "foot", "toe",    "hand",    "arm",     "forearm", "upperarm", "shoulder", "shldr",
-    "clavicle", "collar", "knee", "elbow", "wrist", "ankle", "leg", "upleg", "hip", "ball", "uparm",
+    "thigh",    "shin",   "calf", "foot",  "toe",   "hand",  "arm", "forearm", "upperarm", "shoulder", "shldr",
+    "clavicle", "collar", "knee", "elbow", "wrist", "ankle", "leg", "upleg",   "hip",      "ball",     "uparm",
 };
 
 std::string replaceAll(std::string text, std::string_view from, std::string_view to)
@@ -125,13 +145,20 @@ NormalizedName normalizeBoneName(std::string_view name)
     bool left = false;
     bool right = false;
     for (std::string& token : splitTokens(text)) {
-        if (token == "left" || token == "l" || token == "lft") {
+        if (token == "left" || token == "l" || token == "lft" || token == "lf") {
             left = true;
             continue;
         }
         if (token == "right" || token == "r" || token == "rt" || token == "rgt") {
             right = true;
             continue;
+        }
+        // All-lowercase exports glue the side on: leftupleg, rightforearm.
+        for (const std::string_view word : {std::string_view("left"), std::string_view("right")}) {
+            if (token.size() > word.size() + 1 && std::string_view(token).substr(0, word.size()) == word) {
+                (word == "left" ? left : right) = true;
+                token.erase(0, word.size());
+            }
         }
         if (token.size() > 1 && (token[0] == 'l' || token[0] == 'r')) {
             const std::string_view rest = std::string_view(token).substr(1);

@@ -48,22 +48,48 @@ SkeletonView buildSkeletonView(const Character& character, int skin)
         }
     }
 
-    for (std::size_t n = 0; n < character.nodes.size(); ++n) {
-        const Node& node = character.nodes[n];
-        if (node.skin != skin || node.mesh < 0 || static_cast<std::size_t>(node.mesh) >= character.meshes.size())
+    // A joint deforms something when a skinned mesh (of any skin: characters split into several skinned
+    // meshes, one skin each, over the same joints) weights its node, or when a rigid mesh hangs below it
+    // (robots and props made of parts parented to bones).
+    std::vector<std::uint8_t> deforms(character.nodes.size(), 0);
+    for (const Node& node : character.nodes) {
+        if (node.mesh < 0 || static_cast<std::size_t>(node.mesh) >= character.meshes.size())
             continue;
-        for (const Primitive& primitive : character.meshes[static_cast<std::size_t>(node.mesh)].primitives) {
+        const Mesh& mesh = character.meshes[static_cast<std::size_t>(node.mesh)];
+        const bool skinned = node.skin >= 0 && static_cast<std::size_t>(node.skin) < character.skins.size();
+        if (!skinned) {
+            int up = node.parent;
+            for (std::size_t steps = 0; up >= 0 && steps < character.nodes.size(); ++steps) {
+                if (jointOfNode.count(up)) {
+                    deforms[static_cast<std::size_t>(up)] = 1;
+                    view.hasWeights = true;
+                    break;
+                }
+                up = character.nodes[static_cast<std::size_t>(up)].parent;
+            }
+            continue;
+        }
+        const std::vector<int>& joints = character.skins[static_cast<std::size_t>(node.skin)].joints;
+        for (const Primitive& primitive : mesh.primitives) {
             if (!primitive.isSkinned() || primitive.weights.size() != primitive.joints.size())
                 continue;
             view.hasWeights = true;
             for (std::size_t v = 0; v < primitive.joints.size(); ++v) {
                 for (int k = 0; k < 4; ++k) {
                     const unsigned joint = primitive.joints[v][k];
-                    if (primitive.weights[v][k] > 0.0f && joint < count)
-                        view.weighted[joint] = 1;
+                    if (primitive.weights[v][k] > 0.0f && joint < joints.size()) {
+                        const int target = joints[joint];
+                        if (target >= 0 && static_cast<std::size_t>(target) < deforms.size())
+                            deforms[static_cast<std::size_t>(target)] = 1;
+                    }
                 }
             }
         }
+    }
+    for (std::size_t j = 0; j < count; ++j) {
+        const int node = s.joints[j];
+        view.weighted[j] =
+            node >= 0 && static_cast<std::size_t>(node) < deforms.size() && deforms[static_cast<std::size_t>(node)];
     }
     if (!view.hasWeights)
         view.weighted.assign(count, 1);

@@ -15,8 +15,9 @@ struct SkeletonView {
     std::vector<std::string> names;     // per joint, in the skin's joints order
     std::vector<int> parent;            // joint index of the nearest joint ancestor, -1 for a root
     std::vector<glm::vec3> restWorld;   // rest-pose world position (file units)
-    std::vector<std::uint8_t> weighted; // 1 when some vertex of a mesh skinned by this skin weights the joint
-    bool hasWeights = false;            // false when no mesh primitive uses the skin: `weighted` is all 1 then
+    std::vector<std::uint8_t> weighted; // 1 when the joint deforms something: a skinned mesh (any skin) weights
+                                        // its node, or a rigid mesh node hangs below it
+    bool hasWeights = false;            // false when no mesh depends on these joints: `weighted` is all 1 then
 
     std::size_t size() const { return names.size(); }
 };

@@ -151,7 +151,8 @@ SkeletonStructure analyseStructure(const SkeletonView& view)
         for (int child : s.reduced[j]) {
             const auto c = static_cast<std::size_t>(child);
             s.size[j] += s.size[c];
-            const float viaChild = glm::length(view.restWorld[static_cast<std::size_t>(s.extreme[c])] - view.restWorld[j]);
+            const float viaChild =
+                glm::length(view.restWorld[static_cast<std::size_t>(s.extreme[c])] - view.restWorld[j]);
             if (viaChild > s.reach[j]) {
                 s.reach[j] = viaChild;
                 s.extreme[j] = s.extreme[c];
@@ -191,7 +192,8 @@ std::vector<LimbPair> findLimbPairs(const SkeletonStructure& s, std::size_t limi
             }
         }
     }
-    std::stable_sort(pairs.begin(), pairs.end(), [](const LimbPair& x, const LimbPair& y) { return x.reach > y.reach; });
+    std::stable_sort(pairs.begin(), pairs.end(),
+                     [](const LimbPair& x, const LimbPair& y) { return x.reach > y.reach; });
     if (pairs.size() > limit)
         pairs.resize(limit);
     return pairs;

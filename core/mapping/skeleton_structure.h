@@ -34,8 +34,8 @@ struct SkeletonStructure {
 
     glm::vec3 pos(int joint) const { return view->restWorld[static_cast<std::size_t>(joint)]; }
     bool isAncestor(int ancestor, int joint) const; // in the reduced tree; a bone is not its own ancestor
-    int lowestCommonAncestor(int a, int b) const;    // reduced tree, -1 when none
-    std::vector<int> mainPath(int from) const;       // from, then the largest child at every step
+    int lowestCommonAncestor(int a, int b) const;   // reduced tree, -1 when none
+    std::vector<int> mainPath(int from) const;      // from, then the largest child at every step
     // Reduced-tree path from `ancestor` (excluded) down to `joint` (included); empty if not an ancestor.
     std::vector<int> pathDown(int ancestor, int joint) const;
     bool branches(int joint) const; // two children with subtrees of 2+, or three children

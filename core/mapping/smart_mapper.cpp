@@ -125,15 +125,14 @@ void chooseHead(const SkeletonStructure& s, int chest, const LimbPair& arms, con
         if (s.reduced[static_cast<std::size_t>(j)].size() != 1)
             break;
     }
-    // ...unless that last bone does not rise above the one below (a facial root) or is the nub on top of the skull (only
-    // told apart from the head by weights, which a rig without a skinned mesh does not have).
+    // ...unless that last bone does not rise above the one below (a facial root) or is the nub on top of the skull
+    // (only told apart from the head by weights, which a rig without a skinned mesh does not have).
     if (central.size() >= 2) {
         const int last = central.back();
         const int below = central[central.size() - 2];
         const float rise = glm::dot(s.pos(last) - s.pos(below), up);
         const bool leaf = s.reduced[static_cast<std::size_t>(last)].empty();
-        if (rise < 0.01f * height ||
-            (!s.view->hasWeights && leaf && rise >= 0.1f * height))
+        if (rise < 0.01f * height || (!s.view->hasWeights && leaf && rise >= 0.1f * height))
             central.pop_back();
     }
 }
@@ -207,7 +206,8 @@ float assignCentre(const SkeletonStructure& s, int hips, const LimbPair& arms, c
     } else if (spinePath.size() >= 2) {
         float best = -1e30f;
         for (std::size_t i = 0; i + 1 < spinePath.size(); ++i) {
-            const float score = kNameWeight * evidenceFor(s, spinePath[i], BoneRole::Spine) - 0.3f * static_cast<float>(i);
+            const float score =
+                kNameWeight * evidenceFor(s, spinePath[i], BoneRole::Spine) - 0.3f * static_cast<float>(i);
             if (score > best) {
                 best = score;
                 spine = spinePath[i];
@@ -246,7 +246,7 @@ bool evaluate(const SkeletonStructure& s, const LimbPair& legs, const LimbPair& 
     // The feet are the lowest part of a body: chains ending well above other bones are not legs (skirts).
     float lowest = 1e30f;
     for (int j : s.order) {
-        if (s.eligible[static_cast<std::size_t>(j)])
+        if (s.eligible[static_cast<std::size_t>(j)] && (j == lca || s.isAncestor(lca, j)))
             lowest = std::min(lowest, glm::dot(s.pos(j) - footMid, frame.up));
     }
     if (lowest < -0.1f * height)
@@ -257,10 +257,18 @@ bool evaluate(const SkeletonStructure& s, const LimbPair& legs, const LimbPair& 
         if (glm::dot(s.pos(s.extreme[static_cast<std::size_t>(limb)]) - footMid, frame.up) < 0.25f * height)
             return false;
     }
+    // Upright: the spine continues the legs' line, and the hands hang well above the feet (a quadruped's
+    // front paws stand on the floor and its spine runs across its legs).
     const glm::vec3 spineVector = s.pos(arms.branch) - s.pos(lca);
     const glm::vec3 legVector = s.pos(lca) - footMid;
-    out.upright = glm::length(spineVector) < 0.05f * height ||
-                  glm::dot(glm::normalize(spineVector), glm::normalize(legVector)) > 0.5f;
+    const glm::vec3 legUp = glm::length(legVector) > 1e-9f ? glm::normalize(legVector) : frame.up;
+    const float branchHeight = glm::dot(s.pos(arms.branch) - footMid, legUp);
+    bool handsHigh = true;
+    for (int limb : {arms.a, arms.b})
+        handsHigh = handsHigh &&
+                    glm::dot(s.pos(s.extreme[static_cast<std::size_t>(limb)]) - footMid, legUp) >= 0.4f * branchHeight;
+    out.upright =
+        handsHigh && (glm::length(spineVector) < 0.05f * height || glm::dot(glm::normalize(spineVector), legUp) > 0.8f);
 
     frame.floor = 1e30f;
     for (int limb : {legs.a, legs.b}) {
@@ -341,9 +349,9 @@ bool evaluate(const SkeletonStructure& s, const LimbPair& legs, const LimbPair& 
     reportConflict(armSides, "arm", arms.a, arms.b);
     for (const auto& [sides, types] :
          {std::pair{legSides, std::array{T::ThighLeft, T::ThighRight, T::ShinLeft, T::ShinRight, T::FootLeft,
-                                          T::FootRight, T::ToeLeft, T::ToeRight}},
+                                         T::FootRight, T::ToeLeft, T::ToeRight}},
           std::pair{armSides, std::array{T::ShoulderLeft, T::ShoulderRight, T::UpperArmLeft, T::UpperArmRight,
-                                          T::ForearmLeft, T::ForearmRight, T::HandLeft, T::HandRight}}}) {
+                                         T::ForearmLeft, T::ForearmRight, T::HandLeft, T::HandRight}}}) {
         const float penalty = sides.conflict ? 0.2f : (sides.fromNames ? 0.0f : (poseReliable ? 0.05f : 0.15f));
         for (T type : types)
             c.penalty[static_cast<std::size_t>(toIndex(type))] += penalty;

@@ -44,32 +44,27 @@ std::size_t meepImpl(float* times, float* values, std::size_t count, std::size_t
         return count;
     const std::size_t last = count - 1;
     std::size_t write = 1;
+    // equalPrevious: key i equals original key i-1 in every float; carried from the previous step's
+    // "equals next" so each pair is compared once. Slot i-1 still holds the original key i-1: compaction
+    // only writes slot `write` <= i, and slot i-1 is rewritten only with key i-1 itself.
+    bool equalPrevious = equalFloats(values, values + stride, stride);
     for (std::size_t i = 1; i < last; ++i) {
         const float time = times[i];
+        const float* v = values + i * stride;
+        const bool equalNext = equalFloats(v, v + stride, stride);
         bool keep = false;
         if (time != times[i + 1] && (i != 1 || time != times[0])) {
-            if (smooth) {
-                keep = true;
-            } else {
-                // Slot i-1 still holds the original key i-1: compaction only ever writes slot `write` <= i,
-                // and slot i-1 is rewritten only with key i-1 itself.
-                const float* v = values + i * stride;
-                for (std::size_t j = 0; j < stride; ++j) {
-                    if (v[j] != v[j - stride] || v[j] != v[j + stride]) {
-                        keep = true;
-                        break;
-                    }
-                }
-                if (!keep)
-                    ++removed.constant;
-            }
+            keep = smooth || !(equalPrevious && equalNext);
+            if (!keep)
+                ++removed.constant;
         } else {
             ++removed.sameTime;
         }
+        equalPrevious = equalNext;
         if (keep) {
             if (i != write) {
                 times[write] = time;
-                copyRecord(values + write * stride, values + i * stride, stride);
+                copyRecord(values + write * stride, v, stride);
             }
             ++write;
         }
@@ -96,11 +91,17 @@ std::size_t losslessImpl(float* times, float* values, std::size_t count, std::si
     std::size_t write = 1;
     // Reads at step i touch original keys i-1, i, i+1 (slots below `write` are never read except the last
     // kept key), writes touch slot `write` <= i or the last kept key's out-tangent: see the header's rules.
+    // Whether key i's value equals original key i-1's, carried from the previous step (values of original
+    // keys are never overwritten before they are read: merges only touch a kept key's out-tangent).
+    bool equalPrevious = equalFloats(values + valueAt, values + stride + valueAt, c);
     for (std::size_t i = 1; i < last; ++i) {
         const float time = times[i];
         float* key = values + i * stride;
         const bool sameAsPrevious = time == times[i - 1];
         const bool sameAsNext = time == times[i + 1];
+        const bool equalNext = equalFloats(key + valueAt, key + stride + valueAt, c);
+        const bool equalBefore = equalPrevious;
+        equalPrevious = equalNext;
         bool drop = false;
         if (sameAsPrevious && sameAsNext) {
             drop = true; // strictly inside a run of equal times: no sample time reaches it
@@ -117,9 +118,7 @@ std::size_t losslessImpl(float* times, float* values, std::size_t count, std::si
         } else if (!sameAsNext) {
             const float* previous = key - stride;
             const float* next = key + stride;
-            bool constant = equalFloats(key + valueAt, previous + valueAt, c);
-            if (constant && interpolation != Interpolation::Step)
-                constant = equalFloats(key + valueAt, next + valueAt, c);
+            bool constant = equalBefore && (interpolation == Interpolation::Step || equalNext);
             if (constant && cubic)
                 constant = allZero(previous + outAt, c) && allZero(key, c) && allZero(key + outAt, c) &&
                            allZero(next, c);

@@ -20,4 +20,5 @@ rigscope_add_crosscheck(crosscheck_optimize_meep_sample optimize_meep.mjs --cli 
 rigscope_add_crosscheck(crosscheck_optimize_meep_synthetic optimize_meep.mjs --cli ${_cli} --synthetic)
 rigscope_add_crosscheck(crosscheck_optimize_meep_assets optimize_meep.mjs --cli ${_cli} --assets ${RIGSCOPE_TEST_ASSETS})
 rigscope_add_crosscheck(crosscheck_bounds_sample bounds_three.mjs --cli ${_cli} --sample ${RIGSCOPE_SAMPLE_CHARACTER})
+rigscope_add_crosscheck(crosscheck_bounds_synthetic bounds_three.mjs --cli ${_cli} --synthetic)
 rigscope_add_crosscheck(crosscheck_bounds_assets bounds_three.mjs --cli ${_cli} --assets ${RIGSCOPE_TEST_ASSETS})

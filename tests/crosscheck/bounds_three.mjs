@@ -1,6 +1,6 @@
 // Cross-check of `rigscope-cli bounds --clip C --samples N --json` against three.js's own skinned bounds.
 //
-//   node bounds_three.mjs --cli PATH (--sample FILE | --assets DIR) [--samples N]
+//   node bounds_three.mjs --cli PATH (--sample FILE | --synthetic | --assets DIR) [--samples N]
 //   node bounds_three.mjs --cli PATH --timing FILE [--clip NAME] [--frames 600]
 //
 // Per clip and sampled time, three.js poses the character (its interpolants, Object3D.updateMatrixWorld)
@@ -17,10 +17,14 @@
 // the numbers and asserts nothing about them.
 // Exit 0 all checks hold, 1 a mismatch, 2 bad usage, 77 (skip) when the real characters are absent.
 
-import { basename } from 'node:path';
+import { writeFileSync } from 'node:fs';
+import { basename, join } from 'node:path';
 
-import { assetFiles, Checker, parseArgs, requireCli, runCli, runCliJson, skip } from './common.mjs';
+import { assetFiles, Checker, parseArgs, requireCli, runCli, runCliJson, skip, withTempDir } from './common.mjs';
+import { Sphere, Vector3 } from 'three';
+
 import { readGlb } from './glb.mjs';
+import { syntheticSkinGlb } from './synthetic_skin.mjs';
 import { ThreeCharacter } from './three_scene.mjs';
 
 const ASSETS = ['Soldier.glb', 'Xbot.glb', 'RobotExpressive.glb', 'Fox.glb'];
@@ -29,6 +33,17 @@ function clipArgument(animations, a) {
     const name = animations[a].name;
     const unique = name && animations.filter((x) => x.name === name).length === 1 && !/^\d+$/.test(name);
     return unique ? name : String(a);
+}
+
+// The clip's duration: its latest key time (the input accessors' max, else read from the data).
+function clipDuration(gltf, a) {
+    const anim = gltf.json.animations[a];
+    let duration = 0;
+    for (const ch of anim.channels) {
+        const times = gltf.accessorFloats(anim.samplers[ch.sampler].input).array;
+        duration = Math.max(duration, times[times.length - 1]);
+    }
+    return duration;
 }
 
 function maxAbsDiff(a, b) {
@@ -86,14 +101,24 @@ function checkFile(cli, file, samples, checker) {
     const n = character.vertexCount;
     const verts = new Float64Array(3 * n);
     const ratios = [];
+    const growRatios = [];
+    const grow = new Sphere();
+    const point = new Vector3();
     let frames = 0;
+    let meshChecks = 0;
     let worstBox = 0;
     const animations = gltf.json.animations ?? [];
     animations.forEach((anim, a) => {
         const clip = clipArgument(animations, a);
         const where = `${tag} clip '${clip}'`;
         const { json } = runCliJson(cli, ['bounds', file, '--clip', clip, '--samples', String(samples), '--json']);
-        if (!checker.check(json.samples.length === samples, `${where}: ${json.samples.length} samples, asked ${samples}`)) return;
+        // N evenly spaced times from 0 to the clip's duration, duplicates removed (one for a 0 s clip).
+        const duration = clipDuration(gltf, a);
+        const expected = [...new Set(Array.from({ length: samples }, (_, i) => (samples > 1 ? (duration * i) / (samples - 1) : 0)))];
+        if (!checker.check(json.samples.length === expected.length &&
+            json.samples.every((s, i) => Math.abs(s.time - expected[i]) <= 1e-6 * Math.max(1, duration)),
+            `${where}: sample times [${json.samples.map((s) => s.time).slice(0, 6)}...] (${json.samples.length}), ` +
+            `expected ${expected.length} from 0 to ${duration}`)) return;
         const pose = character.clipSampler(a);
         const union = { min: [Infinity, Infinity, Infinity], max: [-Infinity, -Infinity, -Infinity] };
         let clipSphereWorst = 0;
@@ -122,6 +147,12 @@ function checkFile(cli, file, samples, checker) {
             checker.check(s.sphere.radius >= lower - eps, `${at}: rigscope's radius ${s.sphere.radius} is below ` +
                 `half a vertex pair's distance ${lower}: it cannot contain both`);
             ratios.push(s.sphere.radius / sphere.radius);
+            // One grow-by-point pass over all vertices of all meshes (three.js's Sphere.expandByPoint).
+            grow.makeEmpty();
+            for (let i = 0; i < n; ++i) grow.expandByPoint(point.set(verts[3 * i], verts[3 * i + 1], verts[3 * i + 2]));
+            checker.check(s.sphere.radius <= grow.radius + eps,
+                `${at}: rigscope's radius ${s.sphere.radius} exceeds one grow-by-point pass's ${grow.radius}`);
+            growRatios.push(s.sphere.radius / grow.radius);
             const lo = outsideCount(verts, n, json.bindPose.aabb, eps) / n;
             const hi = outsideCount(verts, n, json.bindPose.aabb, -eps) / n;
             // The CLI reports the fraction in single precision.
@@ -129,16 +160,37 @@ function checkFile(cli, file, samples, checker) {
                 `${at}: outsideBindPose ${s.outsideBindPose} not within [${lo}, ${hi}] counted from three.js's vertices`);
             clipSphereWorst = Math.max(clipSphereWorst, maxDistanceFrom(verts, n, json.clipBounds.sphere.center) - json.clipBounds.sphere.radius);
         }
+        // Per skinned mesh (--mesh NAME) at a few of the same times.
+        for (const node of new Set(character.meshes.map((m) => m.userData.node))) {
+            const meshName = gltf.json.meshes[gltf.json.nodes[node].mesh].name;
+            const skinnedNodes = character.meshes.filter((m) => gltf.json.meshes[gltf.json.nodes[m.userData.node].mesh].name === meshName);
+            if (!meshName || new Set(skinnedNodes.map((m) => m.userData.node)).size !== 1) continue;
+            const times = json.samples.filter((_, i) => i % 8 === 3).map((s) => s.time);
+            if (times.length === 0) continue;
+            const per = runCliJson(cli, ['bounds', file, '--clip', clip, '--mesh', meshName, '--json',
+                ...times.flatMap((t) => ['--time', String(t)])]).json;
+            if (!checker.check(per.samples.length === times.length, `${where} --mesh ${meshName}: ${per.samples.length} samples`)) continue;
+            per.samples.forEach((s, i) => {
+                pose(times[i]);
+                const { box } = character.computeBounds(undefined, undefined, node);
+                const d = Math.max(maxAbsDiff(s.aabb.min, box.min.toArray()), maxAbsDiff(s.aabb.max, box.max.toArray()));
+                checker.check(d <= eps, `${where} --mesh ${meshName} t=${times[i]}: box differs from three.js's by ${d}`);
+            });
+            ++meshChecks;
+        }
         const clipDiff = Math.max(maxAbsDiff(json.clipBounds.aabb.min, union.min), maxAbsDiff(json.clipBounds.aabb.max, union.max));
         checker.check(clipDiff <= eps, `${where}: clip box differs from the union of three.js's frame boxes by ${clipDiff}`);
         checker.check(clipSphereWorst <= eps, `${where}: clip sphere misses a sampled vertex by ${clipSphereWorst}`);
     });
-    ratios.sort((x, y) => x - y);
-    const mean = ratios.reduce((s, r) => s + r, 0) / Math.max(1, ratios.length);
+    const summary = (r) => {
+        r.sort((x, y) => x - y);
+        const mean = r.reduce((sum, x) => sum + x, 0) / Math.max(1, r.length);
+        return `min ${r[0]?.toFixed(4)} mean ${mean.toFixed(4)} max ${r[r.length - 1]?.toFixed(4)}`;
+    };
     console.log(`${tag}: ${character.meshes.length} skinned primitives, ${n} vertices, ${animations.length} clips, ` +
-        `${frames} frames; max box difference ${worstBox.toExponential(2)} (eps ${eps.toExponential(2)}); ` +
-        `rigscope radius / three.js radius: min ${ratios[0]?.toFixed(4)} mean ${mean.toFixed(4)} ` +
-        `max ${ratios[ratios.length - 1]?.toFixed(4)}`);
+        `${frames} frames, ${meshChecks} per-mesh clip checks; max box difference ${worstBox.toExponential(2)} (eps ${eps.toExponential(2)}); ` +
+        `rigscope radius / three.js computeBoundingSphere (Sphere.union over primitives): ${summary(ratios)}; ` +
+        `/ one grow-by-point pass over all vertices: ${summary(growRatios)}`);
 }
 
 function timing(cli, file, clipName, frames) {
@@ -152,20 +204,19 @@ function timing(cli, file, clipName, frames) {
     const clip = clipArgument(animations, a);
     const cliArgs = ['bounds', file, '--clip', clip, '--samples', String(frames), '--json'];
     const cliMs = [];
+    const cliCpu = [];
     for (let r = 0; r < 5; ++r) {
         const result = runCli(cli, cliArgs);
         if (result.status !== 0) throw new Error(`rigscope-cli ${cliArgs.join(' ')} exited ${result.status}: ${result.stderr}`);
         cliMs.push(result.ms);
+        cliCpu.push(result.cpuMs);
     }
+    const cpu0 = process.cpuUsage();
     const t0 = process.hrtime.bigint();
     const gltf = readGlb(file);
     const character = new ThreeCharacter(gltf);
     const pose = character.clipSampler(a);
-    let duration = 0;
-    for (const ch of gltf.json.animations[a].channels) {
-        const input = gltf.json.accessors[gltf.json.animations[a].samplers[ch.sampler].input];
-        duration = Math.max(duration, input.max?.[0] ?? 0);
-    }
+    const duration = clipDuration(gltf, a);
     let checksum = 0;
     for (let i = 0; i < frames; ++i) {
         pose(frames > 1 ? (duration * i) / (frames - 1) : 0);
@@ -173,12 +224,16 @@ function timing(cli, file, clipName, frames) {
         checksum += box.max.x + sphere.radius;
     }
     const threeMs = Number(process.hrtime.bigint() - t0) / 1e6;
+    const cpu = process.cpuUsage(cpu0);
+    const threeCpu = (cpu.user + cpu.system) / 1000;
     const best = Math.min(...cliMs);
+    const bestCpu = Math.min(...cliCpu);
     console.log(`${basename(file)} clip '${clip}', ${character.vertexCount} vertices, ${frames} frames (checksum ${checksum.toFixed(3)})`);
-    console.log(`  three.js ${threeMs.toFixed(0)} ms (read + build + per frame pose, computeBoundingBox, computeBoundingSphere)`);
-    console.log(`  rigscope-cli ${cliArgs.join(' ')} > (pipe): best ${best.toFixed(1)} ms of 5 ` +
-        `[${cliMs.map((m) => m.toFixed(1)).join(', ')}]`);
-    console.log(`  rigscope-cli is ${(threeMs / best).toFixed(1)}x faster end to end`);
+    console.log(`  three.js: wall ${threeMs.toFixed(0)} ms, CPU ${threeCpu.toFixed(0)} ms ` +
+        `(read + build + per frame pose, computeBoundingBox, computeBoundingSphere)`);
+    console.log(`  rigscope-cli ${cliArgs.join(' ')} (stdout to a pipe), 5 runs: wall best ${best.toFixed(1)} ms ` +
+        `[${cliMs.map((m) => m.toFixed(0)).join(', ')}], CPU best ${bestCpu.toFixed(0)} ms [${cliCpu.join(', ')}]`);
+    console.log(`  rigscope-cli is ${(threeMs / best).toFixed(1)}x faster in wall time, ${(threeCpu / bestCpu).toFixed(1)}x in CPU time`);
 }
 
 function main() {
@@ -192,6 +247,12 @@ function main() {
     const checker = new Checker('crosscheck bounds');
     if (args.sample) {
         checkFile(cli, args.sample, samples, checker);
+    } else if (args.synthetic) {
+        withTempDir((dir) => {
+            const file = join(dir, 'synthetic_skin.glb');
+            writeFileSync(file, syntheticSkinGlb());
+            checkFile(cli, file, samples, checker);
+        });
     } else {
         const files = assetFiles(args, ASSETS);
         if (files.length === 0) skip('real characters not found (set RIGSCOPE_TEST_ASSETS or pass --assets DIR)');

@@ -1,7 +1,7 @@
 // Shared helpers for the cross-check scripts: arguments, running rigscope-cli, reporting, skipping.
 
 import { spawnSync } from 'node:child_process';
-import { existsSync, mkdtempSync, rmSync } from 'node:fs';
+import { existsSync, mkdtempSync, readFileSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 
@@ -41,13 +41,26 @@ export function assetFiles(args, names) {
     return names.map((n) => join(dir, n)).filter((p) => existsSync(p));
 }
 
-// Runs rigscope-cli; returns { status, stdout, stderr, ms } (wall time in milliseconds).
+// CPU time (user + system, ms) of this process's finished children, from /proc (Linux); NaN elsewhere.
+export function childrenCpuMs() {
+    try {
+        const stat = readFileSync('/proc/self/stat', 'utf8');
+        const fields = stat.slice(stat.lastIndexOf(')') + 2).split(' ');
+        // fields[0] is field 3 (state); cutime and cstime are fields 16 and 17, in clock ticks (100 Hz).
+        return (Number(fields[13]) + Number(fields[14])) * 10;
+    } catch {
+        return NaN;
+    }
+}
+
+// Runs rigscope-cli; returns { status, stdout, stderr, ms, cpuMs } (wall and CPU time in milliseconds).
 export function runCli(cli, args) {
+    const cpu0 = childrenCpuMs();
     const t0 = process.hrtime.bigint();
     const r = spawnSync(cli, args, { encoding: 'utf8', maxBuffer: 1 << 30, env: { ...process.env, QT_QPA_PLATFORM: 'offscreen' } });
     const ms = Number(process.hrtime.bigint() - t0) / 1e6;
     if (r.error) throw r.error;
-    return { status: r.status, stdout: r.stdout, stderr: r.stderr, ms };
+    return { status: r.status, stdout: r.stdout, stderr: r.stderr, ms, cpuMs: childrenCpuMs() - cpu0 };
 }
 
 export function runCliJson(cli, args) {

@@ -40,6 +40,13 @@ export const TRICKY_CASES = [
     { name: 'int8-normalized-rotation', path: 'rotation', interpolation: 'STEP', times: [0, 1, 2, 3],
       componentType: 5120, normalized: true,
       ints: [0, 0, 0, 127, 0, 0, 0, 127, 0, 90, 0, 90, 0, 90, 0, 90] },
+    { name: 'weights-two-targets', path: 'weights', interpolation: 'LINEAR', times: [0, 1, 2, 3, 4, 5],
+      // stride 2: key 2 differs from its neighbours in the second target only.
+      values: [0, 0, 0, 0, 0, 0.5, 0, 0, 1, 0, 1, 0] },
+    { name: 'weights-step-normalized-u8', path: 'weights', interpolation: 'STEP', times: [0, 1, 2, 3],
+      componentType: 5121, normalized: true, ints: [255, 0, 255, 0, 255, 0, 0, 255] },
+    { name: 'interpolation-omitted-defaults-to-linear', path: 'translation', times: [0, 1, 2, 3],
+      values: [1, 1, 1, 1, 1, 1, 1, 1, 1, 2, 2, 2] },
     { name: 'uint16-time-fractions', path: 'translation', interpolation: 'LINEAR',
       // times that are not exact binary fractions: Float32 rounding must agree on both sides.
       times: [0, 1 / 30, 2 / 30, 3 / 30, 4 / 30, 5 / 30], values: [1, 1, 1, 1, 1, 1, 1, 1, 1, 2, 2, 2, 2, 2, 2, 2, 2, 2] },
@@ -59,10 +66,11 @@ export const NORMALIZED_EDGE_CASES = [
       componentType: 5122, normalized: true, ints: [0, 0, 0, -32767, 0, 0, 0, -32768, 0, 0, 0, -32767] },
 ];
 
-const TYPE_FOR_PATH = { translation: 'VEC3', scale: 'VEC3', rotation: 'VEC4' };
+const TYPE_FOR_PATH = { translation: 'VEC3', scale: 'VEC3', rotation: 'VEC4', weights: 'SCALAR' };
 const ARRAY_FOR = { 5120: Int8Array, 5121: Uint8Array, 5122: Int16Array, 5123: Uint16Array, 5126: Float32Array };
 
-// One node per case (plus a root), one animation holding one channel per case.
+// One node per case (plus a root), one animation holding one channel per case. A weights case's node
+// gets a one-triangle mesh with two morph targets.
 export function trickyGlb(cases, animationName = 'tricky') {
     const json = {
         asset: { version: '2.0', generator: 'rigscope crosscheck' },
@@ -83,11 +91,23 @@ export function trickyGlb(cases, animationName = 'tricky') {
     cases.forEach((c, i) => {
         const times = Float32Array.from(c.times);
         const input = addAccessor(times, 'SCALAR', { min: [times[0]], max: [times[times.length - 1]] });
+        if (c.path === 'weights') {
+            const tri = Float32Array.from([0, 0, 0, 1, 0, 0, 0, 1, 0]);
+            const bounds = { min: [0, 0, 0], max: [1, 1, 0] };
+            const position = addAccessor(tri, 'VEC3', bounds);
+            const targets = [0, 1].map(() => ({ POSITION: addAccessor(Float32Array.from(tri), 'VEC3', bounds) }));
+            json.meshes = json.meshes ?? [];
+            json.meshes.push({ name: `${c.name}-mesh`, primitives: [{ attributes: { POSITION: position }, targets }],
+                weights: [0, 0] });
+            json.nodes[i + 1].mesh = json.meshes.length - 1;
+        }
         const output = c.ints
             ? addAccessor(ARRAY_FOR[c.componentType].from(c.ints), TYPE_FOR_PATH[c.path],
                   { componentType: c.componentType, normalized: c.normalized === true })
             : addAccessor(Float32Array.from(c.values), TYPE_FOR_PATH[c.path]);
-        json.animations[0].samplers.push({ input, output, interpolation: c.interpolation });
+        const sampler = { input, output };
+        if (c.interpolation) sampler.interpolation = c.interpolation;
+        json.animations[0].samplers.push(sampler);
         json.animations[0].channels.push({ sampler: i, target: { node: i + 1, path: c.path } });
     });
     return buildGlb(json, blobs);

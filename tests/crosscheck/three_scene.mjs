@@ -5,7 +5,8 @@
 // The glTF rule that a skinned mesh's own node transform does not apply is met by keeping every
 // SkinnedMesh outside the node hierarchy at the identity and binding it with an identity bind matrix:
 // three.js's applyBoneTransform then yields sum(w * jointWorld * inverseBind * p), the glTF world position.
-// Morph targets are not applied (RigScope's bounds skin POSITION only).
+// Morph targets are not applied (RigScope's bounds skin POSITION only). Skin weights are normalized per
+// vertex as GLTFLoader does.
 
 import {
     Bone,
@@ -89,6 +90,7 @@ export class ThreeCharacter {
             }
         });
         this.nodes.forEach((n, i) => { if (!hasParent[i]) this.root.add(n); });
+        this.rest = this.nodes.map((n) => [n.position.clone(), n.quaternion.clone(), n.scale.clone()]);
 
         this.meshes = [];
         (json.nodes ?? []).forEach((def, i) => {
@@ -109,7 +111,11 @@ export class ThreeCharacter {
                 geometry.setAttribute('skinWeight', new BufferAttribute(weights.array, 4, weights.normalized));
                 const mesh = new SkinnedMesh(geometry);
                 mesh.name = `${json.meshes[def.mesh].name ?? `meshes[${def.mesh}]`}/${p}`;
+                mesh.userData.node = i;
                 mesh.bind(skeleton, new Matrix4());
+                // As three.js's GLTFLoader does: weights that do not sum to 1 (RobotExpressive's hands) are
+                // rescaled, the same repair RigScope's importer makes.
+                mesh.normalizeSkinWeights();
                 this.meshes.push(mesh);
             });
         });
@@ -117,8 +123,20 @@ export class ThreeCharacter {
         this.root.updateMatrixWorld(true);
     }
 
-    // Interpolants for one clip's node transforms (weights channels are not posed).
+    // Every node back to the file's transform.
+    restPose() {
+        this.nodes.forEach((n, i) => {
+            n.position.copy(this.rest[i][0]);
+            n.quaternion.copy(this.rest[i][1]);
+            n.scale.copy(this.rest[i][2]);
+        });
+        this.root.updateMatrixWorld(true);
+    }
+
+    // Interpolants for one clip's node transforms (weights channels are not posed). Starts from the rest
+    // pose: nodes the clip does not animate keep the file's transform.
     clipSampler(animationIndex) {
+        this.restPose();
         const anim = this.gltf.json.animations[animationIndex];
         const entries = [];
         for (const channel of anim.channels) {
@@ -141,10 +159,12 @@ export class ThreeCharacter {
 
     // three.js's own per-frame skinned bounds: SkinnedMesh.computeBoundingBox/computeBoundingSphere per
     // primitive, combined with Box3.union and Sphere.union.
-    computeBounds(box = new Box3(), sphere = new Sphere()) {
+    // Only the primitives of skinned node `node` when given.
+    computeBounds(box = new Box3(), sphere = new Sphere(), node = undefined) {
         box.makeEmpty();
         sphere.makeEmpty();
         for (const mesh of this.meshes) {
+            if (node !== undefined && mesh.userData.node !== node) continue;
             mesh.computeBoundingBox();
             mesh.computeBoundingSphere();
             box.union(mesh.boundingBox);

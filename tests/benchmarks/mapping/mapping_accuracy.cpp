@@ -1,11 +1,14 @@
 // rigscope-mapping-benchmark: precision and recall of the smart and the seed-compatible mappers on the
 // committed benchmark rigs (tests/core/mapping/rigs), each named and in two anonymised variants (names
 // replaced by Bone.NNN / jointNN, joint and children orders shuffled).
-//   rigscope-mapping-benchmark [--errors]   (--errors lists every wrong bone of the smart mapper)
+//   rigscope-mapping-benchmark [--errors] [--variants N]
+//     --errors      list every wrong bone of the smart mapper
+//     --variants N  anonymised variants per rig (default 2; each turned, scaled and shuffled differently)
 
 #include "benchmark_rig.h"
 
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 
 using namespace rigscope;
@@ -13,7 +16,19 @@ using namespace rigscope::bench;
 
 int main(int argc, char** argv)
 {
-    const bool showErrors = argc > 1 && std::strcmp(argv[1], "--errors") == 0;
+    bool showErrors = false;
+    unsigned variantCount = 2;
+    for (int i = 1; i < argc; ++i) {
+        if (std::strcmp(argv[i], "--errors") == 0) {
+            showErrors = true;
+        } else if (std::strcmp(argv[i], "--variants") == 0 && i + 1 < argc) {
+            variantCount = unsigned(std::strtoul(argv[++i], nullptr, 10));
+        } else {
+            std::fprintf(stderr,
+                         "rigscope-mapping-benchmark: usage: rigscope-mapping-benchmark [--errors] [--variants N]\n");
+            return 2;
+        }
+    }
     MappingScore smartNamed, smartAnon, meepNamed, meepAnon;
     std::printf("%-34s %6s %9s %9s %9s %9s\n", "rig", "bones", "smart P", "smart R", "meep P", "meep R");
     int failures = 0;
@@ -24,8 +39,9 @@ int main(int argc, char** argv)
             ++failures;
             continue;
         }
-        const std::vector<BenchmarkRig> variants = {loaded.value(), anonymised(loaded.value(), 1),
-                                                    anonymised(loaded.value(), 2)};
+        std::vector<BenchmarkRig> variants = {loaded.value()};
+        for (unsigned seed = 1; seed <= variantCount; ++seed)
+            variants.push_back(anonymised(loaded.value(), seed));
         for (const BenchmarkRig& rig : variants) {
             const BoneMapping smart = mapBones(rig.character, MappingAlgorithm::Smart);
             const BoneMapping meep = mapBones(rig.character, MappingAlgorithm::Meep);
@@ -33,11 +49,17 @@ int main(int argc, char** argv)
             const MappingScore m = scoreMapping(meep, rig);
             (rig.anonymous ? smartAnon : smartNamed) += s;
             (rig.anonymous ? meepAnon : meepNamed) += m;
+            if (rig.anonymous && variantCount > 2 && !showErrors)
+                continue; // many variants: totals only
             std::printf("%-34s %6zu %9.3f %9.3f %9.3f %9.3f\n", rig.key.c_str(), rig.truth.size(), s.precision(),
                         s.recall(), m.precision(), m.recall());
             if (showErrors) {
                 for (const std::string& error : mappingErrors(smart, rig))
                     std::printf("    %s\n", error.c_str());
+                if (!rig.anonymous) {
+                    for (const std::string& finding : smart.findings)
+                        std::printf("    finding: %s\n", finding.c_str());
+                }
             }
         }
     }

@@ -80,10 +80,9 @@ BENCHMARK(BM_Meep)->Args({1 << 20, 3})->Args({1 << 20, 4})->Args({1 << 20, 1})->
 BENCHMARK(BM_Lossless)->Args({1 << 20, 3})->Args({1 << 20, 4})->Args({1 << 20, 1})->Unit(benchmark::kMillisecond);
 
 // Lossy on a smooth rotation and a smooth translation: time per key should grow like log n at most.
-void BM_Lossy(benchmark::State& state)
+void lossy(benchmark::State& state, bool rotation)
 {
     const std::size_t keys = std::size_t(state.range(0));
-    const bool rotation = state.range(1) != 0;
     Channel source;
     source.path = rotation ? AnimationPath::Rotation : AnimationPath::Translation;
     source.components = rotation ? 4 : 3;
@@ -111,9 +110,16 @@ void BM_Lossy(benchmark::State& state)
     state.SetComplexityN(std::int64_t(keys));
     state.counters["kept%"] = 100.0 * double(kept) / double(keys);
 }
-BENCHMARK(BM_Lossy)->ArgsProduct({benchmark::CreateRange(1 << 10, 1 << 20, 4), {0, 1}})
-    ->Unit(benchmark::kMillisecond)
-    ->Complexity();
+void BM_LossyTranslation(benchmark::State& state)
+{
+    lossy(state, false);
+}
+void BM_LossyRotation(benchmark::State& state)
+{
+    lossy(state, true);
+}
+BENCHMARK(BM_LossyTranslation)->RangeMultiplier(4)->Range(1 << 10, 1 << 20)->Unit(benchmark::kMillisecond)->Complexity();
+BENCHMARK(BM_LossyRotation)->RangeMultiplier(4)->Range(1 << 10, 1 << 20)->Unit(benchmark::kMillisecond)->Complexity();
 
 } // namespace
 

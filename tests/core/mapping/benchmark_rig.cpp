@@ -166,6 +166,15 @@ BenchmarkRig anonymised(const BenchmarkRig& rig, unsigned seed)
     }
     for (int root : in.sceneRoots)
         c.sceneRoots.push_back(newIndex[static_cast<std::size_t>(root)]);
+    // Turn and scale the whole rig through its armature node (an exporter's axis conversion and units):
+    // nothing in the mapping may depend on the file's axes or scale.
+    const float angle = std::uniform_real_distribution<float>(-3.14159f, 3.14159f)(random);
+    const glm::vec3 axis = glm::normalize(glm::vec3(std::uniform_real_distribution<float>(-1.0f, 1.0f)(random),
+                                                    std::uniform_real_distribution<float>(-1.0f, 1.0f)(random),
+                                                    std::uniform_real_distribution<float>(-1.0f, 1.0f)(random)) +
+                                          glm::vec3(0.0f, 0.0f, 1e-3f));
+    c.nodes[0].rest.rotation = glm::angleAxis(angle, axis);
+    c.nodes[0].rest.scale = glm::vec3(std::uniform_real_distribution<float>(0.01f, 100.0f)(random));
 
     // Shuffle the skin's joints too, remapping the primitive's joint indices and the ground truth.
     const Skin& skin = in.skins[0];

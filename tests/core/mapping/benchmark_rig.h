@@ -17,7 +17,7 @@ struct BenchmarkRig {
     std::string key;        // file name without .rig
     std::string convention; // what the rig reproduces
     bool anonymous = false;
-    Character character;    // one skin (skins[0]); one skinned mesh with a vertex per weighted joint
+    Character character; // one skin (skins[0]); one skinned mesh with a vertex per weighted joint
     std::vector<std::optional<HumanoidBoneType>> truth; // per skin joint
     std::vector<std::string> originalNames;             // per skin joint: the name before anonymising
 };
@@ -30,8 +30,9 @@ std::vector<std::string> rigPaths();
 // Errors name the file and line ("rigs/x.rig: line 12: unknown parent 'Hips'").
 Result<BenchmarkRig> loadBenchmarkRig(const std::string& path);
 
-// The same rig with every name replaced (`Bone.001`... or `joint12`... depending on the seed) and the
-// joints, nodes and children orders shuffled deterministically by the seed.
+// The same rig with every name replaced (`Bone.001`... or `joint12`... depending on the seed), the joints,
+// nodes and children orders shuffled, and the whole rig turned about a random axis and scaled by 0.01..100
+// through its armature node; all deterministic in the seed.
 BenchmarkRig anonymised(const BenchmarkRig& rig, unsigned seed);
 
 struct MappingScore {

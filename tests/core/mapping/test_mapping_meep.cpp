@@ -70,9 +70,11 @@ private Q_SLOTS:
         QCOMPARE(toUtf16("\xF0\x9F\x98\x80").size(), std::size_t(2)); // U+1F600: a surrogate pair
         QCOMPARE(toUtf16("\xF0\x9F\x98\x80"), std::u16string(u"\U0001F600"));
         // Invalid UTF-8 never fails: one U+FFFD per offending byte.
-        QCOMPARE(toUtf16("a\xFF" "b"), std::u16string(u"a\uFFFDb"));
-        QCOMPARE(toUtf16("\xC0\x80"), std::u16string(u"\uFFFD\uFFFD"));      // overlong NUL
-        QCOMPARE(toUtf16("\xE5\xB7"), std::u16string(u"\uFFFD\uFFFD"));      // truncated sequence
+        QCOMPARE(toUtf16("a\xFF"
+                         "b"),
+                 std::u16string(u"a\uFFFDb"));
+        QCOMPARE(toUtf16("\xC0\x80"), std::u16string(u"\uFFFD\uFFFD"));           // overlong NUL
+        QCOMPARE(toUtf16("\xE5\xB7"), std::u16string(u"\uFFFD\uFFFD"));           // truncated sequence
         QCOMPARE(toUtf16("\xED\xA0\x80"), std::u16string(u"\uFFFD\uFFFD\uFFFD")); // encoded surrogate
         QCOMPARE(toUtf16(""), std::u16string());
     }
@@ -82,15 +84,23 @@ private Q_SLOTS:
         QTest::addColumn<QString>("a");
         QTest::addColumn<QString>("b");
         QTest::addColumn<int>("expected");
-        QTest::newRow("equal") << "hips" << "hips" << 0;
-        QTest::newRow("case-sensitive") << "Hips" << "hips" << 1;
-        QTest::newRow("empty") << "" << "spine" << 5;
-        QTest::newRow("both empty") << "" << "" << 0;
-        QTest::newRow("kitten") << "kitten" << "sitting" << 3;
-        QTest::newRow("prefix") << "Spine1" << "spine" << 2;
-        QTest::newRow("CJK one unit each") << "左足" << "右足" << 1;
+        QTest::newRow("equal") << "hips"
+                               << "hips" << 0;
+        QTest::newRow("case-sensitive") << "Hips"
+                                        << "hips" << 1;
+        QTest::newRow("empty") << ""
+                               << "spine" << 5;
+        QTest::newRow("both empty") << ""
+                                    << "" << 0;
+        QTest::newRow("kitten") << "kitten"
+                                << "sitting" << 3;
+        QTest::newRow("prefix") << "Spine1"
+                                << "spine" << 2;
+        QTest::newRow("CJK one unit each") << "左足"
+                                           << "右足" << 1;
         // U+1F600 vs U+1F601 share the high surrogate: one unit differs. Against "" it is 2 units, as in JS.
-        QTest::newRow("astral vs astral") << QString::fromUtf8("\xF0\x9F\x98\x80") << QString::fromUtf8("\xF0\x9F\x98\x81") << 1;
+        QTest::newRow("astral vs astral")
+            << QString::fromUtf8("\xF0\x9F\x98\x80") << QString::fromUtf8("\xF0\x9F\x98\x81") << 1;
         QTest::newRow("astral vs empty") << QString::fromUtf8("\xF0\x9F\x98\x80") << "" << 2;
     }
     void distance()
@@ -112,7 +122,8 @@ private Q_SLOTS:
         QCOMPARE(longestCommonPrefix({u"abc", u""}), std::u16string());
         QCOMPARE(longestCommonPrefix({u"Bone", u"Bone.001"}), std::u16string(u"Bone"));
         // Over code units: the prefix of U+1F600 and U+1F601 is half a surrogate pair.
-        QCOMPARE(longestCommonPrefix({toUtf16("\xF0\x9F\x98\x80"), toUtf16("\xF0\x9F\x98\x81")}).size(), std::size_t(1));
+        QCOMPARE(longestCommonPrefix({toUtf16("\xF0\x9F\x98\x80"), toUtf16("\xF0\x9F\x98\x81")}).size(),
+                 std::size_t(1));
     }
 
     void handWorked_data()
@@ -203,9 +214,20 @@ private Q_SLOTS:
     void agreesWithSeedOnRandomRigs()
     {
         // Names drawn from real convention fragments (and non-ASCII ones), so that ties and near-ties abound.
-        const std::vector<std::string> parts = {"Left", "Right", "L", "R", "_", ".", ":", "Hips", "Spine", "Arm",
-                                                "Fore", "Hand", "Up", "Leg", "Foot", "Toe", "Head", "Neck", "hips",
-                                                "head", "1", "2", "左", "右", "足", "\xF0\x9F\x98\x80", "chest", "-"};
+        const std::vector<std::string> parts = {"Left",  "Right",
+                                                "L",     "R",
+                                                "_",     ".",
+                                                ":",     "Hips",
+                                                "Spine", "Arm",
+                                                "Fore",  "Hand",
+                                                "Up",    "Leg",
+                                                "Foot",  "Toe",
+                                                "Head",  "Neck",
+                                                "hips",  "head",
+                                                "1",     "2",
+                                                "左",    "右",
+                                                "足",    "\xF0\x9F\x98\x80",
+                                                "chest", "-"};
         std::mt19937 random(7);
         for (int round = 0; round < 200; ++round) {
             const std::string prefix = round % 3 == 0 ? "mixamorig:" : (round % 3 == 1 ? "" : "Bip01 ");
@@ -221,7 +243,8 @@ private Q_SLOTS:
             const auto fast = typesOf(mapNamesMeep(names));
             const auto slow = seedReference(names);
             if (fast != slow)
-                QFAIL(qPrintable(QStringLiteral("round %1: %2 vs seed %3").arg(round).arg(describe(fast), describe(slow))));
+                QFAIL(qPrintable(
+                    QStringLiteral("round %1: %2 vs seed %3").arg(round).arg(describe(fast), describe(slow))));
         }
     }
 

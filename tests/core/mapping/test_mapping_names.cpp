@@ -43,27 +43,49 @@ private Q_SLOTS:
         QTest::addColumn<QString>("name");
         QTest::addColumn<QString>("tokens");
         QTest::addColumn<BodySide>("side");
-        QTest::newRow("mixamo namespace") << "mixamorig:LeftUpLeg" << "up leg" << BodySide::Left;
-        QTest::newRow("mixamorig1 namespace") << "mixamorig1:RightHand" << "hand" << BodySide::Right;
-        QTest::newRow("maya path") << "grp|rig|Hips" << "hips" << BodySide::Center;
-        QTest::newRow("camel acronym") << "LHipJoint" << "hip joint" << BodySide::Left;
-        QTest::newRow("daz glued l") << "lThighBend" << "thigh bend" << BodySide::Left;
-        QTest::newRow("glued lowercase") << "rthigh" << "thigh" << BodySide::Right;
-        QTest::newRow("biped spaces") << "Bip01 L Thigh" << "bip 01 thigh" << BodySide::Left;
-        QTest::newRow("suffix _l") << "upperarm_twist_01_l" << "upperarm twist 01" << BodySide::Left;
-        QTest::newRow("blender .R") << "DEF-forearm.R.001" << "def forearm 001" << BodySide::Right;
-        QTest::newRow("prefix L_") << "L_Shoulder" << "shoulder" << BodySide::Left;
-        QTest::newRow("vroid") << "J_Bip_R_UpperArm" << "j bip upper arm" << BodySide::Right;
-        QTest::newRow("digits split") << "Spine01" << "spine 01" << BodySide::Center;
-        QTest::newRow("full-width") << QString::fromUtf8("\xEF\xBC\xAC\xEF\xBD\x85\xEF\xBD\x87") << "leg" << BodySide::Center;
+        QTest::newRow("mixamo namespace") << "mixamorig:LeftUpLeg"
+                                          << "up leg" << BodySide::Left;
+        QTest::newRow("mixamorig1 namespace") << "mixamorig1:RightHand"
+                                              << "hand" << BodySide::Right;
+        QTest::newRow("maya path") << "grp|rig|Hips"
+                                   << "hips" << BodySide::Center;
+        QTest::newRow("camel acronym") << "LHipJoint"
+                                       << "hip joint" << BodySide::Left;
+        QTest::newRow("daz glued l") << "lThighBend"
+                                     << "thigh bend" << BodySide::Left;
+        QTest::newRow("glued lowercase") << "rthigh"
+                                         << "thigh" << BodySide::Right;
+        QTest::newRow("biped spaces") << "Bip01 L Thigh"
+                                      << "bip 01 thigh" << BodySide::Left;
+        QTest::newRow("suffix _l") << "upperarm_twist_01_l"
+                                   << "upperarm twist 01" << BodySide::Left;
+        QTest::newRow("blender .R") << "DEF-forearm.R.001"
+                                    << "def forearm 001" << BodySide::Right;
+        QTest::newRow("prefix L_") << "L_Shoulder"
+                                   << "shoulder" << BodySide::Left;
+        QTest::newRow("vroid") << "J_Bip_R_UpperArm"
+                               << "j bip upper arm" << BodySide::Right;
+        QTest::newRow("digits split") << "Spine01"
+                                      << "spine 01" << BodySide::Center;
+        QTest::newRow("full-width") << QString::fromUtf8("\xEF\xBC\xAC\xEF\xBD\x85\xEF\xBD\x87") << "leg"
+                                    << BodySide::Center;
         QTest::newRow("mmd left arm") << QString::fromUtf8("左腕") << "arm" << BodySide::Left;
         QTest::newRow("mmd right ankle") << QString::fromUtf8("右足首") << "ankle" << BodySide::Right;
         QTest::newRow("mmd twist") << QString::fromUtf8("左手捩") << "hand twist" << BodySide::Left;
         QTest::newRow("mmd full-width IK") << QString::fromUtf8("左つま先ＩＫ") << "toe ik" << BodySide::Left;
         QTest::newRow("mmd upper body 2") << QString::fromUtf8("上半身2") << "upper body 2" << BodySide::Center;
-        QTest::newRow("empty") << "" << "" << BodySide::Center;
-        QTest::newRow("symbols only") << "__--..::" << "" << BodySide::Center;
-        QTest::newRow("anonymous") << "Bone.012" << "bone 012" << BodySide::Center;
+        QTest::newRow("glued lowercase left") << "leftupleg"
+                                              << "upleg" << BodySide::Left;
+        QTest::newRow("all caps") << "RIGHTFOREARM"
+                                  << "forearm" << BodySide::Right;
+        QTest::newRow("kinect suffix") << "ShoulderLeft"
+                                       << "shoulder" << BodySide::Left;
+        QTest::newRow("empty") << ""
+                               << "" << BodySide::Center;
+        QTest::newRow("symbols only") << "__--..::"
+                                      << "" << BodySide::Center;
+        QTest::newRow("anonymous") << "Bone.012"
+                                   << "bone 012" << BodySide::Center;
     }
     void normalize()
     {

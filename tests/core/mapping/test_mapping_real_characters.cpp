@@ -49,14 +49,27 @@ void checkMixamo(const QString& path)
     QVERIFY2(c.ok(), c.ok() ? "" : c.error().toString().c_str());
     const BoneMapping mapping = mapBones(c.value());
     const auto got = mappedNames(c.value(), mapping);
-    const std::map<std::string, std::string> expected = {
-        {"hips", "Hips"},           {"spine", "Spine"},          {"chest", "Spine2"},
-        {"neck", "Neck"},           {"head", "Head"},            {"shoulder-left", "LeftShoulder"},
-        {"shoulder-right", "RightShoulder"}, {"upper-arm-left", "LeftArm"}, {"upper-arm-right", "RightArm"},
-        {"forearm-left", "LeftForeArm"}, {"forearm-right", "RightForeArm"}, {"hand-left", "LeftHand"},
-        {"hand-right", "RightHand"},  {"thigh-left", "LeftUpLeg"}, {"thigh-right", "RightUpLeg"},
-        {"shin-left", "LeftLeg"},     {"shin-right", "RightLeg"},  {"foot-left", "LeftFoot"},
-        {"foot-right", "RightFoot"},  {"toe-left", "LeftToeBase"}, {"toe-right", "RightToeBase"}};
+    const std::map<std::string, std::string> expected = {{"hips", "Hips"},
+                                                         {"spine", "Spine"},
+                                                         {"chest", "Spine2"},
+                                                         {"neck", "Neck"},
+                                                         {"head", "Head"},
+                                                         {"shoulder-left", "LeftShoulder"},
+                                                         {"shoulder-right", "RightShoulder"},
+                                                         {"upper-arm-left", "LeftArm"},
+                                                         {"upper-arm-right", "RightArm"},
+                                                         {"forearm-left", "LeftForeArm"},
+                                                         {"forearm-right", "RightForeArm"},
+                                                         {"hand-left", "LeftHand"},
+                                                         {"hand-right", "RightHand"},
+                                                         {"thigh-left", "LeftUpLeg"},
+                                                         {"thigh-right", "RightUpLeg"},
+                                                         {"shin-left", "LeftLeg"},
+                                                         {"shin-right", "RightLeg"},
+                                                         {"foot-left", "LeftFoot"},
+                                                         {"foot-right", "RightFoot"},
+                                                         {"toe-left", "LeftToeBase"},
+                                                         {"toe-right", "RightToeBase"}};
     std::map<std::string, std::string> withNamespace;
     for (const auto& [type, name] : expected)
         withNamespace[type] = "mixamorig:" + name;
@@ -90,12 +103,23 @@ private Q_SLOTS:
         const Result<Character> c = loadCharacter(path.toStdString());
         QVERIFY2(c.ok(), c.ok() ? "" : c.error().toString().c_str());
         const BoneMapping mapping = mapBones(c.value());
-        const std::map<std::string, std::string> expected = {
-            {"hips", "Body"},           {"spine", "Abdomen"},           {"chest", "Torso"},
-            {"neck", "Neck"},           {"head", "Head"},               {"shoulder-left", "Shoulder.L"},
-            {"shoulder-right", "Shoulder.R"}, {"upper-arm-left", "UpperArm.L"}, {"upper-arm-right", "UpperArm.R"},
-            {"forearm-left", "LowerArm.L"}, {"forearm-right", "LowerArm.R"}, {"thigh-left", "UpperLeg.L"},
-            {"thigh-right", "UpperLeg.R"}, {"shin-left", "LowerLeg.L"},   {"shin-right", "LowerLeg.R"}};
+        const std::map<std::string, std::string> expected = {{"hips", "Body"},
+                                                             {"spine", "Abdomen"},
+                                                             {"chest", "Torso"},
+                                                             {"neck", "Neck"},
+                                                             {"head", "Head"},
+                                                             {"shoulder-left", "Shoulder.L"},
+                                                             {"shoulder-right", "Shoulder.R"},
+                                                             {"upper-arm-left", "UpperArm.L"},
+                                                             {"upper-arm-right", "UpperArm.R"},
+                                                             {"forearm-left", "LowerArm.L"},
+                                                             {"forearm-right", "LowerArm.R"},
+                                                             {"thigh-left", "UpperLeg.L"},
+                                                             {"thigh-right", "UpperLeg.R"},
+                                                             {"shin-left", "LowerLeg.L"},
+                                                             {"shin-right", "LowerLeg.R"}};
+        for (const std::string& finding : mapping.findings)
+            qInfo("finding: %s", finding.c_str());
         QCOMPARE(dump(mappedNames(c.value(), mapping)), dump(expected));
     }
 

@@ -59,8 +59,8 @@ QString treeViolation(const Character& c, const BoneMapping& mapping)
             if (above < 0)
                 continue;
             if (!isAncestorNode(c, skin.joints[std::size_t(above)], skin.joints[j]))
-                return QStringLiteral("%1 is not below %2").arg(QString::fromUtf8(toString(*bone.type).data()),
-                                                                QString::fromUtf8(toString(*up).data()));
+                return QStringLiteral("%1 is not below %2")
+                    .arg(QString::fromUtf8(toString(*bone.type).data()), QString::fromUtf8(toString(*up).data()));
             break;
         }
     }
@@ -114,38 +114,94 @@ private Q_SLOTS:
         QTest::addColumn<QString>("rig");
         QTest::addColumn<QString>("bone");
         QTest::addColumn<QString>("type"); // empty: unmapped
-        QTest::newRow("SMPL Hip is the thigh") << "smpl" << "L_Hip" << "thigh-left";
-        QTest::newRow("SMPL Shoulder is the upper arm") << "smpl" << "R_Shoulder" << "upper-arm-right";
-        QTest::newRow("SMPL Foot is the toe") << "smpl" << "L_Foot" << "toe-left";
-        QTest::newRow("SMPL Ankle is the foot") << "smpl" << "L_Ankle" << "foot-left";
-        QTest::newRow("SMPL Hand is past the wrist") << "smpl" << "L_Hand" << "";
-        QTest::newRow("Mixamo Leg is the shin") << "mixamo" << "mixamorig:LeftLeg" << "shin-left";
-        QTest::newRow("Mixamo Shoulder is the clavicle") << "mixamo" << "mixamorig:LeftShoulder" << "shoulder-left";
-        QTest::newRow("UE pelvis is the hips") << "ue4_mannequin" << "pelvis" << "hips";
-        QTest::newRow("UE ball is the toe") << "ue4_mannequin" << "ball_r" << "toe-right";
-        QTest::newRow("UE twist leaf") << "ue5_manny" << "upperarm_twist_02_l" << "";
-        QTest::newRow("Daz pelvis helper") << "daz_genesis8" << "pelvis" << "";
-        QTest::newRow("Daz hip") << "daz_genesis8" << "hip" << "hips";
-        QTest::newRow("Daz ShldrBend") << "daz_genesis8" << "lShldrBend" << "upper-arm-left";
-        QTest::newRow("Daz in-chain twist") << "daz_genesis8" << "lShldrTwist" << "";
-        QTest::newRow("CC Pelvis under Hip") << "cc4" << "CC_Base_Pelvis" << "";
-        QTest::newRow("CC NeckTwist01 is the neck") << "cc4" << "CC_Base_NeckTwist01" << "neck";
-        QTest::newRow("Rigify sided pelvis") << "rigify" << "DEF-pelvis.L" << "";
-        QTest::newRow("Rigify spine.006 is the head") << "rigify" << "DEF-spine.006" << "head";
-        QTest::newRow("Biped pelvis above Spine") << "max_biped" << "Bip01 Pelvis" << "hips";
-        QTest::newRow("Biped neck carries clavicles") << "max_biped" << "Bip01 Neck" << "neck";
-        QTest::newRow("Biped prop") << "max_biped" << "Bip01 Prop1" << "";
-        QTest::newRow("CMU hip joint helper") << "cmu_bvh" << "LHipJoint" << "";
-        QTest::newRow("MakeHuman shoulder01 helper") << "makehuman" << "shoulder01.L" << "";
-        QTest::newRow("MakeHuman wrist is the hand") << "makehuman" << "wrist.R" << "hand-right";
+        QTest::newRow("SMPL Hip is the thigh") << "smpl"
+                                               << "L_Hip"
+                                               << "thigh-left";
+        QTest::newRow("SMPL Shoulder is the upper arm") << "smpl"
+                                                        << "R_Shoulder"
+                                                        << "upper-arm-right";
+        QTest::newRow("SMPL Foot is the toe") << "smpl"
+                                              << "L_Foot"
+                                              << "toe-left";
+        QTest::newRow("SMPL Ankle is the foot") << "smpl"
+                                                << "L_Ankle"
+                                                << "foot-left";
+        QTest::newRow("SMPL Hand is past the wrist") << "smpl"
+                                                     << "L_Hand"
+                                                     << "";
+        QTest::newRow("Mixamo Leg is the shin") << "mixamo"
+                                                << "mixamorig:LeftLeg"
+                                                << "shin-left";
+        QTest::newRow("Mixamo Shoulder is the clavicle") << "mixamo"
+                                                         << "mixamorig:LeftShoulder"
+                                                         << "shoulder-left";
+        QTest::newRow("UE pelvis is the hips") << "ue4_mannequin"
+                                               << "pelvis"
+                                               << "hips";
+        QTest::newRow("UE ball is the toe") << "ue4_mannequin"
+                                            << "ball_r"
+                                            << "toe-right";
+        QTest::newRow("UE twist leaf") << "ue5_manny"
+                                       << "upperarm_twist_02_l"
+                                       << "";
+        QTest::newRow("Daz pelvis helper") << "daz_genesis8"
+                                           << "pelvis"
+                                           << "";
+        QTest::newRow("Daz hip") << "daz_genesis8"
+                                 << "hip"
+                                 << "hips";
+        QTest::newRow("Daz ShldrBend") << "daz_genesis8"
+                                       << "lShldrBend"
+                                       << "upper-arm-left";
+        QTest::newRow("Daz in-chain twist") << "daz_genesis8"
+                                            << "lShldrTwist"
+                                            << "";
+        QTest::newRow("CC Pelvis under Hip") << "cc4"
+                                             << "CC_Base_Pelvis"
+                                             << "";
+        QTest::newRow("CC NeckTwist01 is the neck") << "cc4"
+                                                    << "CC_Base_NeckTwist01"
+                                                    << "neck";
+        QTest::newRow("Rigify sided pelvis") << "rigify"
+                                             << "DEF-pelvis.L"
+                                             << "";
+        QTest::newRow("Rigify spine.006 is the head") << "rigify"
+                                                      << "DEF-spine.006"
+                                                      << "head";
+        QTest::newRow("Biped pelvis above Spine") << "max_biped"
+                                                  << "Bip01 Pelvis"
+                                                  << "hips";
+        QTest::newRow("Biped neck carries clavicles") << "max_biped"
+                                                      << "Bip01 Neck"
+                                                      << "neck";
+        QTest::newRow("Biped prop") << "max_biped"
+                                    << "Bip01 Prop1"
+                                    << "";
+        QTest::newRow("CMU hip joint helper") << "cmu_bvh"
+                                              << "LHipJoint"
+                                              << "";
+        QTest::newRow("MakeHuman shoulder01 helper") << "makehuman"
+                                                     << "shoulder01.L"
+                                                     << "";
+        QTest::newRow("MakeHuman wrist is the hand") << "makehuman"
+                                                     << "wrist.R"
+                                                     << "hand-right";
         QTest::newRow("MMD leg is the thigh") << "mmd" << QString::fromUtf8("左足") << "thigh-left";
         QTest::newRow("MMD knee is the shin") << "mmd" << QString::fromUtf8("右ひざ") << "shin-right";
         QTest::newRow("MMD waist cancel") << "mmd" << QString::fromUtf8("腰キャンセル左") << "";
         QTest::newRow("MMD IK") << "mmd" << QString::fromUtf8("左足ＩＫ") << "";
-        QTest::newRow("VRoid spring") << "vroid" << "J_Sec_Skirt0_01" << "";
-        QTest::newRow("VRoid bust") << "vroid" << "J_Sec_L_Bust1" << "";
-        QTest::newRow("weighted sword") << "simple_no_clavicle" << "Sword" << "";
-        QTest::newRow("pole") << "simple_no_clavicle" << "Pole_Knee.L" << "";
+        QTest::newRow("VRoid spring") << "vroid"
+                                      << "J_Sec_Skirt0_01"
+                                      << "";
+        QTest::newRow("VRoid bust") << "vroid"
+                                    << "J_Sec_L_Bust1"
+                                    << "";
+        QTest::newRow("weighted sword") << "simple_no_clavicle"
+                                        << "Sword"
+                                        << "";
+        QTest::newRow("pole") << "simple_no_clavicle"
+                              << "Pole_Knee.L"
+                              << "";
     }
     void traps()
     {
@@ -159,7 +215,8 @@ private Q_SLOTS:
             const BoneMapping mapping = mapBones(variant.character);
             const int j = variant.anonymous ? jointNamed(variant, bone.toStdString()) : joint;
             const auto& got = mapping.bones[std::size_t(j)].type;
-            QCOMPARE(got ? QString::fromUtf8(toString(*got).data(), qsizetype(toString(*got).size())) : QString(), type);
+            QCOMPARE(got ? QString::fromUtf8(toString(*got).data(), qsizetype(toString(*got).size())) : QString(),
+                     type);
         }
     }
 
@@ -177,7 +234,8 @@ private Q_SLOTS:
             QCOMPARE(missing.size(), std::size_t(5)); // chest, both shoulders, both toes
             bool reported = false;
             for (const std::string& f : mapping.findings)
-                reported = reported || (f.starts_with("missing types:") && f.find("shoulder-left") != std::string::npos);
+                reported =
+                    reported || (f.starts_with("missing types:") && f.find("shoulder-left") != std::string::npos);
             QVERIFY(reported);
         }
     }
@@ -187,11 +245,21 @@ private Q_SLOTS:
         QTest::addColumn<QString>("rig");
         QTest::addColumn<QString>("spine");
         QTest::addColumn<QString>("chest");
-        QTest::newRow("1 segment") << "simple_no_clavicle" << "Spine" << "";
-        QTest::newRow("2 segments") << "unity_starter" << "Spine" << "Chest";
-        QTest::newRow("3 segments") << "mixamo" << "mixamorig:Spine" << "mixamorig:Spine2";
-        QTest::newRow("4 segments") << "maya_humanik" << "Character1_Spine" << "Character1_Spine3";
-        QTest::newRow("5 segments") << "ue5_manny" << "spine_01" << "spine_05";
+        QTest::newRow("1 segment") << "simple_no_clavicle"
+                                   << "Spine"
+                                   << "";
+        QTest::newRow("2 segments") << "unity_starter"
+                                    << "Spine"
+                                    << "Chest";
+        QTest::newRow("3 segments") << "mixamo"
+                                    << "mixamorig:Spine"
+                                    << "mixamorig:Spine2";
+        QTest::newRow("4 segments") << "maya_humanik"
+                                    << "Character1_Spine"
+                                    << "Character1_Spine3";
+        QTest::newRow("5 segments") << "ue5_manny"
+                                    << "spine_01"
+                                    << "spine_05";
     }
     void spineSegments()
     {
@@ -340,7 +408,8 @@ private Q_SLOTS:
         QTest::newRow("two coordinates") << QByteArray("bone\ta\t-\t0 0\t-\tw\n") << "three coordinates";
         QTest::newRow("unknown type") << QByteArray("bone\ta\t-\t0 0 0\tpelvis\tw\n") << "unknown type 'pelvis'";
         QTest::newRow("bad flag") << QByteArray("bone\ta\t-\t0 0 0\t-\tx\n") << "weight flag";
-        QTest::newRow("repeated name") << QByteArray("bone\ta\t-\t0 0 0\t-\tw\nbone\ta\t-\t0 0 0\t-\tw\n") << "repeated";
+        QTest::newRow("repeated name") << QByteArray("bone\ta\t-\t0 0 0\t-\tw\nbone\ta\t-\t0 0 0\t-\tw\n")
+                                       << "repeated";
     }
     void rigFileErrors()
     {

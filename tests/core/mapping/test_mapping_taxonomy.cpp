@@ -13,10 +13,11 @@ class TestMappingTaxonomy : public QObject {
 private Q_SLOTS:
     void canonicalOrder()
     {
-        const char* expected[] = {"hips", "spine", "chest", "neck", "head", "shoulder-left", "shoulder-right",
-                                  "upper-arm-left", "upper-arm-right", "forearm-left", "forearm-right", "hand-left",
-                                  "hand-right", "thigh-left", "thigh-right", "shin-left", "shin-right", "foot-left",
-                                  "foot-right", "toe-left", "toe-right"};
+        const char* expected[] = {
+            "hips",           "spine",          "chest",           "neck",         "head",          "shoulder-left",
+            "shoulder-right", "upper-arm-left", "upper-arm-right", "forearm-left", "forearm-right", "hand-left",
+            "hand-right",     "thigh-left",     "thigh-right",     "shin-left",    "shin-right",    "foot-left",
+            "foot-right",     "toe-left",       "toe-right"};
         QCOMPARE(int(allHumanoidBoneTypes().size()), kHumanoidBoneTypeCount);
         for (int i = 0; i < kHumanoidBoneTypeCount; ++i) {
             const HumanoidBoneType type = allHumanoidBoneTypes()[std::size_t(i)];
@@ -133,8 +134,7 @@ private Q_SLOTS:
         QCOMPARE(int(missing.size()), kHumanoidBoneTypeCount - 2);
         QVERIFY((missing.front()) == (HumanoidBoneType::Spine));
         QVERIFY((missing.back()) == (HumanoidBoneType::ToeLeft));
-        QVERIFY(std::is_sorted(missing.begin(), missing.end(),
-                               [](auto a, auto b) { return toIndex(a) < toIndex(b); }));
+        QVERIFY(std::is_sorted(missing.begin(), missing.end(), [](auto a, auto b) { return toIndex(a) < toIndex(b); }));
     }
 
     void noSkinsGivesEmptyMapping()

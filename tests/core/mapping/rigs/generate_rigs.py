@@ -667,8 +667,92 @@ def quadruped():
     return r
 
 
+def kinect():
+    r = Rig("kinect_v2", "Kinect v2 body tracking (ShoulderLeft = upper arm, HipLeft = thigh, FootLeft = toe; no mesh)",
+            1.75, "A", "yup-z", weights=False)
+    r.add("SpineBase", None, r.v(0, 0.53, 0), "hips")
+    r.add("SpineMid", "SpineBase", r.v(0, 0.64, -0.01), "spine")
+    r.add("SpineShoulder", "SpineMid", r.v(0, 0.8, -0.01), "chest")
+    r.add("Neck", "SpineShoulder", r.v(0, 0.84, 0), "neck")
+    r.add("Head", "Neck", r.v(0, 0.91, 0.01), "head")
+    for s, L, side in SIDES:
+        S = "Left" if s > 0 else "Right"
+        r.add("Shoulder" + S, "SpineShoulder", r.arm_point(s, 0), "upper-arm-" + side)
+        r.add("Elbow" + S, "Shoulder" + S, r.arm_point(s, 0.165), "forearm-" + side)
+        r.add("Wrist" + S, "Elbow" + S, r.arm_point(s, 0.315), "hand-" + side)
+        r.add("Hand" + S, "Wrist" + S, r.arm_point(s, 0.35))
+        r.add("HandTip" + S, "Hand" + S, r.arm_point(s, 0.41))
+        r.add("Thumb" + S, "Hand" + S, r.lerp(r.arm_point(s, 0.35), r.v(0, 0.8, 0.06), 0.1))
+        r.add("Hip" + S, "SpineBase", r.leg_point(s, "socket"), "thigh-" + side)
+        r.add("Knee" + S, "Hip" + S, r.leg_point(s, "knee"), "shin-" + side)
+        r.add("Ankle" + S, "Knee" + S, r.leg_point(s, "ankle"), "foot-" + side)
+        r.add("Foot" + S, "Ankle" + S, r.leg_point(s, "ball"), "toe-" + side)
+    return r
+
+
+def autorig_pro():
+    r = Rig("autorig_pro", "Blender Auto-Rig Pro deform bones (.x/.l/.r, *_stretch, c_ controllers unweighted)", 1.8,
+            "A", "zup-y", jitter=0.02)
+    r.add("c_traj", None, r.v(0, 0, 0), "-", False)
+    r.add("root.x", "c_traj", r.v(0, 0.53, 0), "hips")
+    r.add("spine_01.x", "root.x", r.v(0, 0.6, 0), "spine")
+    r.add("spine_02.x", "spine_01.x", r.v(0, 0.67, 0))
+    r.add("spine_03.x", "spine_02.x", r.v(0, 0.745, 0), "chest")
+    r.add("neck.x", "spine_03.x", r.v(0, 0.835, 0), "neck")
+    r.add("head.x", "neck.x", r.v(0, 0.89, 0), "head")
+    r.add("jawbone.x", "head.x", r.v(0, 0.89, 0.03))
+    for s, L, side in SIDES:
+        l = "." + L.lower()
+        r.add("c_eye" + l, "head.x", r.v(s * 0.03, 0.93, 0.06), "-", False)
+        r.add("shoulder" + l, "spine_03.x", r.v(s * 0.02, 0.8, 0.01), "shoulder-" + side)
+        r.add("arm_stretch" + l, "shoulder" + l, r.arm_point(s, 0), "upper-arm-" + side)
+        r.add("arm_twist" + l, "arm_stretch" + l, r.arm_point(s, 0.05))
+        r.add("forearm_stretch" + l, "arm_stretch" + l, r.arm_point(s, 0.165), "forearm-" + side)
+        r.add("forearm_twist" + l, "forearm_stretch" + l, r.arm_point(s, 0.27))
+        r.add("hand" + l, "forearm_stretch" + l, r.arm_point(s, 0.315), "hand-" + side)
+        r.fingers(s, "hand" + l, lambda f, k: "c_%s%d%s" % (f, k, l))
+        r.add("thigh_stretch" + l, "root.x", r.leg_point(s, "socket"), "thigh-" + side)
+        r.add("thigh_twist" + l, "thigh_stretch" + l, r.lerp(r.leg_point(s, "socket"), r.leg_point(s, "knee"), 0.2))
+        r.add("leg_stretch" + l, "thigh_stretch" + l, r.leg_point(s, "knee"), "shin-" + side)
+        r.add("leg_twist" + l, "leg_stretch" + l, r.lerp(r.leg_point(s, "knee"), r.leg_point(s, "ankle"), 0.8))
+        r.add("foot" + l, "leg_stretch" + l, r.leg_point(s, "ankle"), "foot-" + side)
+        r.add("toes_01" + l, "foot" + l, r.leg_point(s, "ball"), "toe-" + side)
+        r.add("c_foot_ik" + l, "c_traj", r.leg_point(s, "ankle"), "-", False)
+        r.add("c_leg_pole" + l, "c_traj", r.lerp(r.leg_point(s, "knee"), r.v(0, 0.28, 0.4), 0.6), "-", False)
+    return r
+
+
+def valve_biped():
+    r = Rig("valve_biped", "Source engine ValveBiped (ValveBiped.Bip01_*, Spine4, Neck1, Head1; inches, Z-up +Y)", 72.0,
+            "T", "zup+y")
+    p = "ValveBiped.Bip01_"
+    r.add(p + "Pelvis", None, r.v(0, 0.53, 0), "hips")
+    r.add(p + "Spine", p + "Pelvis", r.v(0, 0.57, 0), "spine")
+    r.add(p + "Spine1", p + "Spine", r.v(0, 0.63, 0))
+    r.add(p + "Spine2", p + "Spine1", r.v(0, 0.69, 0))
+    r.add(p + "Spine4", p + "Spine2", r.v(0, 0.745, 0), "chest")
+    r.add(p + "Neck1", p + "Spine4", r.v(0, 0.835, 0), "neck")
+    r.add(p + "Head1", p + "Neck1", r.v(0, 0.89, 0), "head")
+    for s, L, side in SIDES:
+        q = p + L + "_"
+        r.add(q + "Clavicle", p + "Spine4", r.v(s * 0.02, 0.8, 0), "shoulder-" + side)
+        r.add(q + "UpperArm", q + "Clavicle", r.arm_point(s, 0), "upper-arm-" + side)
+        r.add(q + "Forearm", q + "UpperArm", r.arm_point(s, 0.165), "forearm-" + side)
+        r.add(q + "Hand", q + "Forearm", r.arm_point(s, 0.315), "hand-" + side)
+        r.add(q + "Ulna", q + "Forearm", r.arm_point(s, 0.24))
+        r.add(q + "Wrist", q + "Forearm", r.arm_point(s, 0.31))
+        order = ["thumb", "index", "middle", "ring", "pinky"]
+        r.fingers(s, q + "Hand", lambda f, k: "%sFinger%d%s" % (q, order.index(f), "" if k == 1 else str(k - 1)))
+        r.add(q + "Thigh", p + "Pelvis", r.leg_point(s, "socket"), "thigh-" + side)
+        r.add(q + "Calf", q + "Thigh", r.leg_point(s, "knee"), "shin-" + side)
+        r.add(q + "Foot", q + "Calf", r.leg_point(s, "ankle"), "foot-" + side)
+        r.add(q + "Toe0", q + "Foot", r.leg_point(s, "ball"), "toe-" + side)
+    r.add("ValveBiped.weapon_bone", p + "R_Hand", r.arm_point(-1, 0.34))
+    return r
+
+
 ALL = [mixamo, lambda: unreal(4), lambda: unreal(5), rigify, vroid, daz, character_creator, biped, godot,
-       unity_starter, humanik, cmu, smpl, mmd, mblab, makehuman, simple_game, quadruped]
+       unity_starter, humanik, cmu, smpl, mmd, mblab, makehuman, simple_game, quadruped, kinect, autorig_pro, valve_biped]
 
 if __name__ == "__main__":
     for make in ALL:

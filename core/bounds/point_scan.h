@@ -1,0 +1,38 @@
+#pragma once
+// The hot pass of the bounding-sphere code: which point of a large float set is farthest from a centre,
+// exactly (in double), while reading most points only in float. Points are processed in blocks; a block
+// whose largest float squared distance is below a threshold that provably keeps it inside is skipped, the
+// others are measured again in double. With AVX2 (chosen at run time) eight points are deinterleaved and
+// measured per step. Internal to core/bounds.
+
+#include <cstdint>
+#include <span>
+
+namespace rigscope::detail {
+
+struct ScanCenter {
+    double c[3];    // the centre, absolute coordinates
+    float cf[3];    // the centre rounded to float (what the float pass measures from)
+    double offset;  // |cf - c|
+};
+
+ScanCenter makeScanCenter(double x, double y, double z);
+
+// The largest squared distance measured in float from cf (0 for no points).
+float maxDistance2Float(std::span<const float> xyz, const ScanCenter& center);
+
+// A float threshold such that a point whose float squared distance from cf is at or below it is, in exact
+// arithmetic, strictly closer than sqrt(radius2) to c. Negative when no such guarantee exists.
+float insideThreshold(double radius2, const ScanCenter& center);
+// A float threshold that the float squared distance of the exactly farthest point certainly exceeds,
+// given the largest float squared distance of the set.
+float farthestThreshold(float maxFloat2, const ScanCenter& center);
+
+// Among the points whose block's float maximum exceeds `threshold`, the one farthest from c, measured in
+// double: returns its squared distance and sets `index`; -1 when every block is at or below the threshold.
+double farthestAbove(std::span<const float> xyz, const ScanCenter& center, float threshold, std::uint32_t& index);
+
+// The exactly farthest point from c (squared distance, -1 for no points).
+double farthestPoint(std::span<const float> xyz, const ScanCenter& center, std::uint32_t& index);
+
+} // namespace rigscope::detail
