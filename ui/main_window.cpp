@@ -93,7 +93,8 @@ void MainWindow::createDocks()
         return dock;
     };
     m_mappingPanel = new BoneMappingPanel(*m_document, this);
-    addDock(m_mappingPanel, tr("Bone mapping"), QStringLiteral("boneMappingDock"), Qt::RightDockWidgetArea);
+    QDockWidget* mappingDock =
+        addDock(m_mappingPanel, tr("Bone mapping"), QStringLiteral("boneMappingDock"), Qt::RightDockWidgetArea);
     m_animationPanel = new AnimationPanel(*m_document, *m_animation, this);
     QDockWidget* animationDock =
         addDock(m_animationPanel, tr("Animation"), QStringLiteral("animationDock"), Qt::BottomDockWidgetArea);
@@ -106,6 +107,9 @@ void MainWindow::createDocks()
         addDock(m_optimizePanel, tr("Keyframe reduction"), QStringLiteral("optimizeDock"), Qt::BottomDockWidgetArea);
     tabifyDockWidget(boundsDock, optimizeDock);
     boundsDock->raise();
+    // The viewport keeps most of the window; restoreLayout() replaces these sizes with the user's.
+    resizeDocks({mappingDock}, {420}, Qt::Horizontal);
+    resizeDocks({animationDock}, {230}, Qt::Vertical);
 }
 
 void MainWindow::createActions()
@@ -139,9 +143,9 @@ void MainWindow::createActions()
             action->setEnabled(hasSkin);
         optimized->setEnabled(!m_document->character().clips.empty());
     });
-    m_mappingPanel->toolBar()->addAction(importProfile);
-    m_mappingPanel->toolBar()->addAction(exportProfile);
-    m_mappingPanel->toolBar()->addAction(extras);
+    m_mappingPanel->addActionButton(importProfile, tr("Import profile…"));
+    m_mappingPanel->addActionButton(exportProfile, tr("Export profile…"));
+    m_mappingPanel->addActionButton(extras, tr("Write extras…"));
 
     QMenu* edit = menuBar()->addMenu(tr("&Edit"));
     QAction* undo = m_document->undoStack()->createUndoAction(this, tr("&Undo"));

@@ -128,14 +128,6 @@ std::optional<int> parseRequest(const QStringList& arguments, BoundsRequest& req
     return std::nullopt;
 }
 
-QString quotedList(const QStringList& names)
-{
-    QStringList quoted;
-    for (const QString& name : names)
-        quoted << QStringLiteral("'%1'").arg(name);
-    return quoted.join(QStringLiteral(", "));
-}
-
 int findClip(const Character& character, const QString& wanted, const QString& file)
 {
     for (std::size_t i = 0; i < character.clips.size(); ++i)
@@ -168,11 +160,12 @@ std::optional<std::vector<int>> findMeshes(const Character& character, const std
         const QString mesh = QString::fromStdString(character.meshes[meshes[i].mesh].name);
         if (node == wanted || mesh == wanted)
             selection.push_back(int(i));
-        choices << (node == mesh || mesh.isEmpty() ? node : QStringLiteral("%1' (node '%2)").arg(mesh, node));
+        choices << (node == mesh || mesh.isEmpty() ? QStringLiteral("'%1'").arg(node)
+                                                   : QStringLiteral("'%1' (node '%2')").arg(mesh, node));
     }
     if (selection.empty()) {
         printError(QStringLiteral("%1: no skinned mesh '%2' (skinned meshes: %3)")
-                       .arg(fileLabel(file), wanted, quotedList(choices)));
+                       .arg(fileLabel(file), wanted, choices.join(QStringLiteral(", "))));
         return std::nullopt;
     }
     return selection;

@@ -25,7 +25,8 @@ const char* const kCommand = "optimize";
 QString nodeLabel(const TrackStats& track)
 {
     // Names are what artists recognise; an unnamed node is named by its place in the file.
-    return track.nodeName.empty() ? QStringLiteral("nodes[%1]").arg(track.node) : QString::fromStdString(track.nodeName);
+    return track.nodeName.empty() ? QStringLiteral("nodes[%1]").arg(track.node)
+                                  : QString::fromStdString(track.nodeName);
 }
 
 QJsonObject toJson(const ReductionTotals& t)
@@ -94,7 +95,8 @@ QString table(const FileStats& stats, const QString& file, OptimizeMode mode)
     QString out = QStringLiteral("%1 (mode %2)\n").arg(file, QString::fromLatin1(toString(mode)));
     for (std::size_t c = 0; c < stats.clips.size(); ++c) {
         const ClipStats& clip = stats.clips[c];
-        const QString name = clip.name.empty() ? QStringLiteral("animations[%1]").arg(c) : QString::fromStdString(clip.name);
+        const QString name =
+            clip.name.empty() ? QStringLiteral("animations[%1]").arg(c) : QString::fromStdString(clip.name);
         out += QStringLiteral("clip '%1'\n").arg(name);
         out += QStringLiteral("  %1 %2 %3 %4 %5 %6 %7 %8 %9 %10\n")
                    .arg(QStringLiteral("node"), -28)
@@ -159,9 +161,8 @@ int runOptimize(const QStringList& arguments)
     parser.addPositionalArgument(QStringLiteral("FILE"), QStringLiteral("The glTF 2.0 character (.glb or .gltf)."));
     const QCommandLineOption modeOption(QStringLiteral("mode"), QStringLiteral("meep, lossless or lossy."),
                                         QStringLiteral("mode"), QStringLiteral("lossless"));
-    const QCommandLineOption toleranceOption(QStringLiteral("tolerance"),
-                                             QStringLiteral("Lossy tolerance in file units (see above)."),
-                                             QStringLiteral("T"));
+    const QCommandLineOption toleranceOption(
+        QStringLiteral("tolerance"), QStringLiteral("Lossy tolerance in file units (see above)."), QStringLiteral("T"));
     const QCommandLineOption rotationOption(QStringLiteral("tolerance-rotation"),
                                             QStringLiteral("Lossy rotation tolerance in degrees."),
                                             QStringLiteral("DEG"));
@@ -180,7 +181,9 @@ int runOptimize(const QStringList& arguments)
 
     const QStringList positional = parser.positionalArguments();
     if (positional.size() != 1) {
-        printError(QStringLiteral("%1: expected one FILE, got %2 (try --help)").arg(QLatin1String(kCommand)).arg(positional.size()));
+        printError(QStringLiteral("%1: expected one FILE, got %2 (try --help)")
+                       .arg(QLatin1String(kCommand))
+                       .arg(positional.size()));
         return ExitUsage;
     }
     const QString file = positional.front();
@@ -190,7 +193,8 @@ int runOptimize(const QStringList& arguments)
                        .arg(QLatin1String(kCommand), parser.value(modeOption)));
         return ExitUsage;
     }
-    const bool anyTolerance = parser.isSet(toleranceOption) || parser.isSet(rotationOption) || parser.isSet(distanceOption);
+    const bool anyTolerance =
+        parser.isSet(toleranceOption) || parser.isSet(rotationOption) || parser.isSet(distanceOption);
     if (anyTolerance && *mode != OptimizeMode::Lossy) {
         printError(QStringLiteral("%1: --tolerance, --tolerance-rotation and --error-distance need --mode lossy")
                        .arg(QLatin1String(kCommand)));
@@ -215,14 +219,16 @@ int runOptimize(const QStringList& arguments)
                            .arg(degrees));
             return ExitUsage;
         }
-        options.tolerances.rotation = OptimizeTolerances::rotationFromAngle(degrees * std::numbers::pi / 180.0, distance);
+        options.tolerances.rotation =
+            OptimizeTolerances::rotationFromAngle(degrees * std::numbers::pi / 180.0, distance);
     }
 
     const QString output = parser.value(outputOption);
     if (parser.isSet(outputOption)) {
         const QString suffix = QFileInfo(output).suffix().toLower();
         if (suffix != QLatin1String("glb") && suffix != QLatin1String("gltf")) {
-            printError(QStringLiteral("%1: -o %2: the output must end in .glb or .gltf").arg(QLatin1String(kCommand), output));
+            printError(
+                QStringLiteral("%1: -o %2: the output must end in .glb or .gltf").arg(QLatin1String(kCommand), output));
             return ExitUsage;
         }
         const QFileInfo in(file);

@@ -32,6 +32,35 @@ Error notFound(std::string_view name, const std::vector<std::string>& candidates
     return makeError({}, std::move(message));
 }
 
+// The deepest node that is an ancestor of (or equal to) every joint, or -1. Walks up from the first joint
+// to record its chain of ancestors, then up from every other joint until the walk meets that chain; the
+// meeting point highest on the chain is the answer. `stamp` guards each walk against parent cycles.
+int deepestCommonAncestor(const Character& character, const std::vector<int>& joints)
+{
+    if (joints.empty() || !validNode(character, joints.front()))
+        return -1;
+    std::vector<int> chainIndex(character.nodes.size(), -1); // position on the chain, 0 = the first joint
+    std::vector<int> chain;
+    for (int p = joints.front(); validNode(character, p) && chainIndex[std::size_t(p)] < 0;
+         p = character.nodes[std::size_t(p)].parent) {
+        chainIndex[std::size_t(p)] = static_cast<int>(chain.size());
+        chain.push_back(p);
+    }
+    std::vector<int> stamp(character.nodes.size(), -1);
+    int highest = 0;
+    for (std::size_t j = 0; j < joints.size(); ++j) {
+        int p = joints[j];
+        while (validNode(character, p) && chainIndex[std::size_t(p)] < 0 && stamp[std::size_t(p)] != int(j)) {
+            stamp[std::size_t(p)] = int(j);
+            p = character.nodes[std::size_t(p)].parent;
+        }
+        if (!validNode(character, p) || chainIndex[std::size_t(p)] < 0)
+            return -1; // this joint lies in another tree
+        highest = std::max(highest, chainIndex[std::size_t(p)]);
+    }
+    return chain[std::size_t(highest)];
+}
+
 std::optional<SkinnedSkeleton> firstSkinnedIn(const Character& character, const std::vector<int>& roots)
 {
     for (int node : nodesInTreeOrder(character, roots)) {
@@ -44,31 +73,7 @@ std::optional<SkinnedSkeleton> firstSkinnedIn(const Character& character, const 
         SkinnedSkeleton result{node, n.skin, skin.skeleton};
         if (validNode(character, result.root))
             return result;
-        result.root = -1;
-        // Deepest common ancestor: the ancestor chain of the first joint, cut to the part that every other
-        // joint reaches when it walks up. `stamp` guards each upward walk against parent cycles.
-        if (skin.joints.empty() || !validNode(character, skin.joints.front()))
-            return result;
-        std::vector<int> chainIndex(character.nodes.size(), -1); // position on the chain, 0 = the first joint
-        std::vector<int> chain;
-        for (int p = skin.joints.front(); validNode(character, p) && chainIndex[std::size_t(p)] < 0;
-             p = character.nodes[std::size_t(p)].parent) {
-            chainIndex[std::size_t(p)] = static_cast<int>(chain.size());
-            chain.push_back(p);
-        }
-        std::vector<int> stamp(character.nodes.size(), -1);
-        int common = 0; // the deepest position on the chain that is an ancestor of every joint so far
-        for (std::size_t j = 0; j < skin.joints.size(); ++j) {
-            int p = skin.joints[j];
-            while (validNode(character, p) && chainIndex[std::size_t(p)] < 0 && stamp[std::size_t(p)] != int(j)) {
-                stamp[std::size_t(p)] = int(j);
-                p = character.nodes[std::size_t(p)].parent;
-            }
-            if (!validNode(character, p) || chainIndex[std::size_t(p)] < 0)
-                return result; // this joint lies in another tree
-            common = std::max(common, chainIndex[std::size_t(p)]);
-        }
-        result.root = chain[std::size_t(common)];
+        result.root = deepestCommonAncestor(character, skin.joints);
         return result;
     }
     return std::nullopt;

@@ -59,15 +59,6 @@ std::vector<int> SkeletonStructure::pathDown(int ancestor, int joint) const
     return path;
 }
 
-bool SkeletonStructure::branches(int joint) const
-{
-    const auto& kids = reduced[static_cast<std::size_t>(joint)];
-    int big = 0;
-    for (int child : kids)
-        big += size[static_cast<std::size_t>(child)] >= 2 ? 1 : 0;
-    return big >= 2 || kids.size() >= 3;
-}
-
 SkeletonStructure analyseStructure(const SkeletonView& view)
 {
     SkeletonStructure s;

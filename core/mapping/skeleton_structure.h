@@ -38,7 +38,6 @@ struct SkeletonStructure {
     std::vector<int> mainPath(int from) const;      // from, then the largest child at every step
     // Reduced-tree path from `ancestor` (excluded) down to `joint` (included); empty if not an ancestor.
     std::vector<int> pathDown(int ancestor, int joint) const;
-    bool branches(int joint) const; // two children with subtrees of 2+, or three children
 };
 
 SkeletonStructure analyseStructure(const SkeletonView& view);

@@ -49,8 +49,8 @@ OptimizeTolerances OptimizeTolerances::fromLinear(double tolerance, double error
     OptimizeTolerances t;
     t.translation = t.scale = t.weights = tolerance;
     t.errorDistance = errorDistance;
-    t.rotation = errorDistance > 0.0 ? tolerance
-                                     : (tolerance >= 2.0 ? std::numbers::pi : 2.0 * std::asin(tolerance / 2.0));
+    t.rotation =
+        errorDistance > 0.0 ? tolerance : (tolerance >= 2.0 ? std::numbers::pi : 2.0 * std::asin(tolerance / 2.0));
     return t;
 }
 
@@ -135,8 +135,8 @@ double KeyframeOptimizer::measureMaxError(const Channel& before, const Channel& 
     auto compareAt = [&](float t) {
         sampleChannel(before, t, m_sampleA.data());
         sampleChannel(after, t, m_sampleB.data());
-        worst = std::max(worst, trackValueError(before.path, before.components, m_sampleA.data(),
-                                                m_sampleB.data(), distance));
+        worst = std::max(worst,
+                         trackValueError(before.path, before.components, m_sampleA.data(), m_sampleB.data(), distance));
     };
     std::uint32_t cursorBefore = 0;
     std::uint32_t cursorAfter = 0;
@@ -144,8 +144,8 @@ double KeyframeOptimizer::measureMaxError(const Channel& before, const Channel& 
         const float t = before.times[k];
         sampleChannel(before, t, m_sampleA.data(), cursorBefore);
         sampleChannel(after, t, m_sampleB.data(), cursorAfter);
-        worst = std::max(worst, trackValueError(before.path, before.components, m_sampleA.data(),
-                                                m_sampleB.data(), distance));
+        worst = std::max(worst,
+                         trackValueError(before.path, before.components, m_sampleA.data(), m_sampleB.data(), distance));
         if (k + 1 < n && before.times[k + 1] > t)
             compareAt(t + 0.5f * (before.times[k + 1] - t));
     }

@@ -72,8 +72,7 @@ public:
     ClipStats optimizeClip(Clip& clip, std::span<const int> valueComponentBytes = {});
 
     // Every clip of the character, with node names filled in. valueComponentBytes[clip][channel], or empty.
-    FileStats optimizeCharacter(Character& character,
-                                std::span<const std::vector<int>> valueComponentBytes = {});
+    FileStats optimizeCharacter(Character& character, std::span<const std::vector<int>> valueComponentBytes = {});
 
 private:
     double measureMaxError(const Channel& before, const Channel& after);

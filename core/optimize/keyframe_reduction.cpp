@@ -7,8 +7,7 @@ namespace rigscope {
 namespace {
 
 // A fixed stride lets the compiler unroll the per-key compare and copy; 0 means "use the runtime one".
-template <std::size_t FixedStride>
-inline std::size_t strideOf(std::size_t runtime)
+template <std::size_t FixedStride> inline std::size_t strideOf(std::size_t runtime)
 {
     return FixedStride != 0 ? FixedStride : runtime;
 }
@@ -84,7 +83,7 @@ std::size_t losslessImpl(float* times, float* values, std::size_t count, std::si
     const bool cubic = interpolation == Interpolation::CubicSpline;
     const std::size_t stride = cubic ? 3 * c : c;
     const std::size_t valueAt = cubic ? c : 0; // offset of the value inside a record
-    const std::size_t outAt = 2 * c;            // offset of the out-tangent (CUBICSPLINE)
+    const std::size_t outAt = 2 * c;           // offset of the out-tangent (CUBICSPLINE)
     if (count <= 1)
         return count;
     const std::size_t last = count - 1;
@@ -120,8 +119,8 @@ std::size_t losslessImpl(float* times, float* values, std::size_t count, std::si
             const float* next = key + stride;
             bool constant = equalBefore && (interpolation == Interpolation::Step || equalNext);
             if (constant && cubic)
-                constant = allZero(previous + outAt, c) && allZero(key, c) && allZero(key + outAt, c) &&
-                           allZero(next, c);
+                constant =
+                    allZero(previous + outAt, c) && allZero(key, c) && allZero(key + outAt, c) && allZero(next, c);
             if (constant) {
                 drop = true;
                 ++removed.constant;

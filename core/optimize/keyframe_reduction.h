@@ -29,7 +29,10 @@ struct ReductionCounts {
 std::size_t reduceMeep(float* times, float* values, std::size_t count, std::size_t stride, bool smooth,
                        ReductionCounts& removed);
 
-// The lossless pass: the sampled curve (core/animation/pose.h sampleChannel) is unchanged at every time.
+// The lossless pass: the sampled curve (core/animation/pose.h sampleChannel) is unchanged at every time:
+// bitwise for STEP tracks and LINEAR translation/scale/weights; within 4 ulps for LINEAR rotations and
+// CUBICSPLINE, where the sampler evaluates (1-u)q + uq (then normalises) or h00 v + h01 v between two equal
+// keys and the rounding depends on where in the segment the time falls (tests/core/optimize checks both).
 //  - Same-time keys: the first and last key of a run of equal times are the left and right limits of a
 //    jump and are kept; keys strictly inside such a run are never sampled and are dropped (sameTime); the
 //    right key of a pair is dropped (sameTime) only when its value equals the left key's (a true duplicate;
@@ -41,6 +44,8 @@ std::size_t reduceMeep(float* times, float* values, std::size_t count, std::size
 //    equals the two it replaces; other cubic keys are kept (a linear-consistent key cannot be proven
 //    equal in float arithmetic).
 //  - The last key is kept unless it is a true duplicate of the key before it at the same time.
+// One pass, rules applied with the original neighbours: a STEP key that only becomes redundant after its
+// same-time partner went (the left key of a duplicate pair) is kept.
 // `components` is the value width (stride = components, or 3 * components for CUBICSPLINE).
 std::size_t reduceLossless(float* times, float* values, std::size_t count, std::size_t components,
                            Interpolation interpolation, ReductionCounts& removed);

@@ -107,11 +107,14 @@ std::size_t LossyReducer::reduce(Channel& channel, double tolerance, double erro
     float* values = channel.values.data();
     std::size_t write = 1; // key 0 stays in slot 0
     std::size_t a = 0;
+    std::size_t end = 0; // the left key of the next same-time pair after a (or n-1); a span never crosses it
     while (a + 1 < n) {
-        // A span never crosses a jump: stop at the left key of the next same-time pair.
-        std::size_t end = a + 1;
-        while (end + 1 < n && times[end] != times[end + 1])
-            ++end;
+        if (end <= a) {
+            // Found once per piece between jumps, so the scan costs O(n) over the whole track.
+            end = a + 1;
+            while (end + 1 < n && times[end] != times[end + 1])
+                ++end;
+        }
         if (times[a] == times[a + 1])
             end = a + 1;
         std::size_t good = a + 1;

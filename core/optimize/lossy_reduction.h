@@ -39,8 +39,8 @@ private:
     // one check exceeds it.
     double spanError(const Channel& channel, std::size_t a, std::size_t b, double tolerance, double errorDistance);
 
-    Channel m_candidate; // keys a and b
-    Channel m_segment;   // keys k and k+1 of the input
+    Channel m_candidate;          // keys a and b
+    Channel m_segment;            // keys k and k+1 of the input
     std::vector<float> m_sampleA; // one sampled value each (components floats)
     std::vector<float> m_sampleB;
 };

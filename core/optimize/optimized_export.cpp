@@ -20,9 +20,15 @@ bool exportSupportsExtension(const std::string& name)
 {
     if (name.rfind("KHR_materials_", 0) == 0)
         return true;
-    static const char* const kSupported[] = {"KHR_texture_transform", "KHR_texture_basisu", "EXT_texture_webp",
-                                             "EXT_texture_avif",      "KHR_lights_punctual", "KHR_mesh_quantization",
-                                             "KHR_xmp_json_ld",       kDraco,                kInstancing};
+    static const char* const kSupported[] = {"KHR_texture_transform",
+                                             "KHR_texture_basisu",
+                                             "EXT_texture_webp",
+                                             "EXT_texture_avif",
+                                             "KHR_lights_punctual",
+                                             "KHR_mesh_quantization",
+                                             "KHR_xmp_json_ld",
+                                             kDraco,
+                                             kInstancing};
     return std::any_of(std::begin(kSupported), std::end(kSupported), [&](const char* s) { return name == s; });
 }
 
@@ -198,8 +204,7 @@ std::vector<int> compactIndices(const std::vector<bool>& drop)
     return map;
 }
 
-template <typename T>
-void eraseDropped(std::vector<T>& items, const std::vector<bool>& drop)
+template <typename T> void eraseDropped(std::vector<T>& items, const std::vector<bool>& drop)
 {
     std::size_t write = 0;
     for (std::size_t i = 0; i < items.size(); ++i) {
@@ -254,8 +259,8 @@ Result<GltfDocument> buildOptimizedDocument(const GltfDocument& source, const Ch
             return fail("extensionsUsed", "cannot write optimized clips: extension " + name +
                                               " may refer to accessors or bufferViews that would be renumbered");
     if (optimized.clips.size() != original.animations.size())
-        return fail("animations", "the character has " + std::to_string(optimized.clips.size()) +
-                                      " clips for " + std::to_string(original.animations.size()) + " animations");
+        return fail("animations", "the character has " + std::to_string(optimized.clips.size()) + " clips for " +
+                                      std::to_string(original.animations.size()) + " animations");
 
     GltfDocument result;
     result.path = source.path;
@@ -308,8 +313,8 @@ Result<GltfDocument> buildOptimizedDocument(const GltfDocument& source, const Ch
             const tinygltf::Accessor& oldOutput = original.accessors[static_cast<std::size_t>(old.output)];
 
             tinygltf::Accessor input;
-            input.bufferView = appendView(model, newBytes, newDataBuffer, channel.times.data(),
-                                          channel.times.size() * sizeof(float));
+            input.bufferView =
+                appendView(model, newBytes, newDataBuffer, channel.times.data(), channel.times.size() * sizeof(float));
             input.componentType = TINYGLTF_COMPONENT_TYPE_FLOAT;
             input.type = TINYGLTF_TYPE_SCALAR;
             input.count = channel.times.size();
@@ -317,9 +322,8 @@ Result<GltfDocument> buildOptimizedDocument(const GltfDocument& source, const Ch
             input.maxValues = {double(channel.times.back())};
 
             const bool normalized = oldOutput.normalized && oldOutput.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT;
-            const std::vector<unsigned char> encoded =
-                encodeValues(channel.values, normalized ? oldOutput.componentType : TINYGLTF_COMPONENT_TYPE_FLOAT,
-                             normalized);
+            const std::vector<unsigned char> encoded = encodeValues(
+                channel.values, normalized ? oldOutput.componentType : TINYGLTF_COMPONENT_TYPE_FLOAT, normalized);
             tinygltf::Accessor output;
             output.bufferView = appendView(model, newBytes, newDataBuffer, encoded.data(), encoded.size());
             output.componentType = normalized ? oldOutput.componentType : TINYGLTF_COMPONENT_TYPE_FLOAT;

@@ -14,8 +14,7 @@
 
 namespace rigscope {
 
-inline double trackValueError(AnimationPath path, int components, const float* a, const float* b,
-                              double errorDistance)
+inline double trackValueError(AnimationPath path, int components, const float* a, const float* b, double errorDistance)
 {
     if (path == AnimationPath::Rotation && components == 4) {
         double dot = 0.0;

@@ -196,8 +196,8 @@ QByteArray serializeMappingProfile(const MappingProfile& profile)
     for (std::size_t i = 0; i < profile.bones.size(); ++i) {
         const ProfileBone& bone = profile.bones[i];
         out += i == 0 ? "\n" : ",\n";
-        out += "        { \"name\": " + jsonString(bone.name) + ", \"type\": " +
-               (bone.type ? jsonString(toString(*bone.type)) : QByteArray("null")) +
+        out += "        { \"name\": " + jsonString(bone.name) +
+               ", \"type\": " + (bone.type ? jsonString(toString(*bone.type)) : QByteArray("null")) +
                ", \"setByHand\": " + (bone.setByHand ? "true" : "false") + " }";
     }
     out += profile.bones.empty() ? "]\n" : "\n    ]\n";

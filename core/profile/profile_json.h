@@ -13,8 +13,8 @@ namespace rigscope {
 // Profiles larger than this are refused unread: a real profile is a few kilobytes per hundred bones.
 inline constexpr qint64 kMaxMappingProfileBytes = 64ll << 20;
 
-// The profile as UTF-8 JSON: fields in the documented order, 4-space indent, one line per bone. The profile must be valid
-// (validateMappingProfile); that is asserted.
+// The profile as UTF-8 JSON: fields in the documented order, 4-space indent, one line per bone. The profile must be
+// valid (validateMappingProfile); that is asserted.
 QByteArray serializeMappingProfile(const MappingProfile& profile);
 
 // Parses and validates a profile. Errors carry `file` as given and a place: "offset N" for text that is

@@ -3,7 +3,7 @@
 # without node they are registered as skipped too, so the suite passes either way.
 
 find_program(RIGSCOPE_NODE node)
-set(_crosscheck_dir ${CMAKE_CURRENT_SOURCE_DIR})
+set(_crosscheck_dir ${CMAKE_CURRENT_LIST_DIR})
 
 function(rigscope_add_crosscheck name)
   if(RIGSCOPE_NODE)
@@ -22,3 +22,10 @@ rigscope_add_crosscheck(crosscheck_optimize_meep_assets optimize_meep.mjs --cli 
 rigscope_add_crosscheck(crosscheck_bounds_sample bounds_three.mjs --cli ${_cli} --sample ${RIGSCOPE_SAMPLE_CHARACTER})
 rigscope_add_crosscheck(crosscheck_bounds_synthetic bounds_three.mjs --cli ${_cli} --synthetic)
 rigscope_add_crosscheck(crosscheck_bounds_assets bounds_three.mjs --cli ${_cli} --assets ${RIGSCOPE_TEST_ASSETS})
+
+# The three.js-made golden cases for the core meep pass (same-time keys the CLI cannot be given): the node
+# check keeps the committed file equal to what the pinned three.js gives; the Qt test needs no node.
+rigscope_add_crosscheck(crosscheck_meep_golden_current make_meep_golden.mjs --check)
+if(COMMAND rigscope_add_test)
+  rigscope_add_test(NAME test_crosscheck_meep_golden SOURCES ${_crosscheck_dir}/test_crosscheck_meep_golden.cpp LABELS crosscheck)
+endif()

@@ -107,6 +107,32 @@ function checkFile(cli, file, samples, checker) {
     let frames = 0;
     let meshChecks = 0;
     let worstBox = 0;
+    // Without a clip: one sample, the rest pose, and the bind-pose bounds (the bind shape placed by the
+    // mesh nodes' rest world matrices).
+    {
+        const { json } = runCliJson(cli, ['bounds', file, '--json']);
+        character.restPose();
+        character.skinnedVertices(verts);
+        const restDiff = Math.max(maxAbsDiff(json.samples[0].aabb.min, rest.box.min.toArray()),
+            maxAbsDiff(json.samples[0].aabb.max, rest.box.max.toArray()));
+        checker.check(json.samples.length === 1 && restDiff <= eps, `${tag} rest pose: ${json.samples.length} samples, ` +
+            `box differs from three.js's by ${restDiff}`);
+        checker.check(maxDistanceFrom(verts, n, json.samples[0].sphere.center) <= json.samples[0].sphere.radius + eps,
+            `${tag} rest pose: sphere misses a vertex`);
+        character.bindShapeVertices(verts);
+        const bind = { min: [Infinity, Infinity, Infinity], max: [-Infinity, -Infinity, -Infinity] };
+        for (let i = 0; i < n; ++i)
+            for (let k = 0; k < 3; ++k) {
+                bind.min[k] = Math.min(bind.min[k], verts[3 * i + k]);
+                bind.max[k] = Math.max(bind.max[k], verts[3 * i + k]);
+            }
+        const bindDiff = Math.max(maxAbsDiff(json.bindPose.aabb.min, bind.min), maxAbsDiff(json.bindPose.aabb.max, bind.max));
+        checker.check(bindDiff <= eps, `${tag} bind pose: box differs by ${bindDiff}: rigscope ${JSON.stringify(json.bindPose.aabb)} ` +
+            `three.js ${JSON.stringify(bind)}`);
+        const bindReach = maxDistanceFrom(verts, n, json.bindPose.sphere.center);
+        checker.check(bindReach <= json.bindPose.sphere.radius + eps, `${tag} bind pose: sphere misses a vertex by ${bindReach - json.bindPose.sphere.radius}`);
+        checker.check(json.bindPose.sphere.radius >= halfDiameterLowerBound(verts, n) - eps, `${tag} bind pose: sphere too small`);
+    }
     const animations = gltf.json.animations ?? [];
     animations.forEach((anim, a) => {
         const clip = clipArgument(animations, a);

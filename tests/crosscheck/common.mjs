@@ -37,7 +37,7 @@ export function requireCli(args) {
 // The real characters: env RIGSCOPE_TEST_ASSETS, else --assets DIR. Returns the existing files or [].
 export function assetFiles(args, names) {
     const dir = process.env.RIGSCOPE_TEST_ASSETS || args.assets;
-    if (!dir) return [];
+    if (typeof dir !== 'string' || dir === '') return []; // a bare --assets: CMake passed an empty path
     return names.map((n) => join(dir, n)).filter((p) => existsSync(p));
 }
 

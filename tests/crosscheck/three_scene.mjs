@@ -174,6 +174,24 @@ export class ThreeCharacter {
         return { box, sphere };
     }
 
+    // The bind shape as a static mesh: every POSITION placed by its node's current world matrix (what an
+    // engine that never skins its bounds uses), into out (3 * vertexCount numbers).
+    bindShapeVertices(out) {
+        let k = 0;
+        const p = new Vector3();
+        for (const mesh of this.meshes) {
+            const position = mesh.geometry.getAttribute('position');
+            const world = this.nodes[mesh.userData.node].matrixWorld;
+            for (let i = 0; i < position.count; ++i) {
+                p.fromBufferAttribute(position, i).applyMatrix4(world);
+                out[k++] = p.x;
+                out[k++] = p.y;
+                out[k++] = p.z;
+            }
+        }
+        return out;
+    }
+
     // Every skinned vertex (three.js's SkinnedMesh.getVertexPosition) into out (3 * vertexCount numbers).
     skinnedVertices(out) {
         let k = 0;

@@ -148,6 +148,9 @@ void TestViewport::rendersTheSample()
         window.animation().setTime(window.animation().duration() * 0.5f);
         save(window.viewport()->grabFramebuffer(), QStringLiteral("viewport_sample_posed.png"));
     }
+    // The whole window (panels included), with a joint selected, for a look at the layout.
+    window.document().setSelectedJoint(window.document().jointCount() / 3);
+    save(window.grab().toImage(), QStringLiteral("window_sample.png"));
 }
 
 void TestViewport::survivesReparenting()

@@ -82,9 +82,15 @@ void AnimationPanel::updateClip(int clip)
     m_play->setEnabled(hasClip);
     m_slider->setEnabled(hasClip);
     m_restPose->setEnabled(hasClip);
-    if (!hasClip && m_clips->selectionModel()->currentIndex().isValid()) {
+    // Follow clip changes made elsewhere (tests, a new character) without re-entering the controller.
+    const QModelIndex row = hasClip ? m_model->index(clip, 0) : QModelIndex();
+    if (m_clips->selectionModel()->currentIndex().row() != row.row() || !row.isValid()) {
         const QSignalBlocker blocker(m_clips->selectionModel());
-        m_clips->selectionModel()->clear();
+        if (row.isValid())
+            m_clips->selectionModel()->setCurrentIndex(row,
+                                                       QItemSelectionModel::ClearAndSelect | QItemSelectionModel::Rows);
+        else
+            m_clips->selectionModel()->clear();
         m_clips->viewport()->update();
     }
     updateTime(m_controller.time());

@@ -12,7 +12,8 @@
 #include <QLabel>
 #include <QListView>
 #include <QSplitter>
-#include <QToolBar>
+#include <QAction>
+#include <QPushButton>
 #include <QTreeView>
 #include <QVBoxLayout>
 
@@ -31,16 +32,17 @@ BoneMappingPanel::BoneMappingPanel(CharacterDocument& document, QWidget* parent)
     m_tree->setSelectionMode(QAbstractItemView::SingleSelection);
     m_tree->setSelectionBehavior(QAbstractItemView::SelectRows);
     m_tree->setUniformRowHeights(true);
+    m_tree->setIndentation(10); // rigs nest 10-20 levels deep: keep the names readable
     m_tree->header()->setStretchLastSection(false);
+    m_tree->header()->setSectionResizeMode(QHeaderView::ResizeToContents);
     m_tree->header()->setSectionResizeMode(BoneMappingModel::NameColumn, QHeaderView::Stretch);
+    m_tree->setMinimumWidth(360);
 
     m_algorithm = new QComboBox(this);
     m_algorithm->addItem(tr("smart"), int(MappingAlgorithm::Smart));
     m_algorithm->addItem(tr("meep (seed-compatible)"), int(MappingAlgorithm::Meep));
     m_algorithm->setToolTip(tr("Changing the algorithm re-maps the bones; bones set by hand keep their type."));
-    m_toolBar = new QToolBar(this);
-    m_toolBar->setIconSize(QSize(16, 16));
-    m_toolBar->setToolButtonStyle(Qt::ToolButtonTextOnly);
+    m_buttons = new QHBoxLayout;
 
     m_missing = new QLabel(this);
     m_missing->setWordWrap(true);
@@ -67,7 +69,7 @@ BoneMappingPanel::BoneMappingPanel(CharacterDocument& document, QWidget* parent)
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(4, 4, 4, 4);
     layout->addLayout(top);
-    layout->addWidget(m_toolBar);
+    layout->addLayout(m_buttons);
     layout->addWidget(splitter, 1);
 
     connect(m_algorithm, &QComboBox::activated, this, [this] {
@@ -83,13 +85,21 @@ BoneMappingPanel::BoneMappingPanel(CharacterDocument& document, QWidget* parent)
     connect(&m_document, &CharacterDocument::characterChanged, this, [this] {
         syncFromDocument();
         m_tree->expandAll();
-        for (int column = 1; column < BoneMappingModel::ColumnCount; ++column)
-            m_tree->resizeColumnToContents(column);
     });
     connect(&m_document, &CharacterDocument::mappingReset, this, &BoneMappingPanel::syncFromDocument);
     connect(&m_document, &CharacterDocument::assignmentChanged, this, &BoneMappingPanel::updateMissing);
     syncFromDocument();
     m_tree->expandAll();
+}
+
+void BoneMappingPanel::addActionButton(QAction* action, const QString& shortText)
+{
+    auto* button = new QPushButton(shortText, this);
+    button->setToolTip(action->text().remove(QLatin1Char('&')));
+    button->setEnabled(action->isEnabled());
+    connect(button, &QPushButton::clicked, action, &QAction::trigger);
+    connect(action, &QAction::changed, button, [button, action] { button->setEnabled(action->isEnabled()); });
+    m_buttons->addWidget(button);
 }
 
 void BoneMappingPanel::syncFromDocument()

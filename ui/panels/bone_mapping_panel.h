@@ -9,7 +9,8 @@
 class QComboBox;
 class QLabel;
 class QListView;
-class QToolBar;
+class QAction;
+class QHBoxLayout;
 class QTreeView;
 
 namespace rigscope::ui {
@@ -28,8 +29,9 @@ public:
     QComboBox* algorithmBox() const { return m_algorithm; }
     BoneMappingModel* model() const { return m_model; }
     FindingsModel* findingsModel() const { return m_findingsModel; }
-    // For the owner's profile actions (import/export/extras).
-    QToolBar* toolBar() const { return m_toolBar; }
+    // A compact button for one of the owner's actions (profile import/export, extras), following the
+    // action's enabled state; `shortText` replaces the menu text, which is too long for the panel.
+    void addActionButton(QAction* action, const QString& shortText);
 
 private:
     void syncFromDocument();
@@ -43,7 +45,7 @@ private:
     QComboBox* m_algorithm;
     QLabel* m_missing;
     QListView* m_findings;
-    QToolBar* m_toolBar;
+    QHBoxLayout* m_buttons;
 };
 
 } // namespace rigscope::ui

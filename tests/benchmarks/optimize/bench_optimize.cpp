@@ -43,8 +43,7 @@ Track makeTrack(std::size_t keys, std::size_t stride)
     return t;
 }
 
-template <bool Lossless>
-void reduceExact(benchmark::State& state)
+template <bool Lossless> void reduceExact(benchmark::State& state)
 {
     const std::size_t keys = std::size_t(state.range(0));
     const std::size_t stride = std::size_t(state.range(1));
@@ -118,7 +117,11 @@ void BM_LossyRotation(benchmark::State& state)
 {
     lossy(state, true);
 }
-BENCHMARK(BM_LossyTranslation)->RangeMultiplier(4)->Range(1 << 10, 1 << 20)->Unit(benchmark::kMillisecond)->Complexity();
+BENCHMARK(BM_LossyTranslation)
+    ->RangeMultiplier(4)
+    ->Range(1 << 10, 1 << 20)
+    ->Unit(benchmark::kMillisecond)
+    ->Complexity();
 BENCHMARK(BM_LossyRotation)->RangeMultiplier(4)->Range(1 << 10, 1 << 20)->Unit(benchmark::kMillisecond)->Complexity();
 
 } // namespace

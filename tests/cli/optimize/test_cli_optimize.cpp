@@ -73,9 +73,18 @@ void verifyOneErrorLine(const test::CliRun& run)
     QVERIFY2(!err.contains('\n'), err.constData());
 }
 
-const char* const kTrackFields[] = {"node", "path", "interpolation", "keysBefore", "keysAfter", "removedSameTime",
-                                    "removedConstant", "removedByTolerance", "bytesBefore", "bytesAfter", "maxError"};
-const char* const kCountFields[] = {"keysBefore", "keysAfter", "removedSameTime", "removedConstant",
+const char* const kTrackFields[] = {"node",
+                                    "path",
+                                    "interpolation",
+                                    "keysBefore",
+                                    "keysAfter",
+                                    "removedSameTime",
+                                    "removedConstant",
+                                    "removedByTolerance",
+                                    "bytesBefore",
+                                    "bytesAfter",
+                                    "maxError"};
+const char* const kCountFields[] = {"keysBefore",         "keysAfter",   "removedSameTime", "removedConstant",
                                     "removedByTolerance", "bytesBefore", "bytesAfter"};
 
 } // namespace
@@ -215,8 +224,8 @@ void TestCliOptimize::jsonReport_data()
     QTest::addColumn<QString>("mode");
     QTest::newRow("default") << QStringList{} << QStringLiteral("lossless");
     QTest::newRow("meep") << QStringList{QStringLiteral("--mode"), QStringLiteral("meep")} << QStringLiteral("meep");
-    QTest::newRow("lossy") << QStringList{QStringLiteral("--mode"), QStringLiteral("lossy"), QStringLiteral("--tolerance"),
-                                          QStringLiteral("0.001")}
+    QTest::newRow("lossy") << QStringList{QStringLiteral("--mode"), QStringLiteral("lossy"),
+                                          QStringLiteral("--tolerance"), QStringLiteral("0.001")}
                            << QStringLiteral("lossy");
 }
 
@@ -277,9 +286,10 @@ void TestCliOptimize::jsonReport()
     QVERIFY(fileKeysAfter < fileKeysBefore);
     const double percent = 100.0 * double(fileKeysBefore - fileKeysAfter) / double(fileKeysBefore);
     QVERIFY(std::abs(totals.value(QStringLiteral("percentKeysSaved")).toDouble() - percent) < 1e-9);
-    const double bytesPercent =
-        100.0 * double(totals.value(QStringLiteral("bytesBefore")).toInteger() - totals.value(QStringLiteral("bytesAfter")).toInteger()) /
-        double(totals.value(QStringLiteral("bytesBefore")).toInteger());
+    const double bytesPercent = 100.0 *
+                                double(totals.value(QStringLiteral("bytesBefore")).toInteger() -
+                                       totals.value(QStringLiteral("bytesAfter")).toInteger()) /
+                                double(totals.value(QStringLiteral("bytesBefore")).toInteger());
     QVERIFY(std::abs(totals.value(QStringLiteral("percentSaved")).toDouble() - bytesPercent) < 1e-9);
 }
 
@@ -312,8 +322,8 @@ void TestCliOptimize::lossyWritesFile()
 
 void TestCliOptimize::humanTable()
 {
-    const test::CliRun run = test::runCli({QStringLiteral("optimize"), m_fixture, QStringLiteral("--mode"),
-                                           QStringLiteral("lossless")});
+    const test::CliRun run =
+        test::runCli({QStringLiteral("optimize"), m_fixture, QStringLiteral("--mode"), QStringLiteral("lossless")});
     QCOMPARE(run.exitCode, 0);
     const QString out = QString::fromUtf8(run.out);
     QVERIFY(out.contains(QStringLiteral("clip 'Second'")));

@@ -3,6 +3,7 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 
+#include <algorithm>
 #include <cstring>
 #include <tiny_gltf.h>
 
@@ -52,6 +53,18 @@ int addIndices(FixtureBuilder& b, const std::vector<std::uint32_t>& indices, int
         return addTyped(b, std::vector<std::uint16_t>(indices.begin(), indices.end()), indices.size(), componentType,
                         TINYGLTF_TYPE_SCALAR);
     return addTyped(b, indices, indices.size(), componentType, TINYGLTF_TYPE_SCALAR);
+}
+
+// POSITION accessors must carry min/max (the glTF-Validator requires them).
+void setVec3Bounds(tinygltf::Model& m, int accessor, const std::vector<float>& xyz)
+{
+    std::vector<double> lo(3, 1e30), hi(3, -1e30);
+    for (std::size_t i = 0; i < xyz.size(); ++i) {
+        lo[i % 3] = std::min(lo[i % 3], double(xyz[i]));
+        hi[i % 3] = std::max(hi[i % 3], double(xyz[i]));
+    }
+    m.accessors[std::size_t(accessor)].minValues = lo;
+    m.accessors[std::size_t(accessor)].maxValues = hi;
 }
 
 QJsonValue editValue(const QJsonValue& current, QStringList path, const QJsonValue* value)
@@ -192,6 +205,11 @@ void buildFixture(FixtureBuilder& b, const FixtureSpec& spec)
     }
     if (spec.indexed)
         prim.indices = addIndices(b, {0, 1, 2, 0, 2, 3}, spec.indexComponent);
+    if (spec.sparse == 0)
+        setVec3Bounds(m, prim.attributes["POSITION"], positions);
+    else
+        setVec3Bounds(m, prim.attributes["POSITION"],
+                      {0, 0, 0, 3, 0, 0, 2, 2, 0, 0, spec.sparse == 1 ? 1.0f : 0.0f, 0});
 
     if (spec.embeddedPng) {
         const QByteArray png = tinyPng();
@@ -208,6 +226,7 @@ void buildFixture(FixtureBuilder& b, const FixtureSpec& spec)
         material.pbrMetallicRoughness.baseColorTexture.index = 0;
         m.materials.push_back(material);
         prim.material = 0;
+        prim.attributes["TEXCOORD_0"] = b.addFloats({0, 0, 1, 0, 1, 1, 0, 1}, TINYGLTF_TYPE_VEC2);
     }
 
     tinygltf::Mesh mesh;
@@ -221,8 +240,9 @@ void buildFixture(FixtureBuilder& b, const FixtureSpec& spec)
         for (int p = 0; p < 2; ++p) {
             tinygltf::Primitive rigid;
             rigid.mode = TINYGLTF_MODE_TRIANGLES;
-            rigid.attributes["POSITION"] =
-                b.addFloats({0, 0, float(p), 1, 0, float(p), 0, 1, float(p)}, TINYGLTF_TYPE_VEC3);
+            const std::vector<float> corners = {0, 0, float(p), 1, 0, float(p), 0, 1, float(p)};
+            rigid.attributes["POSITION"] = b.addFloats(corners, TINYGLTF_TYPE_VEC3);
+            setVec3Bounds(m, rigid.attributes["POSITION"], corners);
             prop.primitives.push_back(rigid);
         }
         m.meshes.push_back(prop);

@@ -4,6 +4,7 @@
 #include "core/io/character_import.h"
 
 #include <QFile>
+#include <QProcess>
 #include <QJsonArray>
 #include <QTemporaryDir>
 #include <QtTest>
@@ -51,6 +52,21 @@ void compareCharacters(const Character& a, const Character& b)
     }
 }
 
+// Errors the Khronos glTF-Validator reports for `path`, or -1 when the validator is not configured
+// ($RIGSCOPE_GLTF_VALIDATOR names packaging/gltf-validator/validate.mjs).
+int validatorErrors(const QString& path, QByteArray* report)
+{
+    const QString script = qEnvironmentVariable("RIGSCOPE_GLTF_VALIDATOR");
+    if (script.isEmpty())
+        return -1;
+    QProcess node;
+    node.start(QStringLiteral("node"), {script, path});
+    if (!node.waitForFinished(120000))
+        return -2;
+    *report = node.readAllStandardOutput() + node.readAllStandardError();
+    return node.exitCode() == 0 ? 0 : qMax(1, node.exitCode());
+}
+
 } // namespace
 
 class TestIoRoundtrip : public QObject {
@@ -68,6 +84,11 @@ private:
         QVERIFY2(written.ok(), written.ok() ? "" : written.error().toString().c_str());
         Result<GltfDocument> again = readGltfDocument(output.toStdString());
         QVERIFY2(again.ok(), again.ok() ? "" : again.error().toString().c_str());
+        QByteArray report;
+        if (validatorErrors(input, &report) != -1) { // every input here is valid glTF, and so must the output be
+            QVERIFY2(validatorErrors(input, &report) == 0, report.constData());
+            QVERIFY2(validatorErrors(output, &report) == 0, report.constData());
+        }
         Result<Character> a = importCharacter(*doc);
         Result<Character> b = importCharacter(*again);
         QVERIFY(a.ok() && b.ok());

@@ -29,9 +29,9 @@ std::uint64_t maxUlpDifference(const Channel& a, const Channel& b, const std::ve
 double denseMaxError(const Channel& a, const Channel& b, int perSegment, double errorDistance = 0.0);
 
 struct ValidatorReport {
-    bool ran = false;   // false: RIGSCOPE_GLTF_VALIDATOR unset (message says so) or node failed
+    bool ran = false; // false: RIGSCOPE_GLTF_VALIDATOR unset (message says so) or node failed
     int errors = -1;
-    QString message;    // the validator's JSON line, or why it did not run
+    QString message; // the validator's JSON line, or why it did not run
 };
 ValidatorReport runGltfValidator(const QString& file);
 
@@ -39,13 +39,13 @@ ValidatorReport runGltfValidator(const QString& file);
 
 // Validates `file` with the Khronos glTF-Validator: fails under CI (CI=true) when the validator is not
 // configured, skips locally with a message.
-#define RIGSCOPE_VALIDATE_GLTF(file)                                                                    \
-    do {                                                                                                \
-        const ::rigscope::test::ValidatorReport report_ = ::rigscope::test::runGltfValidator(file);     \
-        if (!report_.ran) {                                                                             \
-            if (qgetenv("CI") == "true")                                                                \
-                QFAIL(qPrintable(report_.message));                                                     \
-            QSKIP(qPrintable(report_.message));                                                         \
-        }                                                                                               \
-        QVERIFY2(report_.errors == 0, qPrintable(report_.message));                                     \
+#define RIGSCOPE_VALIDATE_GLTF(file)                                                                                   \
+    do {                                                                                                               \
+        const ::rigscope::test::ValidatorReport report_ = ::rigscope::test::runGltfValidator(file);                    \
+        if (!report_.ran) {                                                                                            \
+            if (qgetenv("CI") == "true")                                                                               \
+                QFAIL(qPrintable(report_.message));                                                                    \
+            QSKIP(qPrintable(report_.message));                                                                        \
+        }                                                                                                              \
+        QVERIFY2(report_.errors == 0, qPrintable(report_.message));                                                    \
     } while (false)

@@ -18,11 +18,11 @@ using namespace rigscope;
 
 namespace {
 
-const unsigned char kPng[] = {
-    0x89, 0x50, 0x4e, 0x47, 0x0d, 0x0a, 0x1a, 0x0a, 0x00, 0x00, 0x00, 0x0d, 0x49, 0x48, 0x44, 0x52, 0x00, 0x00,
-    0x00, 0x01, 0x00, 0x00, 0x00, 0x01, 0x08, 0x02, 0x00, 0x00, 0x00, 0x90, 0x77, 0x53, 0xde, 0x00, 0x00, 0x00,
-    0x0c, 0x49, 0x44, 0x41, 0x54, 0x78, 0x9c, 0x63, 0xf8, 0xdf, 0xc0, 0x00, 0x00, 0x04, 0x01, 0x01, 0x80, 0xc5,
-    0x2a, 0x18, 0x5d, 0x00, 0x00, 0x00, 0x00, 0x49, 0x45, 0x4e, 0x44, 0xae, 0x42, 0x60, 0x82};
+const unsigned char kPng[] = {0x89, 0x50, 0x4e, 0x47, 0x0d, 0x0a, 0x1a, 0x0a, 0x00, 0x00, 0x00, 0x0d, 0x49, 0x48,
+                              0x44, 0x52, 0x00, 0x00, 0x00, 0x01, 0x00, 0x00, 0x00, 0x01, 0x08, 0x02, 0x00, 0x00,
+                              0x00, 0x90, 0x77, 0x53, 0xde, 0x00, 0x00, 0x00, 0x0c, 0x49, 0x44, 0x41, 0x54, 0x78,
+                              0x9c, 0x63, 0xf8, 0xdf, 0xc0, 0x00, 0x00, 0x04, 0x01, 0x01, 0x80, 0xc5, 0x2a, 0x18,
+                              0x5d, 0x00, 0x00, 0x00, 0x00, 0x49, 0x45, 0x4e, 0x44, 0xae, 0x42, 0x60, 0x82};
 
 // A skinned triangle with a textured material, extras everywhere, and two clips: one with float outputs
 // sharing one input accessor (constant runs, a sine rotation, a STEP scale), one with normalized-short
@@ -46,12 +46,16 @@ bool writeFixture(const QString& path)
     const std::vector<float> uvs{0, 0, 1, 0, 0, 1};
     const std::vector<std::uint16_t> indices{0, 1, 2};
     tinygltf::Primitive primitive;
-    primitive.attributes["POSITION"] = b.addAccessor(positions.data(), 3, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, false);
+    primitive.attributes["POSITION"] =
+        b.addAccessor(positions.data(), 3, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, false);
     m.accessors[std::size_t(primitive.attributes["POSITION"])].minValues = {0, 0, 0};
     m.accessors[std::size_t(primitive.attributes["POSITION"])].maxValues = {1, 1, 0};
-    primitive.attributes["JOINTS_0"] = b.addAccessor(joints.data(), 3, TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE, TINYGLTF_TYPE_VEC4);
-    primitive.attributes["WEIGHTS_0"] = b.addAccessor(weights.data(), 3, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC4);
-    primitive.attributes["TEXCOORD_0"] = b.addAccessor(uvs.data(), 3, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC2);
+    primitive.attributes["JOINTS_0"] =
+        b.addAccessor(joints.data(), 3, TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE, TINYGLTF_TYPE_VEC4);
+    primitive.attributes["WEIGHTS_0"] =
+        b.addAccessor(weights.data(), 3, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC4);
+    primitive.attributes["TEXCOORD_0"] =
+        b.addAccessor(uvs.data(), 3, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC2);
     primitive.indices = b.addAccessor(indices.data(), 3, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT, TINYGLTF_TYPE_SCALAR);
     primitive.material = 0;
     primitive.mode = TINYGLTF_MODE_TRIANGLES;
@@ -227,11 +231,13 @@ void verifyCurves(const RoundTrip& r, double tolerance)
                 std::mt19937 random(3);
                 const std::uint64_t ulps =
                     test::maxUlpDifference(orig.channels[i], b, test::probeTimes(orig.channels[i], random, 16));
-                QVERIFY2(ulps <= kLosslessUlps, qPrintable(QStringLiteral("clip %1 channel %2: %3 ulps").arg(c).arg(i).arg(ulps)));
+                QVERIFY2(ulps <= kLosslessUlps,
+                         qPrintable(QStringLiteral("clip %1 channel %2: %3 ulps").arg(c).arg(i).arg(ulps)));
             } else {
                 const double e = test::denseMaxError(orig.channels[i], b, 7, distance);
                 // Re-quantized outputs add at most half a quantization step on top of the tolerance.
-                QVERIFY2(e <= tolerance + 1e-4, qPrintable(QStringLiteral("clip %1 channel %2: error %3").arg(c).arg(i).arg(e)));
+                QVERIFY2(e <= tolerance + 1e-4,
+                         qPrintable(QStringLiteral("clip %1 channel %2: error %3").arg(c).arg(i).arg(e)));
             }
         }
     }
@@ -455,8 +461,8 @@ void TestOptimizeExport::realFiles()
         if (path.isEmpty())
             QSKIP(qPrintable(QStringLiteral("real character %1 not available (../shared/assets absent)").arg(file)));
     }
-    const QString out = m_dir.filePath(QStringLiteral("real_%1.glb").arg(QString::fromLatin1(QTest::currentDataTag()))
-                                           .replace(' ', '_'));
+    const QString out = m_dir.filePath(
+        QStringLiteral("real_%1.glb").arg(QString::fromLatin1(QTest::currentDataTag())).replace(' ', '_'));
     const RoundTrip r = roundTrip(path, {OptimizeMode(mode), OptimizeTolerances::fromLinear(tolerance)}, out);
     verifyCurves(r, tolerance);
     verifyNothingUnused(*r.written.model);

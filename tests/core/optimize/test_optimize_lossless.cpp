@@ -50,19 +50,20 @@ void TestOptimizeLossless::rules_data()
     QTest::newRow("true duplicate") << L << 1 << V{0, 1, 1, 2} << V{0, 3, 3, 5} << V{0, 1, 2} << V{0, 3, 5} << 1 << 0;
     QTest::newRow("duplicate first") << L << 1 << V{0, 0, 1} << V{2, 2, 3} << V{0, 1} << V{2, 3} << 1 << 0;
     QTest::newRow("duplicate last") << L << 1 << V{0, 1, 1} << V{2, 3, 3} << V{0, 1} << V{2, 3} << 1 << 0;
-    QTest::newRow("inside a same-time run") << L << 1 << V{0, 1, 1, 1, 2} << V{0, 1, 7, 2, 2} << V{0, 1, 1, 2}
-                                            << V{0, 1, 2, 2} << 1 << 0;
+    QTest::newRow("inside a same-time run")
+        << L << 1 << V{0, 1, 1, 1, 2} << V{0, 1, 7, 2, 2} << V{0, 1, 1, 2} << V{0, 1, 2, 2} << 1 << 0;
     QTest::newRow("constant run") << L << 1 << V{0, 1, 2, 3, 4} << V{0, 0, 0, 0, 1} << V{0, 3, 4} << V{0, 0, 1} << 0
                                   << 2;
-    QTest::newRow("linear ramp not touched") << L << 1 << V{0, 1, 2} << V{0, 1, 2} << V{0, 1, 2} << V{0, 1, 2} << 0 << 0;
+    QTest::newRow("linear ramp not touched")
+        << L << 1 << V{0, 1, 2} << V{0, 1, 2} << V{0, 1, 2} << V{0, 1, 2} << 0 << 0;
     // STEP holds the previous value until the next key: a key repeating it changes nothing.
     QTest::newRow("step repeat") << S << 1 << V{0, 1, 2, 3} << V{0, 0, 5, 5} << V{0, 2, 3} << V{0, 5, 5} << 0 << 1;
     QTest::newRow("vec3 constant") << L << 3 << V{0, 1, 2} << V{1, 2, 3, 1, 2, 3, 1, 2, 3} << V{0, 2}
                                    << V{1, 2, 3, 1, 2, 3} << 0 << 1;
-    QTest::newRow("cubic flat zero tangents") << C << 1 << V{0, 1, 2} << V{0, 5, 0, 0, 5, 0, 0, 5, 0} << V{0, 2}
-                                              << V{0, 5, 0, 0, 5, 0} << 0 << 1;
-    QTest::newRow("cubic flat nonzero tangent") << C << 1 << V{0, 1, 2} << V{0, 5, 0, 0, 5, 1, 0, 5, 0} << V{0, 1, 2}
-                                                << V{0, 5, 0, 0, 5, 1, 0, 5, 0} << 0 << 0;
+    QTest::newRow("cubic flat zero tangents")
+        << C << 1 << V{0, 1, 2} << V{0, 5, 0, 0, 5, 0, 0, 5, 0} << V{0, 2} << V{0, 5, 0, 0, 5, 0} << 0 << 1;
+    QTest::newRow("cubic flat nonzero tangent")
+        << C << 1 << V{0, 1, 2} << V{0, 5, 0, 0, 5, 1, 0, 5, 0} << V{0, 1, 2} << V{0, 5, 0, 0, 5, 1, 0, 5, 0} << 0 << 0;
     // A duplicate cubic key: the kept one takes the dropped key's out-tangent (the one still used).
     QTest::newRow("cubic duplicate merges tangents") << C << 1 << V{0, 1, 1, 2} << V{0, 0, 1, 2, 5, 3, 4, 5, 6, 0, 9, 0}
                                                      << V{0, 1, 2} << V{0, 0, 1, 2, 5, 6, 0, 9, 0} << 1 << 0;

@@ -29,9 +29,7 @@ Channel makeCurve(Curve curve, int keys = 600)
         const float t = float(k) / 60.0f;
         times.push_back(t);
         switch (curve) {
-        case Curve::Sine:
-            values.insert(values.end(), {std::sin(t), 0.5f * std::cos(2.0f * t), 0.1f * t});
-            break;
+        case Curve::Sine: values.insert(values.end(), {std::sin(t), 0.5f * std::cos(2.0f * t), 0.1f * t}); break;
         case Curve::Noise:
         case Curve::StepNoise:
             walk += glm::vec3(noise(random), noise(random), noise(random));
@@ -94,8 +92,8 @@ Channel greedyResample(const Channel& input, double tolerance)
     for (std::size_t i = 1; i + 1 < n; ++i) {
         pair.times = {lastTime, input.times[i + 1]};
         std::copy(lastKept.begin(), lastKept.end(), pair.values.begin());
-        std::copy(input.values.begin() + std::ptrdiff_t((i + 1) * c), input.values.begin() + std::ptrdiff_t((i + 2) * c),
-                  pair.values.begin() + std::ptrdiff_t(c));
+        std::copy(input.values.begin() + std::ptrdiff_t((i + 1) * c),
+                  input.values.begin() + std::ptrdiff_t((i + 2) * c), pair.values.begin() + std::ptrdiff_t(c));
         sampleChannel(pair, input.times[i], sampled.data());
         std::copy(input.values.begin() + std::ptrdiff_t(i * c), input.values.begin() + std::ptrdiff_t((i + 1) * c),
                   key.begin());
@@ -140,10 +138,10 @@ void TestOptimizeLossy::errorWithinTolerance_data()
 {
     QTest::addColumn<Curve>("curve");
     QTest::addColumn<double>("tolerance");
-    const std::pair<const char*, Curve> curves[] = {{"sine", Curve::Sine},           {"noise", Curve::Noise},
-                                                   {"jumps", Curve::Jumps},         {"step noise", Curve::StepNoise},
-                                                   {"rotation", Curve::Rotation},   {"cubic sine", Curve::CubicSine},
-                                                   {"weights", Curve::Weights}};
+    const std::pair<const char*, Curve> curves[] = {{"sine", Curve::Sine},         {"noise", Curve::Noise},
+                                                    {"jumps", Curve::Jumps},       {"step noise", Curve::StepNoise},
+                                                    {"rotation", Curve::Rotation}, {"cubic sine", Curve::CubicSine},
+                                                    {"weights", Curve::Weights}};
     for (const auto& [name, curve] : curves)
         for (double tolerance : {1e-2, 1e-3, 1e-4})
             QTest::newRow(qPrintable(QStringLiteral("%1 %2").arg(QLatin1String(name)).arg(tolerance)))

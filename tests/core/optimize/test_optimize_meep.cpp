@@ -43,32 +43,32 @@ void TestOptimizeMeep::handWorked_data()
     QTest::newRow("empty") << V{} << V{} << 1 << false << V{} << V{} << 0 << 0;
     QTest::newRow("one key") << V{0} << V{5} << 1 << false << V{0} << V{5} << 0 << 0;
     QTest::newRow("two equal keys stay") << V{0, 1} << V{5, 5} << 1 << false << V{0, 1} << V{5, 5} << 0 << 0;
-    QTest::newRow("constant run") << V{0, 1, 2, 3, 4} << V{0, 0, 0, 0, 1} << 1 << false << V{0, 3, 4} << V{0, 0, 1}
-                                  << 0 << 2;
-    QTest::newRow("all constant keeps ends") << V{0, 1, 2, 3} << V{2, 2, 2, 2} << 1 << false << V{0, 3} << V{2, 2}
-                                             << 0 << 2;
-    QTest::newRow("plateau keeps its edges") << V{0, 1, 2, 3, 4, 5} << V{0, 1, 1, 1, 1, 0} << 1 << false
-                                             << V{0, 1, 4, 5} << V{0, 1, 1, 0} << 0 << 2;
+    QTest::newRow("constant run") << V{0, 1, 2, 3, 4} << V{0, 0, 0, 0, 1} << 1 << false << V{0, 3, 4} << V{0, 0, 1} << 0
+                                  << 2;
+    QTest::newRow("all constant keeps ends")
+        << V{0, 1, 2, 3} << V{2, 2, 2, 2} << 1 << false << V{0, 3} << V{2, 2} << 0 << 2;
+    QTest::newRow("plateau keeps its edges")
+        << V{0, 1, 2, 3, 4, 5} << V{0, 1, 1, 1, 1, 0} << 1 << false << V{0, 1, 4, 5} << V{0, 1, 1, 0} << 0 << 2;
     // i == 1 and times[1] == times[0]: key 1 goes even though its value differs.
-    QTest::newRow("i==1 same time as first") << V{0, 0, 1, 2} << V{1, 2, 3, 4} << 1 << false << V{0, 1, 2}
-                                             << V{1, 3, 4} << 1 << 0;
+    QTest::newRow("i==1 same time as first")
+        << V{0, 0, 1, 2} << V{1, 2, 3, 4} << 1 << false << V{0, 1, 2} << V{1, 3, 4} << 1 << 0;
     // The earlier key of a same-time pair goes: the jump becomes a ramp.
-    QTest::newRow("same time as next") << V{0, 1, 1, 2} << V{0, 0, 5, 5} << 1 << false << V{0, 1, 2} << V{0, 5, 5}
-                                       << 1 << 0;
+    QTest::newRow("same time as next") << V{0, 1, 1, 2} << V{0, 0, 5, 5} << 1 << false << V{0, 1, 2} << V{0, 5, 5} << 1
+                                       << 0;
     // Key 2 has the first key's time but i != 1: the rule does not apply, and key 2's value differs from
     // its original neighbour key 1, so it stays.
-    QTest::newRow("triple at start") << V{0, 0, 0, 1} << V{1, 2, 3, 4} << 1 << false << V{0, 0, 1} << V{1, 3, 4}
-                                     << 1 << 0;
+    QTest::newRow("triple at start") << V{0, 0, 0, 1} << V{1, 2, 3, 4} << 1 << false << V{0, 0, 1} << V{1, 3, 4} << 1
+                                     << 0;
     // Key 2's original neighbour (key 1, value 7, dropped for its time) is compared, not the last kept key
     // (key 0, value 0): key 2 stays, key 3 goes.
     QTest::newRow("original neighbours") << V{0, 1, 1, 2, 3} << V{0, 7, 0, 0, 0} << 1 << false << V{0, 1, 3}
                                          << V{0, 0, 0} << 1 << 1;
-    QTest::newRow("duplicate at the end") << V{0, 1, 2, 2} << V{0, 1, 2, 2} << 1 << false << V{0, 1, 2} << V{0, 1, 2}
-                                          << 1 << 0;
-    QTest::newRow("last key always kept") << V{0, 1, 2, 2, 2} << V{0, 1, 2, 3, 4} << 1 << false << V{0, 1, 2}
-                                          << V{0, 1, 4} << 2 << 0;
-    QTest::newRow("vec3 one component differs")
-        << V{0, 1, 2} << V{1, 2, 3, 1, 2, 4, 1, 2, 3} << 3 << false << V{0, 1, 2} << V{1, 2, 3, 1, 2, 4, 1, 2, 3} << 0 << 0;
+    QTest::newRow("duplicate at the end")
+        << V{0, 1, 2, 2} << V{0, 1, 2, 2} << 1 << false << V{0, 1, 2} << V{0, 1, 2} << 1 << 0;
+    QTest::newRow("last key always kept")
+        << V{0, 1, 2, 2, 2} << V{0, 1, 2, 3, 4} << 1 << false << V{0, 1, 2} << V{0, 1, 4} << 2 << 0;
+    QTest::newRow("vec3 one component differs") << V{0, 1, 2} << V{1, 2, 3, 1, 2, 4, 1, 2, 3} << 3 << false
+                                                << V{0, 1, 2} << V{1, 2, 3, 1, 2, 4, 1, 2, 3} << 0 << 0;
     QTest::newRow("vec3 constant") << V{0, 1, 2, 3} << V{1, 2, 3, 1, 2, 3, 1, 2, 3, 4, 5, 6} << 3 << false << V{0, 2, 3}
                                    << V{1, 2, 3, 1, 2, 3, 4, 5, 6} << 0 << 1;
     // q and -q are the same rotation but not the same numbers: meep compares numbers.
@@ -76,17 +76,17 @@ void TestOptimizeMeep::handWorked_data()
                                          << V{0, 1, 2} << V{0, 0, 0, 1, 0, 0, 0, -1, 0, 0, 0, 1} << 0 << 0;
     QTest::newRow("quat constant") << V{0, 1, 2} << V{0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1} << 4 << false << V{0, 2}
                                    << V{0, 0, 0, 1, 0, 0, 0, 1} << 0 << 1;
-    QTest::newRow("negative zero equals zero") << V{0, 1, 2} << V{0.0f, -0.0f, 0.0f} << 1 << false << V{0, 2}
-                                               << V{0, 0} << 0 << 1;
+    QTest::newRow("negative zero equals zero")
+        << V{0, 1, 2} << V{0.0f, -0.0f, 0.0f} << 1 << false << V{0, 2} << V{0, 0} << 0 << 1;
     QTest::newRow("NaN never equal") << V{0, 1, 2} << V{kNaN, kNaN, kNaN} << 1 << false << V{0, 1, 2}
                                      << V{kNaN, kNaN, kNaN} << 0 << 0;
-    QTest::newRow("smooth skips value test") << V{0, 1, 2, 3} << V{1, 1, 1, 1} << 1 << true << V{0, 1, 2, 3}
-                                             << V{1, 1, 1, 1} << 0 << 0;
-    QTest::newRow("smooth drops same time") << V{0, 1, 1, 2} << V{1, 2, 3, 4} << 1 << true << V{0, 1, 2} << V{1, 3, 4}
-                                            << 1 << 0;
+    QTest::newRow("smooth skips value test")
+        << V{0, 1, 2, 3} << V{1, 1, 1, 1} << 1 << true << V{0, 1, 2, 3} << V{1, 1, 1, 1} << 0 << 0;
+    QTest::newRow("smooth drops same time")
+        << V{0, 1, 1, 2} << V{1, 2, 3, 4} << 1 << true << V{0, 1, 2} << V{1, 3, 4} << 1 << 0;
     // CUBICSPLINE records: stride 3 * components moves whole [in, value, out] records.
-    QTest::newRow("smooth record stride 3") << V{0, 0, 1} << V{1, 2, 3, 4, 5, 6, 7, 8, 9} << 3 << true << V{0, 1}
-                                            << V{1, 2, 3, 7, 8, 9} << 1 << 0;
+    QTest::newRow("smooth record stride 3")
+        << V{0, 0, 1} << V{1, 2, 3, 4, 5, 6, 7, 8, 9} << 3 << true << V{0, 1} << V{1, 2, 3, 7, 8, 9} << 1 << 0;
 }
 
 static bool sameFloats(const std::vector<float>& a, const float* b, std::size_t n)

@@ -112,7 +112,8 @@ void TestOptimizeStats::characterTotalsAndNames()
     character.nodes.resize(2);
     character.nodes[1].name = "hips";
     Clip clip;
-    Channel c = test::makeChannel(AnimationPath::Scale, Interpolation::Linear, 3, {0, 1, 2}, {1, 1, 1, 1, 1, 1, 1, 1, 1});
+    Channel c =
+        test::makeChannel(AnimationPath::Scale, Interpolation::Linear, 3, {0, 1, 2}, {1, 1, 1, 1, 1, 1, 1, 1, 1});
     c.targetNode = 1;
     clip.channels = {c, c};
     character.clips = {clip, clip, clip};

@@ -66,7 +66,8 @@ private Q_SLOTS:
                                         << "not JSON:";
         QTest::newRow("top-level array") << QByteArray("[1, 2]") << ""
                                          << "expected a JSON object at the top level";
-        QTest::newRow("top-level string") << QByteArray("\"profile\"") << "offset " << "not JSON:"; // Qt 6.4 refuses scalars
+        QTest::newRow("top-level string") << QByteArray("\"profile\"") << "offset "
+                                          << "not JSON:"; // Qt 6.4 refuses scalars
 
         // The format tag.
         QTest::newRow("format missing") << validWith("\"format\": \"rigscope-mapping-profile\",", "") << "format"

@@ -36,10 +36,13 @@ class Rig:
     # ---- canonical landmarks, as fractions of the height -------------------------------------------------
     def v(self, x, y, z):
         s = 1.0 + self.jitter
-        return (x * self.h * s, y * self.h, z * self.h)
+        return (x * self.h * s, self.ymap(y) * self.h, z * self.h)
+
+    def ymap(self, y):
+        return y
 
     def arm_dir(self):
-        a = math.radians(0 if self.pose == "T" else 40)
+        a = math.radians({"T": 0, "A": 40, "D": 75}[self.pose])
         return math.cos(a), -math.sin(a)
 
     def arm_point(self, side, along):
@@ -751,8 +754,50 @@ def valve_biped():
     return r
 
 
+class ChibiRig(Rig):
+    """Stylised proportions: legs at 60% of their length, a head twice as tall."""
+
+    def ymap(self, y):
+        if y <= 0.53:
+            return y * 0.6
+        if y <= 0.835:
+            return 0.318 + (y - 0.53)
+        return 0.623 + (y - 0.835) * 2.0
+
+
+def blender_metarig_chibi():
+    r = ChibiRig("metarig_chibi", "Blender human metarig names (spine.00N, upper_arm.L, shin.L), stylised chibi "
+                 "proportions, arms nearly down", 1.2, "D", "zup-y")
+    names = ["spine", "spine.001", "spine.002", "spine.003", "spine.004", "spine.005", "spine.006"]
+    ys = [0.53, 0.6, 0.67, 0.745, 0.835, 0.86, 0.9]
+    gts = ["hips", "spine", "-", "chest", "neck", "-", "head"]
+    prev = None
+    for n, y, g in zip(names, ys, gts):
+        prev = r.add(n, prev, r.v(0, y, 0), g)
+    r.add("face", "spine.006", r.v(0, 0.9, 0.02))
+    for s, L, side in SIDES:
+        sfx = "." + L
+        r.add("eye" + sfx, "face", r.v(s * 0.03, 0.93, 0.06))
+        r.add("breast" + sfx, "spine.003", r.v(s * 0.06, 0.72, 0.06))
+        r.add("pelvis" + sfx, "spine", r.v(s * 0.05, 0.53, 0.03))
+        r.add("shoulder" + sfx, "spine.003", r.v(s * 0.02, 0.8, 0.02), "shoulder-" + side)
+        r.add("upper_arm" + sfx, "shoulder" + sfx, r.arm_point(s, 0), "upper-arm-" + side)
+        r.add("forearm" + sfx, "upper_arm" + sfx, r.arm_point(s, 0.165), "forearm-" + side)
+        r.add("hand" + sfx, "forearm" + sfx, r.arm_point(s, 0.315), "hand-" + side)
+        pal = {"index": "01", "middle": "02", "ring": "03", "pinky": "04"}
+        fname = {"thumb": "thumb", "index": "f_index", "middle": "f_middle", "ring": "f_ring", "pinky": "f_pinky"}
+        r.fingers(s, "hand" + sfx, lambda f, k: "%s.%02d%s" % (fname[f], k, sfx),
+                  metacarpal=lambda f: "palm.%s%s" % (pal[f], sfx))
+        r.add("thigh" + sfx, "spine", r.leg_point(s, "socket"), "thigh-" + side)
+        r.add("shin" + sfx, "thigh" + sfx, r.leg_point(s, "knee"), "shin-" + side)
+        r.add("foot" + sfx, "shin" + sfx, r.leg_point(s, "ankle"), "foot-" + side)
+        r.add("toe" + sfx, "foot" + sfx, r.leg_point(s, "ball"), "toe-" + side)
+        r.add("heel.02" + sfx, "shin" + sfx, r.leg_point(s, "heel"), "-", False)
+    return r
+
+
 ALL = [mixamo, lambda: unreal(4), lambda: unreal(5), rigify, vroid, daz, character_creator, biped, godot,
-       unity_starter, humanik, cmu, smpl, mmd, mblab, makehuman, simple_game, quadruped, kinect, autorig_pro, valve_biped]
+       unity_starter, humanik, cmu, smpl, mmd, mblab, makehuman, simple_game, quadruped, kinect, autorig_pro, valve_biped, blender_metarig_chibi]
 
 if __name__ == "__main__":
     for make in ALL:
