@@ -171,6 +171,11 @@ constexpr std::string_view kHelperWords[] = {
     "glute",
 };
 
+constexpr std::string_view kGluedHelperWords[] = {
+    "twist",  "thumb",  "index",  "middle", "pinky",  "finger", "skirt",  "spring", "breast",
+    "weapon", "helper", "target", "carpal", "jiggle", "sleeve", "ribbon", "hair",   "tail",
+};
+
 } // namespace
 
 BoneRole roleOf(HumanoidBoneType type)
@@ -206,6 +211,12 @@ NameEvidence nameEvidence(const NormalizedName& name)
             out.helper = true;
         if (std::find(std::begin(kHelperWords), std::end(kHelperWords), token) != std::end(kHelperWords))
             out.helper = true;
+        // Lower-case exports glue words together (upperarmtwist, handindex, ponytail): the long, unambiguous
+        // helper words count inside a token too.
+        for (const std::string_view word : kGluedHelperWords) {
+            if (token.size() > word.size() && token.find(word) != std::string::npos)
+                out.helper = true;
+        }
     }
     std::vector<bool> used(tokens.size(), false);
     auto apply = [&](std::string_view word) {

@@ -170,6 +170,7 @@ std::vector<LimbPair> findLimbPairs(const SkeletonStructure& s, std::size_t limi
                 const auto b = static_cast<std::size_t>(kids[k]);
                 if (s.size[a] < 2 || s.size[b] < 2)
                     continue;
+                // Sizes may differ (a prop chain on one hand); reaches may not.
                 const float sizeRatio = static_cast<float>(std::min(s.size[a], s.size[b])) /
                                         static_cast<float>(std::max(s.size[a], s.size[b]));
                 const float reachA = glm::length(s.pos(kids[i]) - s.pos(v)) + s.reach[a];
@@ -177,7 +178,7 @@ std::vector<LimbPair> findLimbPairs(const SkeletonStructure& s, std::size_t limi
                 const float reachRatio = std::min(reachA, reachB) / std::max(std::max(reachA, reachB), 1e-9f);
                 // Mirrored limbs end apart from each other; two chains along the same line do not.
                 const float apart = glm::length(s.pos(s.extreme[a]) - s.pos(s.extreme[b]));
-                if (sizeRatio < 0.5f || reachRatio < 0.7f || apart < 0.1f * std::max(reachA, reachB))
+                if (sizeRatio < 0.34f || reachRatio < 0.7f || apart < 0.1f * std::max(reachA, reachB))
                     continue;
                 pairs.push_back({v, kids[i], kids[k], std::min(reachA, reachB)});
             }

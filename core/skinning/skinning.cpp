@@ -38,6 +38,20 @@ void appendPrimitive(const Primitive& primitive, SkinnedMeshData& out, bool with
 
 } // namespace
 
+void updateBlockInfluences(SkinnedMeshData& mesh)
+{
+    const std::size_t n = mesh.vertexCount();
+    mesh.blockInfluences.assign((n + kSkinBlock - 1) / kSkinBlock, 1);
+    for (std::size_t v = 0; v < n; ++v) {
+        std::uint8_t used = 1;
+        for (std::uint8_t k = 1; k < 4; ++k)
+            if (mesh.weights[4 * v + k] != 0.0f)
+                used = std::uint8_t(k + 1);
+        std::uint8_t& block = mesh.blockInfluences[v / kSkinBlock];
+        block = std::max(block, used);
+    }
+}
+
 std::vector<SkinnedMeshData> buildSkinnedMeshData(const Character& character)
 {
     std::vector<SkinnedMeshData> result;
@@ -65,6 +79,7 @@ std::vector<SkinnedMeshData> buildSkinnedMeshData(const Character& character)
         for (const Primitive& primitive : mesh.primitives)
             if (primitive.isSkinned())
                 appendPrimitive(primitive, data, allNormals);
+        updateBlockInfluences(data);
         result.push_back(std::move(data));
     }
     return result;

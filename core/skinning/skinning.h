@@ -22,7 +22,11 @@ struct JointMatrix4x3 {
 // built once from the rig model.
 //
 // Influences are stored sorted by decreasing weight; a zero weight's joint index repeats the vertex's
-// first joint, so every index is valid and the inner loop can stop at the first zero weight.
+// first joint, so every index is valid. Each block of kSkinBlock consecutive vertices records how many
+// influences its vertices use at most, so the kernel skips the zero weights after that count without a
+// branch per vertex. Code that edits the arrays must call updateBlockInfluences() afterwards.
+constexpr std::size_t kSkinBlock = 32;
+
 struct SkinnedMeshData {
     int node = -1;  // the node instancing the mesh
     int mesh = -1;
@@ -32,10 +36,14 @@ struct SkinnedMeshData {
     std::vector<std::uint16_t> joints;   // 4 per vertex (indices into the skin's joints)
     std::vector<float> weights;          // 4 per vertex, decreasing, summing to 1 as imported
     std::vector<std::uint32_t> indices;  // triangle list into the concatenated vertices (triangle primitives only)
+    std::vector<std::uint8_t> blockInfluences; // per block of kSkinBlock vertices: its largest influence count (1-4)
     std::uint16_t jointCount = 0;        // skin.joints.size(): the size of the joint matrix span to pass
 
     std::size_t vertexCount() const { return positions.size() / 3; }
 };
+
+// Recomputes mesh.blockInfluences from mesh.weights.
+void updateBlockInfluences(SkinnedMeshData& mesh);
 
 // One SkinnedMeshData per node that instances a skinned mesh, in node order. Primitives of such a mesh
 // that carry no JOINTS_0/WEIGHTS_0 are left out (the glTF rule requires them on every primitive).

@@ -1,11 +1,14 @@
 // The linear blend skinning kernels. Per vertex the four joint matrices are blended first (12 floats each,
 // contiguous) and the blended 4x3 applied once: 4 x 12 multiply-adds plus 12 for the transform, against
 // 4 x (12 + 3) when each joint transforms the point separately. Influences are sorted by decreasing weight
-// at build time, so the loop over influences stops at the first zero weight; that branch is well
-// predicted on real meshes (most vertices of a region share their influence count).
+// at build time and every block of kSkinBlock vertices records its largest influence count, so each block
+// runs a loop specialised for that count: zero weights past it are skipped without a branch per vertex
+// (a per-vertex test of the weight mispredicts on meshes whose influence counts vary from vertex to
+// vertex: 89 M vertices/s against 340 M on a random 50k mesh; measured, see the issue note).
 
 #include "core/skinning/skinning.h"
 
+#include <algorithm>
 #include <cassert>
 #include <cmath>
 #include <limits>
@@ -19,32 +22,34 @@ namespace rigscope {
 
 namespace {
 
-template <bool WithNormals>
-Aabb skinPortable(const SkinnedMeshData& mesh, const JointMatrix4x3* matrices, float* outPositions,
-                  float* outNormals)
+struct KernelArgs {
+    const float* positions;
+    const float* normals;
+    const std::uint16_t* joints;
+    const float* weights;
+    const float* matrices; // 12 floats per joint
+    float* outPositions;
+    float* outNormals;
+    std::size_t count;
+};
+
+template <int K, bool WithNormals>
+void skinRangePortable(const KernelArgs& a, std::size_t begin, std::size_t end, float* lo, float* hi)
 {
-    const std::size_t count = mesh.vertexCount();
-    const float* positions = mesh.positions.data();
-    const float* normals = mesh.normals.data();
-    const std::uint16_t* joints = mesh.joints.data();
-    const float* weights = mesh.weights.data();
-    float lo[3] = {std::numeric_limits<float>::max(), std::numeric_limits<float>::max(),
-                   std::numeric_limits<float>::max()};
-    float hi[3] = {-lo[0], -lo[1], -lo[2]};
-    for (std::size_t v = 0; v < count; ++v) {
-        const std::uint16_t* j = joints + 4 * v;
-        const float* w = weights + 4 * v;
+    for (std::size_t v = begin; v < end; ++v) {
+        const std::uint16_t* j = a.joints + 4 * v;
+        const float* w = a.weights + 4 * v;
         float r[12];
-        const float* m = &matrices[j[0]].rows[0][0];
+        const float* m = a.matrices + 12 * std::size_t(j[0]);
         for (int i = 0; i < 12; ++i)
             r[i] = w[0] * m[i];
-        for (int k = 1; k < 4 && w[k] != 0.0f; ++k) {
-            m = &matrices[j[k]].rows[0][0];
+        for (int k = 1; k < K; ++k) {
+            m = a.matrices + 12 * std::size_t(j[k]);
             for (int i = 0; i < 12; ++i)
                 r[i] += w[k] * m[i];
         }
-        const float x = positions[3 * v], y = positions[3 * v + 1], z = positions[3 * v + 2];
-        float* out = outPositions + 3 * v;
+        const float x = a.positions[3 * v], y = a.positions[3 * v + 1], z = a.positions[3 * v + 2];
+        float* out = a.outPositions + 3 * v;
         for (int c = 0; c < 3; ++c) {
             const float value = r[4 * c] * x + r[4 * c + 1] * y + r[4 * c + 2] * z + r[4 * c + 3];
             out[c] = value;
@@ -52,60 +57,62 @@ Aabb skinPortable(const SkinnedMeshData& mesh, const JointMatrix4x3* matrices, f
             hi[c] = value > hi[c] ? value : hi[c];
         }
         if constexpr (WithNormals) {
-            const float nx = normals[3 * v], ny = normals[3 * v + 1], nz = normals[3 * v + 2];
+            const float nx = a.normals[3 * v], ny = a.normals[3 * v + 1], nz = a.normals[3 * v + 2];
             float n[3];
             for (int c = 0; c < 3; ++c)
                 n[c] = r[4 * c] * nx + r[4 * c + 1] * ny + r[4 * c + 2] * nz;
             const float length2 = n[0] * n[0] + n[1] * n[1] + n[2] * n[2];
             const float scale = length2 > 0.0f ? 1.0f / std::sqrt(length2) : 0.0f;
             for (int c = 0; c < 3; ++c)
-                outNormals[3 * v + c] = n[c] * scale;
+                a.outNormals[3 * v + c] = n[c] * scale;
+        }
+    }
+}
+
+template <bool WithNormals>
+Aabb skinPortable(const SkinnedMeshData& mesh, const KernelArgs& a)
+{
+    float lo[3] = {std::numeric_limits<float>::max(), std::numeric_limits<float>::max(),
+                   std::numeric_limits<float>::max()};
+    float hi[3] = {-lo[0], -lo[1], -lo[2]};
+    for (std::size_t b = 0; b * kSkinBlock < a.count; ++b) {
+        const std::size_t begin = b * kSkinBlock, end = std::min(a.count, begin + kSkinBlock);
+        switch (mesh.blockInfluences[b]) {
+        case 1: skinRangePortable<1, WithNormals>(a, begin, end, lo, hi); break;
+        case 2: skinRangePortable<2, WithNormals>(a, begin, end, lo, hi); break;
+        case 3: skinRangePortable<3, WithNormals>(a, begin, end, lo, hi); break;
+        default: skinRangePortable<4, WithNormals>(a, begin, end, lo, hi); break;
         }
     }
     Aabb box;
-    if (count > 0) {
-        box.min = glm::vec3(lo[0], lo[1], lo[2]);
-        box.max = glm::vec3(hi[0], hi[1], hi[2]);
-    }
+    box.min = glm::vec3(lo[0], lo[1], lo[2]);
+    box.max = glm::vec3(hi[0], hi[1], hi[2]);
     return box;
 }
 
 #if RIGSCOPE_SKINNING_X86
 
-// Rows 0 and 1 of the blended matrix live in one 256-bit register, row 2 in a 128-bit one; the three dot
-// products with (x, y, z, 1) are finished with horizontal adds. The output is stored 4 floats at a time
-// at a 12-byte stride (the fourth lane is overwritten by the next vertex), the last vertex by scalars,
-// and the input is read 4 floats at a time except for the last vertex, so nothing past either array is
-// touched.
-template <bool WithNormals>
-__attribute__((target("avx2,fma"))) Aabb skinAvx2(const SkinnedMeshData& mesh, const JointMatrix4x3* matrices,
-                                                  float* outPositions, float* outNormals)
+template <int K, bool WithNormals>
+__attribute__((target("avx2,fma"))) inline void skinRangeAvx2(const KernelArgs& a, std::size_t begin, std::size_t end,
+                                                              __m128& lo, __m128& hi)
 {
-    const std::size_t count = mesh.vertexCount();
-    const float* positions = mesh.positions.data();
-    const float* normals = mesh.normals.data();
-    const std::uint16_t* joints = mesh.joints.data();
-    const float* weights = mesh.weights.data();
-    const float* base = &matrices[0].rows[0][0];
-    __m128 lo = _mm_set1_ps(std::numeric_limits<float>::max());
-    __m128 hi = _mm_set1_ps(-std::numeric_limits<float>::max());
     const __m128 one = _mm_set1_ps(1.0f);
-    for (std::size_t v = 0; v < count; ++v) {
-        const std::uint16_t* j = joints + 4 * v;
-        const float* w = weights + 4 * v;
-        const float* m = base + 12 * std::size_t(j[0]);
+    for (std::size_t v = begin; v < end; ++v) {
+        const std::uint16_t* j = a.joints + 4 * v;
+        const float* w = a.weights + 4 * v;
+        const float* m = a.matrices + 12 * std::size_t(j[0]);
         __m256 wk = _mm256_broadcast_ss(w);
         __m256 r01 = _mm256_mul_ps(wk, _mm256_loadu_ps(m));
         __m128 r2 = _mm_mul_ps(_mm256_castps256_ps128(wk), _mm_loadu_ps(m + 8));
-        for (int k = 1; k < 4 && w[k] != 0.0f; ++k) {
-            m = base + 12 * std::size_t(j[k]);
+        for (int k = 1; k < K; ++k) {
+            m = a.matrices + 12 * std::size_t(j[k]);
             wk = _mm256_broadcast_ss(w + k);
             r01 = _mm256_fmadd_ps(wk, _mm256_loadu_ps(m), r01);
             r2 = _mm_fmadd_ps(_mm256_castps256_ps128(wk), _mm_loadu_ps(m + 8), r2);
         }
-        const bool last = v + 1 == count;
-        const float* pin = positions + 3 * v;
-        __m128 p = last ? _mm_setr_ps(pin[0], pin[1], pin[2], 1.0f) : _mm_blend_ps(_mm_loadu_ps(pin), one, 8);
+        const bool last = v + 1 == a.count;
+        const float* pin = a.positions + 3 * v;
+        const __m128 p = last ? _mm_setr_ps(pin[0], pin[1], pin[2], 1.0f) : _mm_blend_ps(_mm_loadu_ps(pin), one, 8);
         const __m256 p2 = _mm256_insertf128_ps(_mm256_castps128_ps256(p), p, 1);
         const __m256 t01 = _mm256_mul_ps(r01, p2);
         const __m128 t2 = _mm_mul_ps(r2, p);
@@ -113,7 +120,7 @@ __attribute__((target("avx2,fma"))) Aabb skinAvx2(const SkinnedMeshData& mesh, c
         const __m128 result = _mm_hadd_ps(h01, _mm_hadd_ps(t2, t2)); // x', y', z', z'
         lo = _mm_min_ps(lo, result);
         hi = _mm_max_ps(hi, result);
-        float* out = outPositions + 3 * v;
+        float* out = a.outPositions + 3 * v;
         if (!last) {
             _mm_storeu_ps(out, result);
         } else {
@@ -124,10 +131,10 @@ __attribute__((target("avx2,fma"))) Aabb skinAvx2(const SkinnedMeshData& mesh, c
             out[2] = tail[2];
         }
         if constexpr (WithNormals) {
-            const float* nin = normals + 3 * v;
+            const float* nin = a.normals + 3 * v;
             const __m128 zero = _mm_setzero_ps();
-            const __m128 n = last ? _mm_setr_ps(nin[0], nin[1], nin[2], 0.0f)
-                                  : _mm_blend_ps(_mm_loadu_ps(nin), zero, 8);
+            const __m128 n =
+                last ? _mm_setr_ps(nin[0], nin[1], nin[2], 0.0f) : _mm_blend_ps(_mm_loadu_ps(nin), zero, 8);
             const __m256 n2 = _mm256_insertf128_ps(_mm256_castps128_ps256(n), n, 1);
             const __m256 u01 = _mm256_mul_ps(r01, n2);
             const __m128 u2 = _mm_mul_ps(r2, n);
@@ -135,24 +142,42 @@ __attribute__((target("avx2,fma"))) Aabb skinAvx2(const SkinnedMeshData& mesh, c
             __m128 skinned = _mm_hadd_ps(g01, _mm_hadd_ps(u2, u2));
             skinned = _mm_blend_ps(skinned, zero, 8);
             const __m128 length2 = _mm_dp_ps(skinned, skinned, 0x7f);
-            const __m128 length = _mm_sqrt_ps(length2);
             const __m128 mask = _mm_cmpgt_ps(length2, zero);
-            skinned = _mm_and_ps(_mm_div_ps(skinned, length), mask);
+            skinned = _mm_and_ps(_mm_div_ps(skinned, _mm_sqrt_ps(length2)), mask);
             alignas(16) float nout[4];
             _mm_store_ps(nout, skinned);
-            outNormals[3 * v] = nout[0];
-            outNormals[3 * v + 1] = nout[1];
-            outNormals[3 * v + 2] = nout[2];
+            a.outNormals[3 * v] = nout[0];
+            a.outNormals[3 * v + 1] = nout[1];
+            a.outNormals[3 * v + 2] = nout[2];
         }
     }
-    Aabb box;
-    if (count > 0) {
-        alignas(16) float l[4], h[4];
-        _mm_store_ps(l, lo);
-        _mm_store_ps(h, hi);
-        box.min = glm::vec3(l[0], l[1], l[2]);
-        box.max = glm::vec3(h[0], h[1], h[2]);
+}
+
+// Rows 0 and 1 of the blended matrix live in one 256-bit register, row 2 in a 128-bit one; the three dot
+// products with (x, y, z, 1) are finished with horizontal adds. The output is stored 4 floats at a time
+// at a 12-byte stride (the fourth lane is overwritten by the next vertex), the last vertex by scalars,
+// and the input is read 4 floats at a time except for the last vertex, so nothing past either array is
+// touched.
+template <bool WithNormals>
+__attribute__((target("avx2,fma"))) Aabb skinAvx2(const SkinnedMeshData& mesh, const KernelArgs& a)
+{
+    __m128 lo = _mm_set1_ps(std::numeric_limits<float>::max());
+    __m128 hi = _mm_set1_ps(-std::numeric_limits<float>::max());
+    for (std::size_t b = 0; b * kSkinBlock < a.count; ++b) {
+        const std::size_t begin = b * kSkinBlock, end = std::min(a.count, begin + kSkinBlock);
+        switch (mesh.blockInfluences[b]) {
+        case 1: skinRangeAvx2<1, WithNormals>(a, begin, end, lo, hi); break;
+        case 2: skinRangeAvx2<2, WithNormals>(a, begin, end, lo, hi); break;
+        case 3: skinRangeAvx2<3, WithNormals>(a, begin, end, lo, hi); break;
+        default: skinRangeAvx2<4, WithNormals>(a, begin, end, lo, hi); break;
+        }
     }
+    alignas(16) float l[4], h[4];
+    _mm_store_ps(l, lo);
+    _mm_store_ps(h, hi);
+    Aabb box;
+    box.min = glm::vec3(l[0], l[1], l[2]);
+    box.max = glm::vec3(h[0], h[1], h[2]);
     return box;
 }
 
@@ -164,6 +189,13 @@ bool detectAvx2()
 
 #endif
 
+KernelArgs makeArgs(const SkinnedMeshData& mesh, std::span<const JointMatrix4x3> jointMatrices,
+                    std::span<float> outPositions, std::span<float> outNormals)
+{
+    return KernelArgs{mesh.positions.data(), mesh.normals.data(), mesh.joints.data(), mesh.weights.data(),
+                      &jointMatrices[0].rows[0][0], outPositions.data(), outNormals.data(), mesh.vertexCount()};
+}
+
 void checkArguments(const SkinnedMeshData& mesh, std::span<const JointMatrix4x3> jointMatrices,
                     std::span<float> outPositions, std::span<float> outNormals)
 {
@@ -171,6 +203,7 @@ void checkArguments(const SkinnedMeshData& mesh, std::span<const JointMatrix4x3>
     assert(outPositions.size() == mesh.positions.size());
     assert(outNormals.empty() || (outNormals.size() == mesh.positions.size() && mesh.normals.size() == outNormals.size()));
     assert(mesh.joints.size() == 4 * mesh.vertexCount() && mesh.weights.size() == 4 * mesh.vertexCount());
+    assert(mesh.blockInfluences.size() == (mesh.vertexCount() + kSkinBlock - 1) / kSkinBlock);
     (void)mesh;
     (void)jointMatrices;
     (void)outPositions;
@@ -195,9 +228,8 @@ Aabb computeSkinnedVerticesPortable(const SkinnedMeshData& mesh, std::span<const
     checkArguments(mesh, jointMatrices, outPositions, outNormals);
     if (mesh.vertexCount() == 0)
         return {};
-    if (!outNormals.empty())
-        return skinPortable<true>(mesh, jointMatrices.data(), outPositions.data(), outNormals.data());
-    return skinPortable<false>(mesh, jointMatrices.data(), outPositions.data(), nullptr);
+    const KernelArgs args = makeArgs(mesh, jointMatrices, outPositions, outNormals);
+    return outNormals.empty() ? skinPortable<false>(mesh, args) : skinPortable<true>(mesh, args);
 }
 
 Aabb computeSkinnedVertices(const SkinnedMeshData& mesh, std::span<const JointMatrix4x3> jointMatrices,
@@ -208,9 +240,8 @@ Aabb computeSkinnedVertices(const SkinnedMeshData& mesh, std::span<const JointMa
         checkArguments(mesh, jointMatrices, outPositions, outNormals);
         if (mesh.vertexCount() == 0)
             return {};
-        if (!outNormals.empty())
-            return skinAvx2<true>(mesh, jointMatrices.data(), outPositions.data(), outNormals.data());
-        return skinAvx2<false>(mesh, jointMatrices.data(), outPositions.data(), nullptr);
+        const KernelArgs args = makeArgs(mesh, jointMatrices, outPositions, outNormals);
+        return outNormals.empty() ? skinAvx2<false>(mesh, args) : skinAvx2<true>(mesh, args);
     }
 #endif
     return computeSkinnedVerticesPortable(mesh, jointMatrices, outPositions, outNormals);

@@ -19,6 +19,9 @@ set(_cli $<TARGET_FILE:rigscope-cli>)
 rigscope_add_crosscheck(crosscheck_optimize_meep_sample optimize_meep.mjs --cli ${_cli} --sample ${RIGSCOPE_SAMPLE_CHARACTER})
 rigscope_add_crosscheck(crosscheck_optimize_meep_synthetic optimize_meep.mjs --cli ${_cli} --synthetic)
 rigscope_add_crosscheck(crosscheck_optimize_meep_assets optimize_meep.mjs --cli ${_cli} --assets ${RIGSCOPE_TEST_ASSETS})
+rigscope_add_crosscheck(crosscheck_optimize_lossless_sample lossless_three.mjs --cli ${_cli} --sample ${RIGSCOPE_SAMPLE_CHARACTER})
+rigscope_add_crosscheck(crosscheck_optimize_lossless_synthetic lossless_three.mjs --cli ${_cli} --synthetic)
+rigscope_add_crosscheck(crosscheck_optimize_lossless_assets lossless_three.mjs --cli ${_cli} --assets ${RIGSCOPE_TEST_ASSETS})
 rigscope_add_crosscheck(crosscheck_bounds_sample bounds_three.mjs --cli ${_cli} --sample ${RIGSCOPE_SAMPLE_CHARACTER})
 rigscope_add_crosscheck(crosscheck_bounds_synthetic bounds_three.mjs --cli ${_cli} --synthetic)
 rigscope_add_crosscheck(crosscheck_bounds_assets bounds_three.mjs --cli ${_cli} --assets ${RIGSCOPE_TEST_ASSETS})
@@ -27,5 +30,6 @@ rigscope_add_crosscheck(crosscheck_bounds_assets bounds_three.mjs --cli ${_cli} 
 # check keeps the committed file equal to what the pinned three.js gives; the Qt test needs no node.
 rigscope_add_crosscheck(crosscheck_meep_golden_current make_meep_golden.mjs --check)
 if(COMMAND rigscope_add_test)
-  rigscope_add_test(NAME test_crosscheck_meep_golden SOURCES ${_crosscheck_dir}/test_crosscheck_meep_golden.cpp LABELS crosscheck)
+  rigscope_add_test(NAME test_crosscheck_meep_golden SOURCES ${_crosscheck_dir}/test_crosscheck_meep_golden.cpp
+                    LABELS crosscheck)
 endif()

@@ -5,7 +5,8 @@
 // For every channel of every clip, in file order: the kept key count in the CLI's JSON must equal the
 // length of three.js's optimized track, and the key times and values of the file the CLI writes with -o
 // must equal three.js's kept times and values bit for bit. CUBICSPLINE channels follow the issue's rule
-// (smooth: no value test); how three.js's GLTFLoader would differ is printed for information.
+// (smooth: no value test); how three.js's GLTFLoader would differ is printed for information. With
+// --sample, the tracks are also checked to be exactly those GLTFLoader itself makes (loader_parity.mjs).
 // Exit 0 all equal, 1 a mismatch, 2 bad usage, 77 (skip) when the real characters are absent.
 
 import { existsSync, writeFileSync } from 'node:fs';
@@ -13,6 +14,7 @@ import { basename, join } from 'node:path';
 
 import { assetFiles, Checker, parseArgs, requireCli, runCli, runCliJson, skip, withTempDir } from './common.mjs';
 import { readGlb } from './glb.mjs';
+import { checkLoaderParity } from './loader_parity.mjs';
 import { NORMALIZED_EDGE_CASES, SAME_TIME_CASES, TRICKY_CASES, trickyGlb } from './synthetic_files.mjs';
 import { channelTrack } from './three_tracks.mjs';
 
@@ -112,10 +114,11 @@ function compareFile(cli, file, dir, checker, labels = []) {
         `rigscope ${json.totals.keysAfter}${loaderDiffers ? `, ${loaderDiffers} tracks differ under GLTFLoader's conventions (info)` : ''}`);
 }
 
-function main() {
+async function main() {
     const args = parseArgs(process.argv.slice(2));
     const cli = requireCli(args);
     const checker = new Checker('crosscheck optimize meep');
+    if (args.sample) await checkLoaderParity(args.sample, checker);
     withTempDir((dir) => {
         if (args.sample) {
             compareFile(cli, args.sample, dir, checker);
@@ -146,4 +149,4 @@ function main() {
     checker.finish();
 }
 
-main();
+await main();

@@ -26,7 +26,7 @@ import { channelTrack } from './three_tracks.mjs';
 
 // glTF CUBICSPLINE (Hermite with [in-tangent, value, out-tangent] records), written from the glTF 2.0
 // specification's interpolation appendix; rotations are normalized afterwards.
-class GltfCubicSplineInterpolant extends Interpolant {
+export class GltfCubicSplineInterpolant extends Interpolant {
     constructor(times, values, valueSize, result, isQuaternion) {
         super(times, values, valueSize, result);
         this.isQuaternion = isQuaternion;

@@ -1,5 +1,6 @@
 // rigscope-cli optimize as a program: exit codes, one-line errors, the JSON report and the written file.
 #include "core/io/character_import.h"
+#include "tests/core/optimize/optimize_fixtures.h"
 #include "tests/support/test_support.h"
 
 #include <QJsonArray>
@@ -318,6 +319,7 @@ void TestCliOptimize::lossyWritesFile()
             QVERIFY(track.value(QStringLiteral("maxError")).toDouble() <= limit);
         }
     }
+    RIGSCOPE_VALIDATE_GLTF(out);
 }
 
 void TestCliOptimize::humanTable()

@@ -152,6 +152,10 @@ private Q_SLOTS:
         QTest::newRow("spring") << "J_Sec_Hair1_01" << true << none;
         QTest::newRow("prop") << "weapon_r" << true << none;
         QTest::newRow("mmd ik") << QString::fromUtf8("左足ＩＫ") << true << roleIndex(BoneRole::Shin);
+        QTest::newRow("glued twist") << "upperarmtwist_l" << true << none;
+        QTest::newRow("glued finger") << "lefthandindex1" << true << none;
+        QTest::newRow("glued spring") << "Ponytail_02" << true << none;
+        QTest::newRow("forearm is not an ear") << "forearm_r" << false << roleIndex(BoneRole::Forearm);
         QTest::newRow("anonymous") << "Bone.001" << false << none;
         QTest::newRow("joint12") << "joint12" << false << none;
     }

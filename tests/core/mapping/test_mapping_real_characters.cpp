@@ -138,9 +138,8 @@ private Q_SLOTS:
 
     void meepOnMixamo()
     {
-        // The seed's mapper on Soldier: after stripping "mixamorig:" the exact-ish names win where they are
-        // one edit away (Hips, Spine, Neck, Head); the rest is whatever the greedy leaves. Compared with
-        // the result the seed produces (worked out with its algorithm on these 49 names).
+        // The seed's mapper on Soldier: after stripping "mixamorig:" the names one edit away from a type
+        // (Hips, Spine, Neck, Head) take it first, and the greedy fills all 21 types (49 names > 21).
         RIGSCOPE_REQUIRE_ASSET(path, "Soldier.glb");
         const Result<Character> c = loadCharacter(path.toStdString());
         QVERIFY(c.ok());

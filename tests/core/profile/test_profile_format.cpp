@@ -128,8 +128,8 @@ private Q_SLOTS:
         const QByteArray expected = golden.open(QIODevice::ReadOnly) ? golden.readAll() : QByteArray();
         if (actual != expected) {
             // Written beside the golden file so that the difference can be inspected.
-            rigscope::test::writeFile(dataPath(QStringLiteral("golden_v1.actual.json")), actual);
-            QFAIL("serialized profile differs from data/golden_v1.json (see golden_v1.actual.json)");
+            rigscope::test::writeFile(dataPath(QStringLiteral("golden_v1.json.actual")), actual);
+            QFAIL("serialized profile differs from data/golden_v1.json (see golden_v1.json.actual)");
         }
     }
 

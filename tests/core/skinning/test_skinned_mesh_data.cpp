@@ -51,6 +51,30 @@ private Q_SLOTS:
             }
             QVERIFY(std::abs(sum - 1.0f) < 1e-5f);
         }
+        // Every block records the largest influence count of its vertices.
+        QCOMPARE(mesh.blockInfluences.size(), (mesh.vertexCount() + kSkinBlock - 1) / kSkinBlock);
+        for (std::size_t b = 0; b < mesh.blockInfluences.size(); ++b) {
+            int most = 1;
+            for (std::size_t v = b * kSkinBlock; v < std::min(mesh.vertexCount(), (b + 1) * kSkinBlock); ++v)
+                for (int k = 0; k < 4; ++k)
+                    if (mesh.weights[4 * v + k] != 0.0f)
+                        most = std::max(most, k + 1);
+            QCOMPARE(int(mesh.blockInfluences[b]), most);
+        }
+    }
+
+    void blockInfluencesOfRigidRuns()
+    {
+        // One block of single-influence vertices, then one with a three-influence vertex.
+        SkinnedMeshData mesh;
+        for (std::size_t v = 0; v < 2 * kSkinBlock; ++v) {
+            mesh.positions.insert(mesh.positions.end(), {0.0f, 0.0f, 0.0f});
+            mesh.joints.insert(mesh.joints.end(), {0, 0, 0, 0});
+            const bool three = v == kSkinBlock + 5;
+            mesh.weights.insert(mesh.weights.end(), {three ? 0.5f : 1.0f, three ? 0.3f : 0.0f, three ? 0.2f : 0.0f, 0.0f});
+        }
+        updateBlockInfluences(mesh);
+        QCOMPARE(mesh.blockInfluences, (std::vector<std::uint8_t>{1, 3}));
     }
 
     void primitivesConcatenated()
