@@ -7,15 +7,18 @@ layout(location = 0) in vec3 aPosition;
 layout(location = 1) in vec3 aNormal;
 layout(location = 2) in float aTint;
 uniform mat4 uViewProjection;
+uniform mat4 uModel;
+uniform mat3 uNormalMatrix;
 out vec3 vWorld;
 out vec3 vNormal;
 out float vTint;
 void main()
 {
-    vWorld = aPosition;
-    vNormal = aNormal;
+    vec4 world = uModel * vec4(aPosition, 1.0);
+    vWorld = world.xyz;
+    vNormal = uNormalMatrix * aNormal;
     vTint = aTint;
-    gl_Position = uViewProjection * vec4(aPosition, 1.0);
+    gl_Position = uViewProjection * world;
 }
 )";
 

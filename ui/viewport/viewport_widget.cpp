@@ -187,46 +187,84 @@ void ViewportWidget::releaseMeshBuffers()
     m_gpuMeshes.clear();
 }
 
+ViewportWidget::GpuMesh ViewportWidget::createGpuMesh(const float* positions, const float* normals,
+                                                      std::size_t vertexCount, const std::uint32_t* indices,
+                                                      std::size_t indexCount, bool dynamic)
+{
+    GpuMesh gpu;
+    const GLenum usage = dynamic ? GL_DYNAMIC_DRAW : GL_STATIC_DRAW;
+    const auto vertexBytes = GLsizeiptr(vertexCount * 3 * sizeof(float));
+    glGenVertexArrays(1, &gpu.vao);
+    glBindVertexArray(gpu.vao);
+    unsigned buffers[4];
+    glGenBuffers(4, buffers);
+    gpu.positions = buffers[0];
+    gpu.normals = buffers[1];
+    gpu.tint = buffers[2];
+    gpu.indices = buffers[3];
+    glBindBuffer(GL_ARRAY_BUFFER, gpu.positions);
+    glBufferData(GL_ARRAY_BUFFER, vertexBytes, positions, usage);
+    glEnableVertexAttribArray(0);
+    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
+    gpu.hasNormals = normals != nullptr;
+    glBindBuffer(GL_ARRAY_BUFFER, gpu.normals);
+    glBufferData(GL_ARRAY_BUFFER, gpu.hasNormals ? vertexBytes : 0, normals, usage);
+    if (gpu.hasNormals) {
+        glEnableVertexAttribArray(1);
+        glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
+    } else {
+        glDisableVertexAttribArray(1);
+    }
+    glBindBuffer(GL_ARRAY_BUFFER, gpu.tint);
+    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(vertexCount * sizeof(float)), nullptr, GL_DYNAMIC_DRAW);
+    glEnableVertexAttribArray(2);
+    glVertexAttribPointer(2, 1, GL_FLOAT, GL_FALSE, 0, nullptr);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, gpu.indices);
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(indexCount * sizeof(std::uint32_t)), indices, GL_STATIC_DRAW);
+    gpu.indexCount = static_cast<int>(indexCount);
+    gpu.vertexCount = static_cast<int>(vertexCount);
+    glBindVertexArray(0);
+    return gpu;
+}
+
 void ViewportWidget::createMeshBuffers()
 {
     releaseMeshBuffers();
-    const auto& meshes = m_pose.meshes();
-    m_gpuMeshes.resize(meshes.size());
-    for (std::size_t i = 0; i < meshes.size(); ++i) {
-        const SkinnedMeshData& mesh = meshes[i];
-        GpuMesh& gpu = m_gpuMeshes[i];
-        const auto vertexBytes = GLsizeiptr(mesh.vertexCount() * 3 * sizeof(float));
-        glGenVertexArrays(1, &gpu.vao);
-        glBindVertexArray(gpu.vao);
-        unsigned buffers[4];
-        glGenBuffers(4, buffers);
-        gpu.positions = buffers[0];
-        gpu.normals = buffers[1];
-        gpu.tint = buffers[2];
-        gpu.indices = buffers[3];
-        glBindBuffer(GL_ARRAY_BUFFER, gpu.positions);
-        glBufferData(GL_ARRAY_BUFFER, vertexBytes, nullptr, GL_DYNAMIC_DRAW);
-        glEnableVertexAttribArray(0);
-        glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
-        gpu.hasNormals = !mesh.normals.empty();
-        glBindBuffer(GL_ARRAY_BUFFER, gpu.normals);
-        glBufferData(GL_ARRAY_BUFFER, gpu.hasNormals ? vertexBytes : 0, nullptr, GL_DYNAMIC_DRAW);
-        if (gpu.hasNormals) {
+    // Skinned meshes first (index i matches m_pose.meshes()[i]); their positions come with every pose.
+    for (const SkinnedMeshData& mesh : m_pose.meshes())
+        m_gpuMeshes.push_back(
+            createGpuMesh(nullptr, nullptr, mesh.vertexCount(), mesh.indices.data(), mesh.indices.size(), true));
+    for (std::size_t i = 0; i < m_gpuMeshes.size(); ++i)
+        if (!m_pose.meshes()[i].normals.empty()) {
+            m_gpuMeshes[i].hasNormals = true;
+            glBindBuffer(GL_ARRAY_BUFFER, m_gpuMeshes[i].normals);
+            glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(m_pose.meshes()[i].normals.size() * sizeof(float)), nullptr,
+                         GL_DYNAMIC_DRAW);
+            glBindVertexArray(m_gpuMeshes[i].vao);
             glEnableVertexAttribArray(1);
             glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
-        } else {
-            glDisableVertexAttribArray(1);
+            glBindVertexArray(0);
         }
-        glBindBuffer(GL_ARRAY_BUFFER, gpu.tint);
-        glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(mesh.vertexCount() * sizeof(float)), nullptr, GL_DYNAMIC_DRAW);
-        glEnableVertexAttribArray(2);
-        glVertexAttribPointer(2, 1, GL_FLOAT, GL_FALSE, 0, nullptr);
-        glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, gpu.indices);
-        glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(mesh.indices.size() * sizeof(std::uint32_t)),
-                     mesh.indices.data(), GL_STATIC_DRAW);
-        gpu.indexCount = static_cast<int>(mesh.indices.size());
-        glBindVertexArray(0);
+    // Unskinned primitives (props, robot parts parented to bones) are placed by their node's world matrix.
+    if (const Character* character = m_pose.character()) {
+        for (std::size_t node = 0; node < character->nodes.size(); ++node) {
+            const int meshIndex = character->nodes[node].mesh;
+            if (meshIndex < 0 || meshIndex >= static_cast<int>(character->meshes.size()))
+                continue;
+            for (const Primitive& primitive : character->meshes[std::size_t(meshIndex)].primitives) {
+                if ((character->nodes[node].skin >= 0 && primitive.isSkinned()) || primitive.mode != 4 ||
+                    primitive.positions.empty())
+                    continue;
+                const bool normals = primitive.normals.size() == primitive.positions.size();
+                GpuMesh gpu = createGpuMesh(&primitive.positions[0].x, normals ? &primitive.normals[0].x : nullptr,
+                                            primitive.positions.size(), primitive.indices.data(),
+                                            primitive.indices.size(), false);
+                gpu.rigidNode = static_cast<int>(node);
+                m_gpuMeshes.push_back(gpu);
+            }
+        }
     }
+    glBindBuffer(GL_ARRAY_BUFFER, 0);
     m_meshesDirty = false;
     m_tintDirty = true;
     m_uploadedSerial = ~std::uint64_t(0);
@@ -253,6 +291,8 @@ void ViewportWidget::uploadPose()
 {
     for (std::size_t i = 0; i < m_gpuMeshes.size() && i < m_pose.meshes().size(); ++i) {
         const GpuMesh& gpu = m_gpuMeshes[i];
+        if (gpu.rigidNode >= 0)
+            continue;
         const std::span<const float> positions = m_pose.positions(i);
         glBindBuffer(GL_ARRAY_BUFFER, gpu.positions);
         glBufferSubData(GL_ARRAY_BUFFER, 0, GLsizeiptr(positions.size_bytes()), positions.data());
@@ -288,6 +328,18 @@ void ViewportWidget::uploadTint()
                     if (mesh.joints[v * 4 + k] == joint)
                         m_tintScratch[v] += mesh.weights[v * 4 + k];
         }
+        glBindBuffer(GL_ARRAY_BUFFER, m_gpuMeshes[i].tint);
+        glBufferSubData(GL_ARRAY_BUFFER, 0, GLsizeiptr(m_tintScratch.size() * sizeof(float)), m_tintScratch.data());
+    }
+    // An unskinned part follows its nearest joint ancestor rigidly: fully tinted when that is the selection.
+    for (std::size_t i = meshes.size(); i < m_gpuMeshes.size() && character; ++i) {
+        int node = m_gpuMeshes[i].rigidNode;
+        for (std::size_t steps = 0; node >= 0 && steps < character->nodes.size(); ++steps) {
+            if (m_isJoint[std::size_t(node)])
+                break;
+            node = character->nodes[std::size_t(node)].parent;
+        }
+        m_tintScratch.assign(std::size_t(m_gpuMeshes[i].vertexCount), node >= 0 && node == selectedNode ? 1.0f : 0.0f);
         glBindBuffer(GL_ARRAY_BUFFER, m_gpuMeshes[i].tint);
         glBufferSubData(GL_ARRAY_BUFFER, 0, GLsizeiptr(m_tintScratch.size() * sizeof(float)), m_tintScratch.data());
     }
@@ -375,7 +427,14 @@ void ViewportWidget::paintGL()
     // A key light from above, slightly behind the camera's left shoulder, so faces toward the viewer are lit.
     const glm::vec3 light = glm::normalize(glm::normalize(eye - m_camera.target()) + glm::vec3(-0.3f, 0.9f, 0.0f));
     m_meshProgram->setUniformValue("uLightDirection", light.x, light.y, light.z);
+    const auto& world = m_pose.worldMatrices();
     for (const GpuMesh& mesh : m_gpuMeshes) {
+        const glm::mat4 model = mesh.rigidNode >= 0 && mesh.rigidNode < static_cast<int>(world.size())
+                                    ? world[std::size_t(mesh.rigidNode)]
+                                    : glm::mat4(1.0f);
+        const glm::mat3 normalMatrix = glm::transpose(glm::inverse(glm::mat3(model)));
+        glUniformMatrix4fv(m_meshProgram->uniformLocation("uModel"), 1, GL_FALSE, glm::value_ptr(model));
+        glUniformMatrix3fv(m_meshProgram->uniformLocation("uNormalMatrix"), 1, GL_FALSE, glm::value_ptr(normalMatrix));
         m_meshProgram->setUniformValue("uFlatNormals", !mesh.hasNormals);
         glBindVertexArray(mesh.vao);
         if (!mesh.hasNormals)

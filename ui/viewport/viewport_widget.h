@@ -80,8 +80,13 @@ private:
         unsigned tint = 0;
         unsigned indices = 0;
         int indexCount = 0;
+        int vertexCount = 0;
         bool hasNormals = false;
+        int rigidNode = -1; // -1: skinned (positions are world space, re-uploaded per pose); else the node
+                            // whose world matrix places this unskinned primitive (uploaded once)
     };
+    GpuMesh createGpuMesh(const float* positions, const float* normals, std::size_t vertexCount,
+                          const std::uint32_t* indices, std::size_t indexCount, bool dynamic);
 
     void releaseGl();
     void createMeshBuffers();
