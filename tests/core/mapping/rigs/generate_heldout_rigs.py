@@ -1,0 +1,350 @@
+#!/usr/bin/env python3
+"""Writes the held-out mapping benchmark rigs: conventions added after the mapper was tuned, written blind to it.
+
+Same .rig format, landmarks and ground-truth rules as generate_rigs.py (one spine = the first torso bone above the
+hips, one chest = the torso bone the neck and clavicles hang from; a single torso bone is the spine). Each rig is
+written from public documentation of its convention (joint lists of the SDK or the avatar specification).
+"""
+
+import math
+
+from generate_rigs import Rig, SIDES, spine_points, neck_points
+
+
+def roblox_r15():
+    r = Rig("roblox_r15", "Roblox R15 avatar (LowerTorso/UpperTorso, Upper/Lower limbs, no neck, clavicles or toes)",
+            5.0, "T", "yup-z")
+    r.add("HumanoidRootPart", None, r.v(0, 0.55, 0), "-", False)
+    r.add("LowerTorso", "HumanoidRootPart", r.v(0, 0.53, 0), "hips")
+    r.add("UpperTorso", "LowerTorso", r.v(0, 0.62, 0), "spine")
+    r.add("Head", "UpperTorso", r.v(0, 0.86, 0), "head")
+    for s, L, side in SIDES:
+        S = "Left" if s > 0 else "Right"
+        r.add(S + "UpperArm", "UpperTorso", r.arm_point(s, 0), "upper-arm-" + side)
+        r.add(S + "LowerArm", S + "UpperArm", r.arm_point(s, 0.165), "forearm-" + side)
+        r.add(S + "Hand", S + "LowerArm", r.arm_point(s, 0.315), "hand-" + side)
+        r.add(S + "UpperLeg", "LowerTorso", r.leg_point(s, "socket"), "thigh-" + side)
+        r.add(S + "LowerLeg", S + "UpperLeg", r.leg_point(s, "knee"), "shin-" + side)
+        r.add(S + "Foot", S + "LowerLeg", r.leg_point(s, "ankle"), "foot-" + side)
+    return r
+
+
+def second_life():
+    r = Rig("second_life_bento", "Second Life / OpenSim Bento avatar (mShoulder = upper arm, mElbow = forearm, "
+            "mWrist = hand, mHip = thigh, mKnee = shin, mAnkle = foot, mFoot = ball; hind limbs, tail, wings)",
+            1.9, "T", "zup+y")
+    r.add("mPelvis", None, r.v(0, 0.53, 0), "hips")
+    r.add("mSpine1", "mPelvis", r.v(0, 0.58, 0), "-", False)
+    r.add("mSpine2", "mSpine1", r.v(0, 0.53, 0), "-", False)
+    r.add("mTorso", "mSpine2", r.v(0, 0.6, 0), "spine")
+    r.add("mSpine3", "mTorso", r.v(0, 0.67, 0), "-", False)
+    r.add("mSpine4", "mSpine3", r.v(0, 0.6, 0), "-", False)
+    r.add("mChest", "mSpine4", r.v(0, 0.72, 0), "chest")
+    r.add("mNeck", "mChest", r.v(0, 0.835, 0), "neck")
+    r.add("mHead", "mNeck", r.v(0, 0.89, 0), "head")
+    r.add("mSkull", "mHead", r.v(0, 0.98, 0), "-", False)
+    r.add("mFaceRoot", "mHead", r.v(0, 0.92, 0.02), "-", False)
+    r.add("mFaceJaw", "mFaceRoot", r.v(0, 0.89, 0.03), "-", False)
+    for s, L, side in SIDES:
+        S = "Left" if s > 0 else "Right"
+        r.add("mEye" + S, "mHead", r.v(s * 0.03, 0.93, 0.06))
+        r.add("mFaceEar" + S, "mFaceRoot", r.v(s * 0.07, 0.92, 0.0), "-", False)
+    for s, L, side in SIDES:
+        S = "Left" if s > 0 else "Right"
+        r.add("mCollar" + S, "mChest", r.v(s * 0.02, 0.8, 0), "shoulder-" + side)
+        r.add("mShoulder" + S, "mCollar" + S, r.arm_point(s, 0), "upper-arm-" + side)
+        r.add("mElbow" + S, "mShoulder" + S, r.arm_point(s, 0.165), "forearm-" + side)
+        r.add("mWrist" + S, "mElbow" + S, r.arm_point(s, 0.315), "hand-" + side)
+        fn = {"thumb": "Thumb", "index": "Index", "middle": "Middle", "ring": "Ring", "pinky": "Pinky"}
+        r.fingers(s, "mWrist" + S, lambda f, k: "mHand%s%d%s" % (fn[f], k, S))
+        r.add("mHip" + S, "mPelvis", r.leg_point(s, "socket"), "thigh-" + side)
+        r.add("mKnee" + S, "mHip" + S, r.leg_point(s, "knee"), "shin-" + side)
+        r.add("mAnkle" + S, "mKnee" + S, r.leg_point(s, "ankle"), "foot-" + side)
+        r.add("mFoot" + S, "mAnkle" + S, r.leg_point(s, "ball"), "toe-" + side)
+        r.add("mToe" + S, "mFoot" + S, r.leg_point(s, "toe_end"), "-", False)
+    r.add("mWingsRoot", "mChest", r.v(0, 0.75, -0.06), "-", False)
+    for s, L, side in SIDES:
+        S = "Left" if s > 0 else "Right"
+        prev = "mWingsRoot"
+        for k in range(1, 5):
+            prev = r.add("mWing%d%s" % (k, S), prev, r.v(s * (0.05 + 0.1 * k), 0.8 + 0.03 * k, -0.08), "-", False)
+    r.add("mTail1", "mPelvis", r.v(0, 0.5, -0.06), "-", False)
+    prev = "mTail1"
+    for k in range(2, 7):
+        prev = r.add("mTail%d" % k, prev, r.v(0, 0.5 - 0.04 * k, -0.06 - 0.05 * k), "-", False)
+    r.add("mGroin", "mPelvis", r.v(0, 0.48, 0.03), "-", False)
+    r.add("mHindLimbsRoot", "mPelvis", r.v(0, 0.53, -0.08), "-", False)
+    for s, L, side in SIDES:
+        S = "Left" if s > 0 else "Right"
+        r.add("mHindLimb1" + S, "mHindLimbsRoot", r.v(s * 0.09, 0.5, -0.1), "-", False)
+        r.add("mHindLimb2" + S, "mHindLimb1" + S, r.v(s * 0.095, 0.28, -0.09), "-", False)
+        r.add("mHindLimb3" + S, "mHindLimb2" + S, r.v(s * 0.1, 0.045, -0.11), "-", False)
+        r.add("mHindLimb4" + S, "mHindLimb3" + S, r.v(s * 0.1, 0.012, -0.01), "-", False)
+    return r
+
+
+def xsens_mvn():
+    r = Rig("xsens_mvn", "Xsens MVN motion capture (Pelvis, L5 L3 T12 T8 vertebrae, UpperLeg/LowerLeg, Toe; no mesh)",
+            1.78, "T", "zup-y", weights=False)
+    r.add("Pelvis", None, r.v(0, 0.53, 0), "hips")
+    prev = "Pelvis"
+    for n, y, g in (("L5", 0.57, "spine"), ("L3", 0.62, "-"), ("T12", 0.67, "-"), ("T8", 0.735, "chest")):
+        prev = r.add(n, prev, r.v(0, y, -0.01), g)
+    r.add("Neck", "T8", r.v(0, 0.835, 0), "neck")
+    r.add("Head", "Neck", r.v(0, 0.89, 0.01), "head")
+    for s, L, side in SIDES:
+        S = "Left" if s > 0 else "Right"
+        r.add(S + "Shoulder", "T8", r.v(s * 0.02, 0.8, 0), "shoulder-" + side)
+        r.add(S + "UpperArm", S + "Shoulder", r.arm_point(s, 0), "upper-arm-" + side)
+        r.add(S + "ForeArm", S + "UpperArm", r.arm_point(s, 0.165), "forearm-" + side)
+        r.add(S + "Hand", S + "ForeArm", r.arm_point(s, 0.315), "hand-" + side)
+        r.add(S + "UpperLeg", "Pelvis", r.leg_point(s, "socket"), "thigh-" + side)
+        r.add(S + "LowerLeg", S + "UpperLeg", r.leg_point(s, "knee"), "shin-" + side)
+        r.add(S + "Foot", S + "LowerLeg", r.leg_point(s, "ankle"), "foot-" + side)
+        r.add(S + "Toe", S + "Foot", r.leg_point(s, "ball"), "toe-" + side)
+    return r
+
+
+def arkit_body():
+    r = Rig("arkit_body", "Apple ARKit body skeleton (hips_joint, spine_1..7_joint, neck_1..4_joint, left_upLeg_joint, "
+            "left_leg_joint = shin, left_arm_joint = upper arm, handStart finger joints)", 1.7, "T", "yup+z")
+    r.add("root", None, r.v(0, 0, 0), "-", False)
+    r.add("hips_joint", "root", r.v(0, 0.53, 0), "hips")
+    sp = spine_points(r, 7, top=0.76, bottom=0.555)
+    prev = "hips_joint"
+    for i in range(7):
+        prev = r.add("spine_%d_joint" % (i + 1), prev, sp[i], "spine" if i == 0 else ("chest" if i == 6 else "-"))
+    chest = prev
+    nk = neck_points(r, 4)
+    prev = chest
+    for i in range(4):
+        prev = r.add("neck_%d_joint" % (i + 1), prev, nk[i], "neck" if i == 0 else "-")
+    r.add("head_joint", prev, r.v(0, 0.89, 0.0), "head")
+    r.add("jaw_joint", "head_joint", r.v(0, 0.885, 0.03), "-")
+    r.add("chin_joint", "jaw_joint", r.v(0, 0.875, 0.06), "-")
+    r.add("nose_joint", "head_joint", r.v(0, 0.91, 0.07), "-")
+    for s, L, side in SIDES:
+        l = "left" if s > 0 else "right"
+        r.add(l + "_eye_joint", "head_joint", r.v(s * 0.03, 0.93, 0.06))
+    for s, L, side in SIDES:
+        l = "left" if s > 0 else "right"
+        r.add(l + "_shoulder_1_joint", chest, r.v(s * 0.02, 0.8, 0), "shoulder-" + side)
+        r.add(l + "_arm_joint", l + "_shoulder_1_joint", r.arm_point(s, 0), "upper-arm-" + side)
+        r.add(l + "_forearm_joint", l + "_arm_joint", r.arm_point(s, 0.165), "forearm-" + side)
+        r.add(l + "_hand_joint", l + "_forearm_joint", r.arm_point(s, 0.315), "hand-" + side)
+        fn = {"thumb": "Thumb", "index": "Index", "middle": "Mid", "ring": "Ring", "pinky": "Pinky"}
+        r.fingers(s, l + "_hand_joint", lambda f, k: "%s_hand%s%s_joint" % (l, fn[f], "Start" if k == 1 else
+                                                                            ("End" if k == 5 else "_%d" % (k - 1))),
+                  count=4, nub=True)
+        r.add(l + "_upLeg_joint", "hips_joint", r.leg_point(s, "socket"), "thigh-" + side)
+        r.add(l + "_leg_joint", l + "_upLeg_joint", r.leg_point(s, "knee"), "shin-" + side)
+        r.add(l + "_foot_joint", l + "_leg_joint", r.leg_point(s, "ankle"), "foot-" + side)
+        r.add(l + "_toes_joint", l + "_foot_joint", r.leg_point(s, "ball"), "toe-" + side)
+        r.add(l + "_toesEnd_joint", l + "_toes_joint", r.leg_point(s, "toe_end"), "-", False)
+    return r
+
+
+def openxr_meta_body():
+    r = Rig("openxr_meta_body", "OpenXR XR_FB/META body tracking full body (SpineLower..Chest, Scapula, ArmUpper/"
+            "ArmLower, HandWrist(Twist), FootAnkle(Twist), Subtalar, Transverse, FootBall; no mesh)", 1.75, "A",
+            "yup-z", weights=False)
+    r.add("Root", None, r.v(0, 0, 0), "-", False)
+    r.add("Hips", "Root", r.v(0, 0.53, 0), "hips")
+    r.add("SpineLower", "Hips", r.v(0, 0.575, -0.01), "spine")
+    r.add("SpineMiddle", "SpineLower", r.v(0, 0.635, -0.01))
+    r.add("SpineUpper", "SpineMiddle", r.v(0, 0.69, -0.01))
+    r.add("Chest", "SpineUpper", r.v(0, 0.745, -0.005), "chest")
+    r.add("Neck", "Chest", r.v(0, 0.835, 0), "neck")
+    r.add("Head", "Neck", r.v(0, 0.89, 0.01), "head")
+    for s, L, side in SIDES:
+        S = "Left" if s > 0 else "Right"
+        r.add(S + "Shoulder", "Chest", r.v(s * 0.02, 0.8, 0.0), "shoulder-" + side)
+        r.add(S + "Scapula", S + "Shoulder", r.v(s * 0.08, 0.77, -0.05))
+        r.add(S + "ArmUpper", S + "Shoulder", r.arm_point(s, 0), "upper-arm-" + side)
+        r.add(S + "ArmLower", S + "ArmUpper", r.arm_point(s, 0.165), "forearm-" + side)
+        r.add(S + "HandWristTwist", S + "ArmLower", r.arm_point(s, 0.28))
+        r.add(S + "HandWrist", S + "ArmLower", r.arm_point(s, 0.315), "hand-" + side)
+        r.add(S + "HandPalm", S + "HandWrist", r.arm_point(s, 0.345))
+        fn = {"thumb": "Thumb", "index": "Index", "middle": "Middle", "ring": "Ring", "pinky": "Little"}
+        seg = {"thumb": {1: "Metacarpal", 2: "Proximal", 3: "Distal", 4: "Tip"},
+               "other": {1: "Metacarpal", 2: "Proximal", 3: "Intermediate", 4: "Distal", 5: "Tip"}}
+        r.fingers(s, S + "HandWrist", lambda f, k: "%sHand%s%s" % (S, fn[f], seg["thumb" if f == "thumb" else "other"]
+                                                                   .get(k, "Tip%d" % k)), count=4, w=False)
+        r.add(S + "UpperLeg", "Hips", r.leg_point(s, "socket"), "thigh-" + side)
+        r.add(S + "LowerLeg", S + "UpperLeg", r.leg_point(s, "knee"), "shin-" + side)
+        r.add(S + "FootAnkleTwist", S + "LowerLeg", r.lerp(r.leg_point(s, "knee"), r.leg_point(s, "ankle"), 0.9))
+        r.add(S + "FootAnkle", S + "LowerLeg", r.leg_point(s, "ankle"), "foot-" + side)
+        r.add(S + "FootSubtalar", S + "FootAnkle", r.lerp(r.leg_point(s, "ankle"), r.leg_point(s, "heel"), 0.5))
+        r.add(S + "FootTransverse", S + "FootSubtalar", r.lerp(r.leg_point(s, "ankle"), r.leg_point(s, "ball"), 0.5))
+        r.add(S + "FootBall", S + "FootTransverse", r.leg_point(s, "ball"), "toe-" + side)
+    return r
+
+
+def metahuman():
+    r = Rig("metahuman_body", "Unreal MetaHuman body (spine_01..05, neck_01/02, twist_01/02, *_correctiveRoot with "
+            "bck/fwd/in/out correctives, clavicle_pec/scap; cm, Z-up)", 178.0, "A", "zup-y", jitter=0.01)
+    r.add("root", None, r.v(0, 0, 0), "-", False)
+    r.add("pelvis", "root", r.v(0, 0.53, 0), "hips")
+    sp = spine_points(r, 5)
+    prev = "pelvis"
+    for i in range(5):
+        prev = r.add("spine_%02d" % (i + 1), prev, sp[i], "spine" if i == 0 else ("chest" if i == 4 else "-"))
+    chest = prev
+    r.add("neck_01", chest, r.v(0, 0.835, 0), "neck")
+    r.add("neck_02", "neck_01", r.v(0, 0.862, 0))
+    r.add("head", "neck_02", r.v(0, 0.89, 0.01), "head")
+    r.add("FACIAL_C_FacialRoot", "head", r.v(0, 0.9, 0.03), "-")
+    r.add("FACIAL_C_Jaw", "FACIAL_C_FacialRoot", r.v(0, 0.885, 0.04), "-")
+    for s, L, side in SIDES:
+        l = L.lower()
+        r.add("FACIAL_%s_Eye" % L, "FACIAL_C_FacialRoot", r.v(s * 0.03, 0.93, 0.06))
+    for s, L, side in SIDES:
+        l = L.lower()
+        r.add("clavicle_" + l, chest, r.v(s * 0.02, 0.8, 0.01), "shoulder-" + side)
+        r.add("clavicle_out_" + l, "clavicle_" + l, r.v(s * 0.09, 0.81, 0.0))
+        r.add("clavicle_scap_" + l, "clavicle_" + l, r.v(s * 0.07, 0.78, -0.05))
+        r.add("clavicle_pec_" + l, chest, r.v(s * 0.06, 0.76, 0.05))
+        r.add("upperarm_" + l, "clavicle_" + l, r.arm_point(s, 0), "upper-arm-" + side)
+        r.add("upperarm_correctiveRoot_" + l, "upperarm_" + l, r.arm_point(s, 0.0))
+        for d, (dy, dz) in (("bck", (0, -0.03)), ("fwd", (0, 0.03)), ("in", (-0.03, 0)), ("out", (0.03, 0))):
+            a = r.arm_point(s, 0.01)
+            r.add("upperarm_%s_%s" % (d, l), "upperarm_correctiveRoot_" + l, (a[0], a[1] + dy * r.h, a[2] + dz * r.h))
+        r.add("upperarm_twist_01_" + l, "upperarm_" + l, r.arm_point(s, 0.05))
+        r.add("upperarm_twist_02_" + l, "upperarm_" + l, r.arm_point(s, 0.11))
+        r.add("lowerarm_" + l, "upperarm_" + l, r.arm_point(s, 0.165), "forearm-" + side)
+        r.add("lowerarm_correctiveRoot_" + l, "lowerarm_" + l, r.arm_point(s, 0.165))
+        for d, (dy, dz) in (("in", (-0.02, 0)), ("out", (0.02, 0)), ("fwd", (0, 0.02)), ("bck", (0, -0.02))):
+            a = r.arm_point(s, 0.165)
+            r.add("lowerarm_%s_%s" % (d, l), "lowerarm_correctiveRoot_" + l, (a[0], a[1] + dy * r.h, a[2] + dz * r.h))
+        r.add("lowerarm_twist_01_" + l, "lowerarm_" + l, r.arm_point(s, 0.27))
+        r.add("lowerarm_twist_02_" + l, "lowerarm_" + l, r.arm_point(s, 0.22))
+        r.add("hand_" + l, "lowerarm_" + l, r.arm_point(s, 0.315), "hand-" + side)
+        r.add("wrist_inner_" + l, "hand_" + l, r.arm_point(s, 0.32))
+        r.add("wrist_outer_" + l, "hand_" + l, r.arm_point(s, 0.32))
+        r.fingers(s, "hand_" + l, lambda f, k: "%s_%02d_%s" % (f, k, l),
+                  metacarpal=lambda f: "%s_metacarpal_%s" % (f, l))
+        r.add("thigh_" + l, "pelvis", r.leg_point(s, "socket"), "thigh-" + side)
+        r.add("thigh_correctiveRoot_" + l, "thigh_" + l, r.leg_point(s, "socket"))
+        for d in ("bck", "fwd", "in", "out"):
+            r.add("thigh_%s_%s" % (d, l), "thigh_correctiveRoot_" + l, r.leg_point(s, "socket"))
+        r.add("thigh_twist_01_" + l, "thigh_" + l, r.lerp(r.leg_point(s, "socket"), r.leg_point(s, "knee"), 0.3))
+        r.add("thigh_twist_02_" + l, "thigh_" + l, r.lerp(r.leg_point(s, "socket"), r.leg_point(s, "knee"), 0.6))
+        r.add("calf_" + l, "thigh_" + l, r.leg_point(s, "knee"), "shin-" + side)
+        r.add("calf_correctiveRoot_" + l, "calf_" + l, r.leg_point(s, "knee"))
+        r.add("calf_knee_" + l, "calf_correctiveRoot_" + l, r.leg_point(s, "knee"))
+        r.add("calf_twist_01_" + l, "calf_" + l, r.lerp(r.leg_point(s, "knee"), r.leg_point(s, "ankle"), 0.4))
+        r.add("calf_twist_02_" + l, "calf_" + l, r.lerp(r.leg_point(s, "knee"), r.leg_point(s, "ankle"), 0.75))
+        r.add("foot_" + l, "calf_" + l, r.leg_point(s, "ankle"), "foot-" + side)
+        r.add("ankle_bck_" + l, "foot_" + l, r.leg_point(s, "ankle"))
+        r.add("ankle_fwd_" + l, "foot_" + l, r.leg_point(s, "ankle"))
+        r.add("ball_" + l, "foot_" + l, r.leg_point(s, "ball"), "toe-" + side)
+        r.add("bigtoe_01_" + l, "ball_" + l, r.leg_point(s, "toe_end"))
+    for s, L, side in SIDES:
+        r.add("ik_foot_" + L.lower(), "root", r.leg_point(s, "ankle"), "-", False)
+    return r
+
+
+def daz_genesis9():
+    r = Rig("daz_genesis9", "Daz Genesis 9 (l_shoulder = clavicle, l_upperarm, upperarmtwist1/2, l_thigh under "
+            "pelvis, l_shin, metatarsals; cm)", 170.0, "A", "yup+z", jitter=-0.01)
+    r.add("Genesis9", None, r.v(0, 0, 0), "-", False)
+    r.add("hip", "Genesis9", r.v(0, 0.53, 0), "hips")
+    r.add("pelvis", "hip", r.v(0, 0.515, -0.005))
+    prev = "hip"
+    for i, y in enumerate((0.57, 0.63, 0.69, 0.745)):
+        prev = r.add("spine%d" % (i + 1), prev, r.v(0, y, 0), "spine" if i == 0 else ("chest" if i == 3 else "-"))
+    r.add("neck1", "spine4", r.v(0, 0.835, 0), "neck")
+    r.add("neck2", "neck1", r.v(0, 0.86, 0))
+    r.add("head", "neck2", r.v(0, 0.895, 0), "head")
+    r.add("l_eye", "head", r.v(0.03, 0.93, 0.06))
+    r.add("r_eye", "head", r.v(-0.03, 0.93, 0.06))
+    r.add("lowerjaw", "head", r.v(0, 0.89, 0.03))
+    for s, L, side in SIDES:
+        l = L.lower() + "_"
+        r.add(l + "pectoral", "spine4", r.v(s * 0.06, 0.72, 0.06))
+        r.add(l + "shoulder", "spine4", r.v(s * 0.02, 0.8, 0.01), "shoulder-" + side)
+        r.add(l + "upperarm", l + "shoulder", r.arm_point(s, 0), "upper-arm-" + side)
+        r.add(l + "upperarmtwist1", l + "upperarm", r.arm_point(s, 0.06))
+        r.add(l + "upperarmtwist2", l + "upperarmtwist1", r.arm_point(s, 0.11))
+        r.add(l + "forearm", l + "upperarm", r.arm_point(s, 0.165), "forearm-" + side)
+        r.add(l + "forearmtwist1", l + "forearm", r.arm_point(s, 0.22))
+        r.add(l + "forearmtwist2", l + "forearmtwist1", r.arm_point(s, 0.27))
+        r.add(l + "hand", l + "forearm", r.arm_point(s, 0.315), "hand-" + side)
+        fn = {"thumb": "thumb", "index": "index", "middle": "mid", "ring": "ring", "pinky": "pinky"}
+        r.fingers(s, l + "hand", lambda f, k: "%s%s%d" % (l, fn[f], k),
+                  metacarpal=lambda f: "%s%s_metacarpal" % (l, fn[f]))
+        r.add(l + "thigh", "pelvis", r.leg_point(s, "socket"), "thigh-" + side)
+        r.add(l + "thightwist1", l + "thigh", r.lerp(r.leg_point(s, "socket"), r.leg_point(s, "knee"), 0.3))
+        r.add(l + "thightwist2", l + "thightwist1", r.lerp(r.leg_point(s, "socket"), r.leg_point(s, "knee"), 0.6))
+        r.add(l + "shin", l + "thigh", r.leg_point(s, "knee"), "shin-" + side)
+        r.add(l + "foot", l + "shin", r.leg_point(s, "ankle"), "foot-" + side)
+        mid = r.lerp(r.leg_point(s, "ankle"), r.leg_point(s, "ball"), 0.45)
+        r.add(l + "metatarsals", l + "foot", (mid[0], r.h * 0.035, mid[2]))
+        r.add(l + "toes", l + "metatarsals", r.leg_point(s, "ball"), "toe-" + side)
+    return r
+
+
+def cat_rig():
+    r = Rig("max_cat", "3ds Max CAT rig (Base Human prefix, Ribcage, LArmCollarbone, LArm1/LArm2, LArmPalm, "
+            "LLeg1/LLeg2, LLegAnkle, digits; Z-up)", 180.0, "T", "zup-y")
+    p = "BaseHuman"
+    r.add(p + "Platform", None, r.v(0, 0, 0), "-", False)
+    r.add(p + "Pelvis", p + "Platform", r.v(0, 0.53, 0), "hips")
+    r.add(p + "Spine1", p + "Pelvis", r.v(0, 0.58, -0.005), "spine")
+    r.add(p + "Spine2", p + "Spine1", r.v(0, 0.64, -0.005))
+    r.add(p + "Spine3", p + "Spine2", r.v(0, 0.69, -0.005))
+    r.add(p + "Ribcage", p + "Spine3", r.v(0, 0.745, -0.005), "chest")
+    r.add(p + "Neck1", p + "Ribcage", r.v(0, 0.835, 0), "neck")
+    r.add(p + "Head", p + "Neck1", r.v(0, 0.89, 0.01), "head")
+    for s, L, side in SIDES:
+        q = p + L
+        r.add(q + "ArmCollarbone", p + "Ribcage", r.v(s * 0.02, 0.8, 0.0), "shoulder-" + side)
+        r.add(q + "Arm1", q + "ArmCollarbone", r.arm_point(s, 0), "upper-arm-" + side)
+        r.add(q + "Arm2", q + "Arm1", r.arm_point(s, 0.165), "forearm-" + side)
+        r.add(q + "ArmPalm", q + "Arm2", r.arm_point(s, 0.315), "hand-" + side)
+        order = ["thumb", "index", "middle", "ring", "pinky"]
+        r.fingers(s, q + "ArmPalm", lambda f, k: "%sArmDigit%d%d" % (q, order.index(f) + 1, k))
+        r.add(q + "Leg1", p + "Pelvis", r.leg_point(s, "socket"), "thigh-" + side)
+        r.add(q + "Leg2", q + "Leg1", r.leg_point(s, "knee"), "shin-" + side)
+        r.add(q + "LegAnkle", q + "Leg2", r.leg_point(s, "ankle"), "foot-" + side)
+        r.add(q + "LegDigit11", q + "LegAnkle", r.leg_point(s, "ball"), "toe-" + side)
+    r.add(p + "TailRoot", p + "Pelvis", r.v(0, 0.5, -0.06), "-", False)
+    return r
+
+
+def spanish_rig():
+    r = Rig("spanish_names", "Spanish-named hand-made rig (cadera, columna, pecho, cuello, cabeza, clavicula/brazo/"
+            "antebrazo/mano, muslo/pierna/pie/dedos; _izq/_der)", 1.7, "A", "zup-y")
+    r.add("raiz", None, r.v(0, 0, 0), "-", False)
+    r.add("cadera", "raiz", r.v(0, 0.53, 0), "hips")
+    r.add("columna", "cadera", r.v(0, 0.6, 0), "spine")
+    r.add("pecho", "columna", r.v(0, 0.745, 0), "chest")
+    r.add("cuello", "pecho", r.v(0, 0.835, 0), "neck")
+    r.add("cabeza", "cuello", r.v(0, 0.89, 0), "head")
+    r.add("mandibula", "cabeza", r.v(0, 0.885, 0.03))
+    for s, L, side in SIDES:
+        x = "_izq" if s > 0 else "_der"
+        r.add("ojo" + x, "cabeza", r.v(s * 0.03, 0.93, 0.06))
+        r.add("clavicula" + x, "pecho", r.v(s * 0.02, 0.8, 0.0), "shoulder-" + side)
+        r.add("brazo" + x, "clavicula" + x, r.arm_point(s, 0), "upper-arm-" + side)
+        r.add("antebrazo" + x, "brazo" + x, r.arm_point(s, 0.165), "forearm-" + side)
+        r.add("mano" + x, "antebrazo" + x, r.arm_point(s, 0.315), "hand-" + side)
+        fn = {"thumb": "pulgar", "index": "indice", "middle": "medio", "ring": "anular", "pinky": "menique"}
+        r.fingers(s, "mano" + x, lambda f, k: "%s%d%s" % (fn[f], k, x))
+        r.add("muslo" + x, "cadera", r.leg_point(s, "socket"), "thigh-" + side)
+        r.add("pierna" + x, "muslo" + x, r.leg_point(s, "knee"), "shin-" + side)
+        r.add("pie" + x, "pierna" + x, r.leg_point(s, "ankle"), "foot-" + side)
+        r.add("dedos" + x, "pie" + x, r.leg_point(s, "ball"), "toe-" + side)
+        r.add("ik_pie" + x, "raiz", r.leg_point(s, "ankle"), "-", False)
+        r.add("polo_rodilla" + x, "raiz", r.lerp(r.leg_point(s, "knee"), r.v(0, 0.28, 0.5), 0.5), "-", False)
+    return r
+
+
+ALL = [roblox_r15, second_life, xsens_mvn, arkit_body, openxr_meta_body, metahuman, daz_genesis9, cat_rig,
+       spanish_rig]
+
+if __name__ == "__main__":
+    for make in ALL:
+        rig = make()
+        rig.write()
+        print("wrote", rig.key, len(rig.bones), "bones")
