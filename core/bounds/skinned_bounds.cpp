@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <limits>
 
 namespace rigscope {
 
@@ -29,20 +30,11 @@ SkinnedBoundsEvaluator::SkinnedBoundsEvaluator(const Character& character, std::
     m_positions.resize(floats);
     m_meshBoxes.resize(m_selection.size());
 
-    // Bind pose: the stored positions placed by the instancing node's rest world matrix.
-    m_pose.restPose(m_local);
-    m_pose.computeWorldMatrices(m_local, m_world);
+    // Bind pose: where skinning puts the vertices when every joint sits at its bind transform (the inverse
+    // of its inverse bind matrix): the stored positions, already in world space by the glTF skinning rule.
     for (std::size_t s = 0; s < m_selection.size(); ++s) {
-        const SkinnedMeshData& mesh = m_meshes[m_selection[s]];
-        const glm::mat4& world = m_world[mesh.node];
-        float* out = m_positions.data() + m_offsets[s];
-        for (std::size_t v = 0; v < mesh.vertexCount(); ++v) {
-            const glm::vec4 p = world * glm::vec4(mesh.positions[3 * v], mesh.positions[3 * v + 1],
-                                                  mesh.positions[3 * v + 2], 1.0f);
-            out[3 * v] = p.x;
-            out[3 * v + 1] = p.y;
-            out[3 * v + 2] = p.z;
-        }
+        const std::vector<float>& stored = m_meshes[m_selection[s]].positions;
+        std::copy(stored.begin(), stored.end(), m_positions.begin() + std::ptrdiff_t(m_offsets[s]));
     }
     m_bindPose.box = computeAabb(m_positions);
     MinimalSphereContext cold;
@@ -122,25 +114,58 @@ bool absorbFrame(std::span<const float> xyz, std::vector<float>& points, Sphere&
 
 } // namespace
 
+namespace {
+
+// The points of a frame that may lie outside the ball of radius `inner` around the frame sphere's centre
+// (every other point is provably inside it), appended to `shell`.
+void appendShell(std::span<const float> xyz, const Sphere& frame, double inner, std::vector<float>& shell)
+{
+    const detail::ScanCenter center = detail::makeScanCenter(frame.center.x, frame.center.y, frame.center.z);
+    const float threshold = detail::insideThreshold(inner * inner, center);
+    for (std::size_t i = 0; i + 2 < xyz.size(); i += 3) {
+        const float dx = xyz[i] - center.cf[0], dy = xyz[i + 1] - center.cf[1], dz = xyz[i + 2] - center.cf[2];
+        if (dx * dx + dy * dy + dz * dz > threshold)
+            shell.insert(shell.end(), {xyz[i], xyz[i + 1], xyz[i + 2]});
+    }
+}
+
+} // namespace
+
 ClipBounds computeClipBounds(SkinnedBoundsEvaluator& evaluator, const Clip* clip, std::span<const float> times)
 {
+    // Frames are kept as their sphere plus their "shell", the vertices beyond kInner of its radius: once the
+    // clip sphere holds the inner ball, only the shell needs checking, so frames are seldom skinned twice.
+    constexpr double kInner = 0.9;
     ClipBounds result;
     result.frames.reserve(times.size());
     std::vector<float> points; // the clip sphere's working set: vertices that were once outside it
+    std::vector<float> shells;
+    std::vector<std::size_t> shellBegin{0};
     for (float t : times) {
         const FrameBounds frame = evaluator.evaluate(clip, t);
         result.frames.push_back(frame);
         result.box.extend(frame.box);
         if (result.sphere.isEmpty() || !sphereInside(frame.sphere, result.sphere))
             absorbFrame(evaluator.positions(), points, result.sphere);
+        appendShell(evaluator.positions(), frame.sphere, kInner * double(frame.sphere.radius), shells);
+        shellBegin.push_back(shells.size());
     }
     // The sphere grew after some frames were absorbed and may have moved off their far points: check every
-    // frame that is not inside by its own sphere again, point by point, until one round changes nothing.
+    // frame that is not inside by its own sphere again, until one round changes nothing.
     for (bool changed = true; changed;) {
         changed = false;
-        for (const FrameBounds& frame : result.frames) {
+        for (std::size_t f = 0; f < result.frames.size(); ++f) {
+            const FrameBounds& frame = result.frames[f];
             if (sphereInside(frame.sphere, result.sphere))
                 continue;
+            Sphere inner = frame.sphere;
+            inner.radius = float(kInner * double(frame.sphere.radius));
+            inner.radius = std::nextafter(inner.radius, std::numeric_limits<float>::infinity());
+            if (sphereInside(inner, result.sphere)) {
+                const std::span<const float> shell(shells.data() + shellBegin[f], shellBegin[f + 1] - shellBegin[f]);
+                changed = absorbFrame(shell, points, result.sphere) || changed;
+                continue;
+            }
             evaluator.evaluate(clip, frame.time);
             ++result.reskinnedFrames;
             changed = absorbFrame(evaluator.positions(), points, result.sphere) || changed;

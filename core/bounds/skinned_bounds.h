@@ -3,9 +3,11 @@
 // vertices outside the bind-pose box), the bind-pose bounds engines cull with by default, and clip bounds
 // (one static box and sphere that hold every vertex at every sampled time of a clip).
 //
-// All bounds are in world space. "Bind pose" is the mesh as stored in the file (the POSITION bind shape)
-// placed by the rest-pose world matrix of the node that instances it: the volume an engine that never
-// skins its bounds uses for culling.
+// All bounds are in world space. "Bind pose" is the mesh where skinning puts it when every joint sits at
+// its bind transform (jointWorld = inverse(inverseBind), so every skinning matrix is the identity): the
+// POSITION values as stored, which by the glTF rule are already world space (the instancing node's own
+// transform does not apply). It is the volume an engine that computes bounds once from the bind-pose
+// vertices culls with, whatever pose the character is in.
 
 #include "core/animation/pose.h"
 #include "core/bounds/aabb.h"
@@ -84,8 +86,10 @@ struct ClipBounds {
 
 // Evaluates `times` of `clip` (null: the rest pose, one frame per time) and the clip bounds. The sphere is
 // exact over the union of the sampled frames' vertices: it is grown frame by frame from the points that
-// fall outside it, then every frame whose own sphere sticks out of the result is skinned again and checked
-// point by point, until no point is outside.
+// fall outside it; then every frame whose own sphere sticks out of the result is checked again, by the
+// vertices kept from it that lie beyond 90% of its sphere's radius when the result holds the rest of its
+// sphere, else by skinning it again, until no point is outside. Keeps those vertices (a few percent of a
+// frame, typically) for the duration of the call.
 ClipBounds computeClipBounds(SkinnedBoundsEvaluator& evaluator, const Clip* clip, std::span<const float> times);
 
 // Every key time of every channel of the clip, sorted, duplicates removed.

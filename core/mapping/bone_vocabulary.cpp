@@ -201,8 +201,15 @@ NameEvidence nameEvidence(const NormalizedName& name)
 {
     NameEvidence out;
     const std::vector<std::string>& tokens = name.tokens;
-    const bool neck = std::find(tokens.begin(), tokens.end(), "neck") != tokens.end();
+    auto has = [&](std::string_view word) { return std::find(tokens.begin(), tokens.end(), word) != tokens.end(); };
+    const bool neck = has("neck");
+    // 3ds Max CAT names limb parts after the limb: LArmPalm is the hand, LLegDigit11 a toe (LArmDigit11 a finger).
+    // A palm or digit named without its limb (Rigify's palm.01, a HandPalm) stays a helper.
+    const bool armPalm = has("palm") && has("arm");
+    const bool legDigit = has("digit") && has("leg") && !has("arm");
     for (const std::string& token : tokens) {
+        if ((armPalm && token == "palm") || (legDigit && token == "digit"))
+            continue;
         // Character Creator's neck bones are NeckTwist01/02: a twisting neck is still the neck.
         if (neck && (token == "twist" || token == "roll"))
             continue;
@@ -241,6 +248,11 @@ NameEvidence nameEvidence(const NormalizedName& name)
     for (std::size_t i = 0; i < tokens.size(); ++i) {
         if (!used[i] && apply(tokens[i]))
             out.known = true;
+    }
+    if (armPalm || legDigit) {
+        float& slot = out.role[static_cast<std::size_t>(armPalm ? R::Hand : R::Toe)];
+        slot = std::max(slot, 1.0f);
+        out.known = true;
     }
     if (out.known) {
         // A recognised word that does not fit a role counts against it.

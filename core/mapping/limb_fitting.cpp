@@ -115,6 +115,8 @@ LegFit fitLeg(const SkeletonStructure& s, int root, int branch, const BodyFrame&
     if (m < 2)
         return best;
     auto at = [&](int i) { return path[static_cast<std::size_t>(i)]; };
+    auto horizontal = [&](const glm::vec3& v) { return v - glm::dot(v, frame.up) * frame.up; };
+    auto farEnd = [&](int j) { return s.extreme[static_cast<std::size_t>(j)]; };
     for (int t = 0; t + 1 < m; ++t) {
         for (int k = t + 1; k < m; ++k) {
             for (int f = k + 1; f <= m; ++f) { // f == m: no foot bone
@@ -156,6 +158,13 @@ LegFit fitLeg(const SkeletonStructure& s, int root, int branch, const BodyFrame&
                             const float toeHeight = heightOf(s, frame, toe);
                             // The toe bone starts at the ball of the foot, on the floor.
                             cost += 20.0f * std::max(0.0f, toeHeight - 0.35f * footHeight) / legLength;
+                            // ...ahead of the ankle, most of the way to the foot's far end: bones between the
+                            // ankle and the heel (a subtalar joint) or mid-foot are not the toe.
+                            const float extent = glm::length(horizontal(s.pos(farEnd(foot)) - s.pos(foot)));
+                            if (extent > tiny) {
+                                const float ahead = glm::length(horizontal(s.pos(toe) - s.pos(foot)));
+                                cost += 4.0f * std::max(0.0f, 0.5f - ahead / extent);
+                            }
                             cost += 0.3f * static_cast<float>(o - f - 1);
                         } else if (f + 1 < m) {
                             cost += 0.8f;

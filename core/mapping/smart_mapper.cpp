@@ -205,12 +205,21 @@ float assignCentre(const SkeletonStructure& s, int hips, const LimbPair& arms, c
         chest = -1;
     } else if (spinePath.size() >= 2) {
         float best = -1e30f;
+        const float tiny = 0.02f * frame.height;
         for (std::size_t i = 0; i + 1 < spinePath.size(); ++i) {
-            const float score =
-                kNameWeight * evidenceFor(s, spinePath[i], BoneRole::Spine) - 0.3f * static_cast<float>(i);
+            const int j = spinePath[i];
+            float score = kNameWeight * evidenceFor(s, j, BoneRole::Spine) - 0.3f * static_cast<float>(i);
+            // The spine rises from the hips. Offset-and-return helper pairs (Second Life's mSpine1/mSpine2) sit on
+            // the hips or turn back down, and carry no weights.
+            if (glm::length(s.pos(j) - s.pos(hips)) < tiny)
+                score -= 1.0f;
+            if (glm::dot(s.pos(spinePath[i + 1]) - s.pos(j), frame.up) < tiny)
+                score -= 2.0f;
+            if (s.view->hasWeights && !s.view->weighted[static_cast<std::size_t>(j)])
+                score -= 1.0f;
             if (score > best) {
                 best = score;
-                spine = spinePath[i];
+                spine = j;
             }
         }
     }

@@ -102,37 +102,34 @@ std::size_t losslessImpl(float* times, float* values, std::size_t count, std::si
         const bool equalBefore = equalPrevious;
         equalPrevious = equalNext;
         bool drop = false;
-        if (sameAsPrevious && sameAsNext) {
-            drop = true; // strictly inside a run of equal times: no sample time reaches it
-            ++removed.sameTime;
-        } else if (sameAsPrevious) {
-            // The last kept key is the left key of this pair (it is at the same time, see header).
-            float* partner = values + (write - 1) * stride;
-            if (equalFloats(partner + valueAt, key + valueAt, c)) {
-                drop = true;
-                ++removed.sameTime;
-                if (cubic)
+        if (sameAsPrevious) {
+            // Rare in real clips: keep it branchy.
+            if (sameAsNext) {
+                drop = true; // strictly inside a run of equal times: no sample time reaches it
+            } else {
+                // The last kept key is the left key of this pair (it is at the same time, see header).
+                float* partner = values + (write - 1) * stride;
+                drop = equalFloats(partner + valueAt, key + valueAt, c);
+                if (drop && cubic)
                     copyRecord(partner + outAt, key + outAt, c);
             }
-        } else if (!sameAsNext) {
-            const float* previous = key - stride;
-            const float* next = key + stride;
-            bool constant = equalBefore && (interpolation == Interpolation::Step || equalNext);
-            if (constant && cubic)
+            removed.sameTime += drop;
+        } else {
+            bool constant = !sameAsNext & equalBefore & ((interpolation == Interpolation::Step) | equalNext);
+            if (constant && cubic) {
+                const float* previous = key - stride;
+                const float* next = key + stride;
                 constant =
                     allZero(previous + outAt, c) && allZero(key, c) && allZero(key + outAt, c) && allZero(next, c);
-            if (constant) {
-                drop = true;
-                ++removed.constant;
             }
+            removed.constant += constant;
+            drop = constant;
         }
-        if (!drop) {
-            if (i != write) {
-                times[write] = time;
-                copyRecord(values + write * stride, key, stride);
-            }
-            ++write;
-        }
+        // As in meep: an unconditional write to slot `write` <= i, which only advances past a kept key. It
+        // never touches the last kept key (slot write-1), whose out-tangent a merge may have just set.
+        times[write] = time;
+        copyRecord(values + write * stride, key, stride);
+        write += !drop;
     }
     // The last key: dropped only as a true duplicate of the kept key at its time.
     const float* lastKey = values + last * stride;

@@ -100,6 +100,26 @@ void ViewportWidget::frameAll()
             for (int node : skin.joints)
                 if (node >= 0 && node < static_cast<int>(world.size()))
                     box.extend(glm::vec3(world[std::size_t(node)][3]));
+        // Unskinned parts, by the corners of their boxes placed by their nodes.
+        for (std::size_t node = 0; node < character->nodes.size() && node < world.size(); ++node) {
+            const int mesh = character->nodes[node].mesh;
+            if (mesh < 0 || mesh >= static_cast<int>(character->meshes.size()))
+                continue;
+            for (const Primitive& primitive : character->meshes[std::size_t(mesh)].primitives) {
+                if (character->nodes[node].skin >= 0 && primitive.isSkinned())
+                    continue;
+                Aabb local;
+                for (const glm::vec3& p : primitive.positions)
+                    local.extend(p);
+                if (local.isEmpty())
+                    continue;
+                for (int corner = 0; corner < 8; ++corner) {
+                    const glm::vec3 c(corner & 1 ? local.max.x : local.min.x, corner & 2 ? local.max.y : local.min.y,
+                                      corner & 4 ? local.max.z : local.min.z);
+                    box.extend(glm::vec3(world[node] * glm::vec4(c, 1.0f)));
+                }
+            }
+        }
     }
     m_camera.frame(box);
     Q_EMIT cameraChanged();
