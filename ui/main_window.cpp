@@ -28,7 +28,6 @@
 #include <QMimeData>
 #include <QSettings>
 #include <QStatusBar>
-#include <QToolBar>
 #include <QUndoStack>
 
 namespace rigscope::ui {

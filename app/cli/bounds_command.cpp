@@ -31,11 +31,11 @@ constexpr qsizetype kMaxSamples = 1000000;
 
 struct BoundsRequest {
     QString file;
-    QString clip;                       // empty: rest pose
-    std::vector<double> times;          // explicit --time values
-    std::optional<int> samples;         // --samples
-    std::optional<double> fps;          // --fps
-    QString mesh;                       // empty: all skinned meshes combined
+    QString clip;               // empty: rest pose
+    std::vector<double> times;  // explicit --time values
+    std::optional<int> samples; // --samples
+    std::optional<double> fps;  // --fps
+    QString mesh;               // empty: all skinned meshes combined
     bool json = false;
 };
 
@@ -56,7 +56,8 @@ std::optional<int> parseRequest(const QStringList& arguments, BoundsRequest& req
         "key time of the clip is sampled; without --clip the rest pose is the only sample.\n"
         "Exit codes: 0 ok, 2 bad usage (also an unknown clip or mesh, a time past the clip's end),\n"
         "3 unreadable or invalid file, or no skinned mesh in it."));
-    const QCommandLineOption clip(QStringLiteral("clip"), QStringLiteral("Clip by name, or by index if no clip has that name."),
+    const QCommandLineOption clip(QStringLiteral("clip"),
+                                  QStringLiteral("Clip by name, or by index if no clip has that name."),
                                   QStringLiteral("NAME|INDEX"));
     const QCommandLineOption time(QStringLiteral("time"), QStringLiteral("Sample at T seconds (repeatable)."),
                                   QStringLiteral("T"));
@@ -116,7 +117,8 @@ std::optional<int> parseRequest(const QStringList& arguments, BoundsRequest& req
         request.fps = f;
     }
     if (request.clip.isEmpty() && (!request.times.empty() || request.samples || request.fps)) {
-        printError(QStringLiteral("bounds: --time, --samples and --fps need --clip (without it the rest pose is bounded)"));
+        printError(
+            QStringLiteral("bounds: --time, --samples and --fps need --clip (without it the rest pose is bounded)"));
         return ExitUsage;
     }
     request.mesh = parser.value(mesh);
@@ -283,22 +285,20 @@ int runBounds(const QStringList& arguments)
                                        {QStringLiteral("aabb"), toJson(frame.box)},
                                        {QStringLiteral("sphere"), toJson(frame.sphere)},
                                        {QStringLiteral("outsideBindPose"), double(frame.outsideBindPose)}});
-        QJsonObject root{
-            {QStringLiteral("file"), request.file},
-            {QStringLiteral("clip"), clip ? QJsonValue(QString::fromStdString(clip->name)) : QJsonValue()},
-            {QStringLiteral("samples"), samples},
-            {QStringLiteral("clipBounds"), toJson(bounds.box, bounds.sphere)},
-            {QStringLiteral("bindPose"), toJson(evaluator.bindPose().box, evaluator.bindPose().sphere)}};
+        QJsonObject root{{QStringLiteral("file"), request.file},
+                         {QStringLiteral("clip"), clip ? QJsonValue(QString::fromStdString(clip->name)) : QJsonValue()},
+                         {QStringLiteral("samples"), samples},
+                         {QStringLiteral("clipBounds"), toJson(bounds.box, bounds.sphere)},
+                         {QStringLiteral("bindPose"), toJson(evaluator.bindPose().box, evaluator.bindPose().sphere)}};
         printJson(root);
         return ExitOk;
     }
 
     QString out = QStringLiteral("%1: %2, %3 sample%4, %5 skinned mesh%6 (%7 vertices)\n")
-                      .arg(request.file,
-                           clip ? QStringLiteral("clip '%1' (%2 s)")
-                                      .arg(QString::fromStdString(clip->name))
-                                      .arg(double(clip->duration()))
-                                : QStringLiteral("rest pose"))
+                      .arg(request.file, clip ? QStringLiteral("clip '%1' (%2 s)")
+                                                    .arg(QString::fromStdString(clip->name))
+                                                    .arg(double(clip->duration()))
+                                              : QStringLiteral("rest pose"))
                       .arg(bounds.frames.size())
                       .arg(bounds.frames.size() == 1 ? "" : "s")
                       .arg(selection->empty() ? meshData.size() : selection->size())

@@ -1,6 +1,7 @@
 #include "core/animation/pose.h"
 
 #include <algorithm>
+#include <cstring>
 #include <cassert>
 #include <cmath>
 
@@ -55,6 +56,14 @@ void copyKeyValue(const Channel& channel, std::size_t key, float* out)
 
 void slerp(const float* a, const float* b, float u, float* out)
 {
+    // Between two identical keys the rotation is that key at every u. Returning it exactly (rather than
+    // a rounded weighted sum) keeps a constant segment bit-identical however it was split or merged,
+    // which is what makes lossless keyframe reduction provably lossless.
+    if (std::memcmp(a, b, 4 * sizeof(float)) == 0) {
+        std::copy(a, a + 4, out);
+        normalizeQuaternion(out);
+        return;
+    }
     float dot = a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3];
     // q and -q are the same rotation; going through the nearer one takes the shortest arc.
     const float sign = dot < 0.0f ? -1.0f : 1.0f;
@@ -105,6 +114,16 @@ void interpolate(const Channel& channel, std::size_t k, float time, float* out)
         const float h10 = u3 - 2.0f * u2 + u;
         const float h01 = -2.0f * u3 + 3.0f * u2;
         const float h11 = u3 - u2;
+        // A flat segment (equal values, zero tangents) is that value exactly, for the same reason as in slerp.
+        bool flat = std::equal(v0, v0 + c, v1);
+        for (std::size_t i = 0; flat && i < c; ++i)
+            flat = b0[i] == 0.0f && a1[i] == 0.0f;
+        if (flat) {
+            std::copy(v0, v0 + c, out);
+            if (isQuaternionChannel(channel))
+                normalizeQuaternion(out);
+            return;
+        }
         // The file's tangents are per second; Hermite on the unit interval wants them per interval.
         for (std::size_t i = 0; i < c; ++i)
             out[i] = h00 * v0[i] + h10 * td * b0[i] + h01 * v1[i] + h11 * td * a1[i];

@@ -91,8 +91,7 @@ private:
     double m_scale2 = 1.0;
 };
 
-template <typename EntryT>
-struct MoveToFront {
+template <typename EntryT> struct MoveToFront {
     std::vector<EntryT>& list;
     SupportBall& ball;
     double tolerance;

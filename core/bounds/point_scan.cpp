@@ -31,18 +31,45 @@ float blockMaxScalar(const float* p, std::size_t count, const float* c)
 #if RIGSCOPE_SCAN_X86
 
 // Eight points (24 floats) deinterleaved into x, y and z registers with five shuffles: points 0-3 go to
-// the low 128-bit lanes, 4-7 to the high ones.
-__attribute__((target("avx2,fma"))) inline __m256 distance2x8(const float* p, __m256 cx, __m256 cy, __m256 cz)
+// the low 128-bit lanes, 4-7 to the high ones (the order of points does not matter to the callers).
+__attribute__((target("avx2,fma"))) inline void deinterleave8(const float* p, __m256& x, __m256& y, __m256& z)
 {
     const __m256 m03 = _mm256_insertf128_ps(_mm256_castps128_ps256(_mm_loadu_ps(p)), _mm_loadu_ps(p + 12), 1);
     const __m256 m14 = _mm256_insertf128_ps(_mm256_castps128_ps256(_mm_loadu_ps(p + 4)), _mm_loadu_ps(p + 16), 1);
     const __m256 m25 = _mm256_insertf128_ps(_mm256_castps128_ps256(_mm_loadu_ps(p + 8)), _mm_loadu_ps(p + 20), 1);
     const __m256 xy = _mm256_shuffle_ps(m14, m25, _MM_SHUFFLE(2, 1, 3, 2));
     const __m256 yz = _mm256_shuffle_ps(m03, m14, _MM_SHUFFLE(1, 0, 2, 1));
-    const __m256 x = _mm256_sub_ps(_mm256_shuffle_ps(m03, xy, _MM_SHUFFLE(2, 0, 3, 0)), cx);
-    const __m256 y = _mm256_sub_ps(_mm256_shuffle_ps(yz, xy, _MM_SHUFFLE(3, 1, 2, 0)), cy);
-    const __m256 z = _mm256_sub_ps(_mm256_shuffle_ps(yz, m25, _MM_SHUFFLE(3, 0, 3, 1)), cz);
+    x = _mm256_shuffle_ps(m03, xy, _MM_SHUFFLE(2, 0, 3, 0));
+    y = _mm256_shuffle_ps(yz, xy, _MM_SHUFFLE(3, 1, 2, 0));
+    z = _mm256_shuffle_ps(yz, m25, _MM_SHUFFLE(3, 0, 3, 1));
+}
+
+__attribute__((target("avx2,fma"))) inline __m256 distance2x8(const float* p, __m256 cx, __m256 cy, __m256 cz)
+{
+    __m256 x, y, z;
+    deinterleave8(p, x, y, z);
+    x = _mm256_sub_ps(x, cx);
+    y = _mm256_sub_ps(y, cy);
+    z = _mm256_sub_ps(z, cz);
     return _mm256_fmadd_ps(z, z, _mm256_fmadd_ps(y, y, _mm256_mul_ps(x, x)));
+}
+
+__attribute__((target("avx2,fma"))) std::size_t countOutsideAvx2(const float* p, std::size_t groups, const float* lo,
+                                                                 const float* hi)
+{
+    const __m256 lx = _mm256_set1_ps(lo[0]), ly = _mm256_set1_ps(lo[1]), lz = _mm256_set1_ps(lo[2]);
+    const __m256 hx = _mm256_set1_ps(hi[0]), hy = _mm256_set1_ps(hi[1]), hz = _mm256_set1_ps(hi[2]);
+    std::size_t outside = 0;
+    for (std::size_t g = 0; g < groups; ++g) {
+        __m256 x, y, z;
+        deinterleave8(p + 24 * g, x, y, z);
+        const __m256 out =
+            _mm256_or_ps(_mm256_or_ps(_mm256_or_ps(_mm256_cmp_ps(x, lx, _CMP_LT_OQ), _mm256_cmp_ps(x, hx, _CMP_GT_OQ)),
+                                      _mm256_or_ps(_mm256_cmp_ps(y, ly, _CMP_LT_OQ), _mm256_cmp_ps(y, hy, _CMP_GT_OQ))),
+                         _mm256_or_ps(_mm256_cmp_ps(z, lz, _CMP_LT_OQ), _mm256_cmp_ps(z, hz, _CMP_GT_OQ)));
+        outside += std::size_t(__builtin_popcount(unsigned(_mm256_movemask_ps(out))));
+    }
+    return outside;
 }
 
 __attribute__((target("avx2,fma"))) inline float horizontalMax(__m256 v)
@@ -54,8 +81,7 @@ __attribute__((target("avx2,fma"))) inline float horizontalMax(__m256 v)
 }
 
 // Block maxima of whole blocks (count a multiple of kBlock) into out[].
-__attribute__((target("avx2,fma"))) void blockMaximaAvx2(const float* p, std::size_t blocks, const float* c,
-                                                         float* out)
+__attribute__((target("avx2,fma"))) void blockMaximaAvx2(const float* p, std::size_t blocks, const float* c, float* out)
 {
     const __m256 cx = _mm256_set1_ps(c[0]), cy = _mm256_set1_ps(c[1]), cz = _mm256_set1_ps(c[2]);
     for (std::size_t b = 0; b < blocks; ++b) {
@@ -82,8 +108,7 @@ bool hasAvx2()
 #endif
 
 // Calls visit(blockIndex, blockMax) for every block, whole blocks in groups through the vector kernel.
-template <typename Visit>
-void forEachBlockMax(std::span<const float> xyz, const ScanCenter& center, Visit&& visit)
+template <typename Visit> void forEachBlockMax(std::span<const float> xyz, const ScanCenter& center, Visit&& visit)
 {
     const std::size_t n = xyz.size() / 3;
     const std::size_t whole = n / kBlock;
@@ -170,6 +195,25 @@ double farthestAbove(std::span<const float> xyz, const ScanCenter& center, float
         }
     });
     return best;
+}
+
+std::size_t countOutside(std::span<const float> xyz, const float* lo, const float* hi)
+{
+    const std::size_t n = xyz.size() / 3;
+    const float* p = xyz.data();
+    std::size_t outside = 0, i = 0;
+#if RIGSCOPE_SCAN_X86
+    if (hasAvx2()) {
+        outside = countOutsideAvx2(p, n / 8, lo, hi);
+        i = n / 8 * 8;
+    }
+#endif
+    for (; i < n; ++i) {
+        const float x = p[3 * i], y = p[3 * i + 1], z = p[3 * i + 2];
+        // Non-short-circuit ors keep the loop free of branches.
+        outside += std::size_t((x < lo[0]) | (x > hi[0]) | (y < lo[1]) | (y > hi[1]) | (z < lo[2]) | (z > hi[2]));
+    }
+    return outside;
 }
 
 double farthestPoint(std::span<const float> xyz, const ScanCenter& center, std::uint32_t& index)

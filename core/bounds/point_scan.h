@@ -5,15 +5,16 @@
 // others are measured again in double. With AVX2 (chosen at run time) eight points are deinterleaved and
 // measured per step. Internal to core/bounds.
 
+#include <cstddef>
 #include <cstdint>
 #include <span>
 
 namespace rigscope::detail {
 
 struct ScanCenter {
-    double c[3];    // the centre, absolute coordinates
-    float cf[3];    // the centre rounded to float (what the float pass measures from)
-    double offset;  // |cf - c|
+    double c[3];   // the centre, absolute coordinates
+    float cf[3];   // the centre rounded to float (what the float pass measures from)
+    double offset; // |cf - c|
 };
 
 ScanCenter makeScanCenter(double x, double y, double z);
@@ -31,6 +32,9 @@ float farthestThreshold(float maxFloat2, const ScanCenter& center);
 // Among the points whose block's float maximum exceeds `threshold`, the one farthest from c, measured in
 // double: returns its squared distance and sets `index`; -1 when every block is at or below the threshold.
 double farthestAbove(std::span<const float> xyz, const ScanCenter& center, float threshold, std::uint32_t& index);
+
+// Points with a coordinate below lo[k] or above hi[k] (an empty box, lo > hi, has every point outside).
+std::size_t countOutside(std::span<const float> xyz, const float* lo, const float* hi);
 
 // The exactly farthest point from c (squared distance, -1 for no points).
 double farthestPoint(std::span<const float> xyz, const ScanCenter& center, std::uint32_t& index);

@@ -74,15 +74,8 @@ float fractionOutside(std::span<const float> xyz, const Aabb& box)
     const std::size_t n = xyz.size() / 3;
     if (n == 0)
         return 0.0f;
-    std::size_t outside = 0;
-    const float* p = xyz.data();
-    for (std::size_t i = 0; i < n; ++i) {
-        const float x = p[3 * i], y = p[3 * i + 1], z = p[3 * i + 2];
-        // Non-short-circuit ors keep the loop free of branches.
-        outside += std::size_t((x < box.min.x) | (x > box.max.x) | (y < box.min.y) | (y > box.max.y) |
-                               (z < box.min.z) | (z > box.max.z));
-    }
-    return float(double(outside) / double(n));
+    const float lo[3] = {box.min.x, box.min.y, box.min.z}, hi[3] = {box.max.x, box.max.y, box.max.z};
+    return float(double(detail::countOutside(xyz, lo, hi)) / double(n));
 }
 
 namespace {
@@ -106,7 +99,8 @@ bool absorbFrame(std::span<const float> xyz, std::vector<float>& points, Sphere&
         const double best = detail::farthestAbove(xyz, center, detail::insideThreshold(r2, center), bestIndex);
         if (n == 0 || (!sphere.isEmpty() && best <= r2))
             return changed;
-        points.insert(points.end(), xyz.begin() + 3 * std::ptrdiff_t(bestIndex), xyz.begin() + 3 * std::ptrdiff_t(bestIndex) + 3);
+        points.insert(points.end(), xyz.begin() + 3 * std::ptrdiff_t(bestIndex),
+                      xyz.begin() + 3 * std::ptrdiff_t(bestIndex) + 3);
         sphere = computeMinimalSphere(points);
         changed = true;
     }
@@ -114,58 +108,25 @@ bool absorbFrame(std::span<const float> xyz, std::vector<float>& points, Sphere&
 
 } // namespace
 
-namespace {
-
-// The points of a frame that may lie outside the ball of radius `inner` around the frame sphere's centre
-// (every other point is provably inside it), appended to `shell`.
-void appendShell(std::span<const float> xyz, const Sphere& frame, double inner, std::vector<float>& shell)
-{
-    const detail::ScanCenter center = detail::makeScanCenter(frame.center.x, frame.center.y, frame.center.z);
-    const float threshold = detail::insideThreshold(inner * inner, center);
-    for (std::size_t i = 0; i + 2 < xyz.size(); i += 3) {
-        const float dx = xyz[i] - center.cf[0], dy = xyz[i + 1] - center.cf[1], dz = xyz[i + 2] - center.cf[2];
-        if (dx * dx + dy * dy + dz * dz > threshold)
-            shell.insert(shell.end(), {xyz[i], xyz[i + 1], xyz[i + 2]});
-    }
-}
-
-} // namespace
-
 ClipBounds computeClipBounds(SkinnedBoundsEvaluator& evaluator, const Clip* clip, std::span<const float> times)
 {
-    // Frames are kept as their sphere plus their "shell", the vertices beyond kInner of its radius: once the
-    // clip sphere holds the inner ball, only the shell needs checking, so frames are seldom skinned twice.
-    constexpr double kInner = 0.9;
     ClipBounds result;
     result.frames.reserve(times.size());
     std::vector<float> points; // the clip sphere's working set: vertices that were once outside it
-    std::vector<float> shells;
-    std::vector<std::size_t> shellBegin{0};
     for (float t : times) {
         const FrameBounds frame = evaluator.evaluate(clip, t);
         result.frames.push_back(frame);
         result.box.extend(frame.box);
         if (result.sphere.isEmpty() || !sphereInside(frame.sphere, result.sphere))
             absorbFrame(evaluator.positions(), points, result.sphere);
-        appendShell(evaluator.positions(), frame.sphere, kInner * double(frame.sphere.radius), shells);
-        shellBegin.push_back(shells.size());
     }
     // The sphere grew after some frames were absorbed and may have moved off their far points: check every
-    // frame that is not inside by its own sphere again, until one round changes nothing.
+    // frame that is not inside by its own sphere again, point by point, until one round changes nothing.
     for (bool changed = true; changed;) {
         changed = false;
-        for (std::size_t f = 0; f < result.frames.size(); ++f) {
-            const FrameBounds& frame = result.frames[f];
+        for (const FrameBounds& frame : result.frames) {
             if (sphereInside(frame.sphere, result.sphere))
                 continue;
-            Sphere inner = frame.sphere;
-            inner.radius = float(kInner * double(frame.sphere.radius));
-            inner.radius = std::nextafter(inner.radius, std::numeric_limits<float>::infinity());
-            if (sphereInside(inner, result.sphere)) {
-                const std::span<const float> shell(shells.data() + shellBegin[f], shellBegin[f + 1] - shellBegin[f]);
-                changed = absorbFrame(shell, points, result.sphere) || changed;
-                continue;
-            }
             evaluator.evaluate(clip, frame.time);
             ++result.reskinnedFrames;
             changed = absorbFrame(evaluator.positions(), points, result.sphere) || changed;

@@ -21,9 +21,9 @@
 namespace rigscope {
 
 struct FrameBounds {
-    float time = 0.0f;           // seconds into the clip (0 for the rest pose)
-    Aabb box;                    // world units
-    Sphere sphere;               // exact minimal sphere, world units
+    float time = 0.0f;            // seconds into the clip (0 for the rest pose)
+    Aabb box;                     // world units
+    Sphere sphere;                // exact minimal sphere, world units
     float outsideBindPose = 0.0f; // fraction [0, 1] of the vertices outside the bind-pose box
 };
 
@@ -64,7 +64,7 @@ private:
     std::vector<int> m_selection;
     std::vector<std::size_t> m_offsets; // first float of each selected mesh in m_positions
     std::vector<Transform> m_local;
-    const Clip* m_cursorClip = nullptr;  // the clip m_cursors belong to
+    const Clip* m_cursorClip = nullptr;   // the clip m_cursors belong to
     std::vector<std::uint32_t> m_cursors; // playback cursors, one per channel of m_cursorClip
     std::vector<glm::mat4> m_world;
     std::vector<JointMatrix4x3> m_joints;
@@ -86,10 +86,8 @@ struct ClipBounds {
 
 // Evaluates `times` of `clip` (null: the rest pose, one frame per time) and the clip bounds. The sphere is
 // exact over the union of the sampled frames' vertices: it is grown frame by frame from the points that
-// fall outside it; then every frame whose own sphere sticks out of the result is checked again, by the
-// vertices kept from it that lie beyond 90% of its sphere's radius when the result holds the rest of its
-// sphere, else by skinning it again, until no point is outside. Keeps those vertices (a few percent of a
-// frame, typically) for the duration of the call.
+// fall outside it, then every frame whose own sphere sticks out of the result is skinned again and checked
+// point by point, until no point is outside.
 ClipBounds computeClipBounds(SkinnedBoundsEvaluator& evaluator, const Clip* clip, std::span<const float> times);
 
 // Every key time of every channel of the clip, sorted, duplicates removed.

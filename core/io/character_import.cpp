@@ -199,6 +199,8 @@ struct Importer {
         out.joints.resize(vertices);
         out.weights.resize(vertices);
         std::uint32_t unweighted = 0;
+        std::uint32_t offUnitSum = 0; // vertices whose file weights do not sum to 1 (the spec requires it)
+        float worstSum = 1.0f;
         std::vector<std::pair<float, std::uint32_t>> influences(static_cast<std::size_t>(4 * sets));
         for (std::size_t v = 0; v < vertices; ++v) {
             std::size_t nonZero = 0;
@@ -208,6 +210,16 @@ struct Importer {
                     influences[std::size_t(s * 4 + k)] = {w, joints[std::size_t(s)][v * 4 + std::size_t(k)]};
                     nonZero += w > 0.0f ? 1 : 0;
                 }
+            float fileSum = 0.0f;
+            for (const auto& influence : influences)
+                fileSum += influence.first;
+            // The validator's tolerance is a few ulps per weight; normalized u8 weights round to 1/255 steps,
+            // so anything within 1% is exporter rounding rather than a rig problem worth a warning.
+            if (fileSum > 0.0f && std::abs(fileSum - 1.0f) > 0.01f) {
+                ++offUnitSum;
+                if (std::abs(fileSum - 1.0f) > std::abs(worstSum - 1.0f))
+                    worstSum = fileSum;
+            }
             if (sets > 1) {
                 // Non-zero influences first in file order, so a vertex that fits in 4 keeps its layout;
                 // past 4, the largest weights win (ties keep file order: deterministic).
@@ -238,6 +250,10 @@ struct Importer {
                                  " vertices have more than 4 influences; kept the 4 largest, renormalised");
         if (unweighted > 0)
             c.warnings.push_back(place + ": " + std::to_string(unweighted) + " vertices have all weights zero");
+        if (offUnitSum > 0)
+            c.warnings.push_back(place + ": " + std::to_string(offUnitSum) +
+                                 " vertices have weights that do not sum to 1 (worst sum " + std::to_string(worstSum) +
+                                 "); renormalised");
         return {};
     }
 

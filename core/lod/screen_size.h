@@ -14,9 +14,9 @@
 namespace rigscope {
 
 struct ScreenSize {
-    double areaPixels = 0.0;  // area of the projected sphere in pixels (the whole outline, also off screen)
+    double areaPixels = 0.0;    // area of the projected sphere in pixels (the whole outline, also off screen)
     bool reachesBehind = false; // the sphere reaches the camera plane or behind the near plane (perspective):
-                               // its outline is unbounded or clipped; it is always ticked
+                                // its outline is unbounded or clipped; it is always ticked
 };
 
 // The exact projected area. Perspective: the outline of a sphere is the ellipse where its tangent cone

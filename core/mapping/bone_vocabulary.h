@@ -19,6 +19,8 @@
 //    L_Collar, L_Shoulder (the UPPER ARM), L_Elbow, L_Wrist (the hand); LHipJoint helpers.
 //  - MMD (Japanese): 左肩 shoulder, 左腕 arm, 左ひじ elbow, 左手首 wrist, 左足 leg (the thigh), 左ひざ knee,
 //    左足首 ankle, 上半身 upper body, 下半身 lower body, センター centre, 捩 twist, ＩＫ.
+//  - 3ds Max CAT: Ribcage (chest), LArmCollarbone, LArm1/LArm2, LArmPalm (the HAND), LLegAnkle (foot),
+//    LLegDigit11 (a TOE; LArmDigit11 is a finger): palm and digit are helpers unless the name says their limb.
 // Because of those traps, a word gives graded evidence for several roles; the smart mapper lets the
 // skeleton's structure and rest pose decide between them.
 

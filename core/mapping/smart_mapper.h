@@ -17,7 +17,8 @@
 //     parent sitting at the same place when that parent has no other branch (3ds Max Biped's Pelvis above
 //     Spine); a name saying hips decides between those. Spine/chest rule, whatever the number S of
 //     segments between hips and the bone the arms hang from (the branch bone B): chest = B, spine = the
-//     segment just above the hips (or the lowest one whose name says spine/abdomen); S = 1: spine = B and
+//     segment just above the hips (or the lowest one whose name says spine/abdomen), passing over segments
+//     that sit on the hips, turn back down or carry no weights (offset-and-return pairs); S = 1: spine = B and
 //     there is no chest; S >= 3: the middle segments stay unmapped. Neck = the first bone of B's upward
 //     branch named neck, else the first one at or above the shoulder line; head = the bone where that branch
 //     ends or splits again (eyes, jaw, hair), stepping back over a facial root that does not rise above it
@@ -29,7 +30,8 @@
 //     clavicle (shorter than 3/4 of the upper arm) precedes the upper arm, bones coinciding with their child
 //     skipped. Legs, thigh shin [foot [toe]]: thigh / shin about 1.05, straight knee, the thigh at the hips'
 //     height and not on the hips or on its own child, the foot low at the bottom of the vertical line (the
-//     ankle), the toe the first bone after it near the floor. Skipped bones (twist segments) cost a little.
+//     ankle), the toe the first bone after it near the floor and at least halfway, horizontally, from the ankle
+//     to the foot's far end (not a subtalar or mid-foot joint). Skipped bones (twist segments) cost a little.
 //  5. Sides: the names' side words when a pair's two subtrees disagree on them; otherwise the rest pose:
 //     up from the feet to the arms' branch, forward from the ankles to the farthest bone of the feet (else the
 //     way the knees bend, else the glTF convention: +Z forward for Y-up, -Y for Z-up), left = up x forward.

@@ -28,16 +28,16 @@ struct JointMatrix4x3 {
 constexpr std::size_t kSkinBlock = 32;
 
 struct SkinnedMeshData {
-    int node = -1;  // the node instancing the mesh
+    int node = -1; // the node instancing the mesh
     int mesh = -1;
     int skin = -1;
-    std::vector<float> positions;        // 3 per vertex, bind shape as in the file
-    std::vector<float> normals;          // 3 per vertex, or empty (when any skinned primitive lacks normals)
-    std::vector<std::uint16_t> joints;   // 4 per vertex (indices into the skin's joints)
-    std::vector<float> weights;          // 4 per vertex, decreasing, summing to 1 as imported
-    std::vector<std::uint32_t> indices;  // triangle list into the concatenated vertices (triangle primitives only)
+    std::vector<float> positions;       // 3 per vertex, bind shape as in the file
+    std::vector<float> normals;         // 3 per vertex, or empty (when any skinned primitive lacks normals)
+    std::vector<std::uint16_t> joints;  // 4 per vertex (indices into the skin's joints)
+    std::vector<float> weights;         // 4 per vertex, decreasing, summing to 1 as imported
+    std::vector<std::uint32_t> indices; // triangle list into the concatenated vertices (triangle primitives only)
     std::vector<std::uint8_t> blockInfluences; // per block of kSkinBlock vertices: its largest influence count (1-4)
-    std::uint16_t jointCount = 0;        // skin.joints.size(): the size of the joint matrix span to pass
+    std::uint16_t jointCount = 0;              // skin.joints.size(): the size of the joint matrix span to pass
 
     std::size_t vertexCount() const { return positions.size() / 3; }
 };

@@ -69,8 +69,7 @@ void skinRangePortable(const KernelArgs& a, std::size_t begin, std::size_t end, 
     }
 }
 
-template <bool WithNormals>
-Aabb skinPortable(const SkinnedMeshData& mesh, const KernelArgs& a)
+template <bool WithNormals> Aabb skinPortable(const SkinnedMeshData& mesh, const KernelArgs& a)
 {
     float lo[3] = {std::numeric_limits<float>::max(), std::numeric_limits<float>::max(),
                    std::numeric_limits<float>::max()};
@@ -192,8 +191,8 @@ bool detectAvx2()
 KernelArgs makeArgs(const SkinnedMeshData& mesh, std::span<const JointMatrix4x3> jointMatrices,
                     std::span<float> outPositions, std::span<float> outNormals)
 {
-    return KernelArgs{mesh.positions.data(), mesh.normals.data(), mesh.joints.data(), mesh.weights.data(),
-                      &jointMatrices[0].rows[0][0], outPositions.data(), outNormals.data(), mesh.vertexCount()};
+    return KernelArgs{mesh.positions.data(),        mesh.normals.data(), mesh.joints.data(), mesh.weights.data(),
+                      &jointMatrices[0].rows[0][0], outPositions.data(), outNormals.data(),  mesh.vertexCount()};
 }
 
 void checkArguments(const SkinnedMeshData& mesh, std::span<const JointMatrix4x3> jointMatrices,
@@ -201,7 +200,8 @@ void checkArguments(const SkinnedMeshData& mesh, std::span<const JointMatrix4x3>
 {
     assert(jointMatrices.size() >= mesh.jointCount);
     assert(outPositions.size() == mesh.positions.size());
-    assert(outNormals.empty() || (outNormals.size() == mesh.positions.size() && mesh.normals.size() == outNormals.size()));
+    assert(outNormals.empty() ||
+           (outNormals.size() == mesh.positions.size() && mesh.normals.size() == outNormals.size()));
     assert(mesh.joints.size() == 4 * mesh.vertexCount() && mesh.weights.size() == 4 * mesh.vertexCount());
     assert(mesh.blockInfluences.size() == (mesh.vertexCount() + kSkinBlock - 1) / kSkinBlock);
     (void)mesh;

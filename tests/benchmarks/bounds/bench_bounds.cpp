@@ -80,8 +80,7 @@ void sphereCold(benchmark::State& state, Frames& f)
     reportVertices(state, f);
 }
 
-template <int Kind>
-void approximation(benchmark::State& state, Frames& f)
+template <int Kind> void approximation(benchmark::State& state, Frames& f)
 {
     std::size_t i = 0;
     for (auto _ : state) {

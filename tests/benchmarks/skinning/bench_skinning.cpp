@@ -54,8 +54,7 @@ Prepared& randomRig()
     return p;
 }
 
-template <bool Portable>
-void skin(benchmark::State& state, Prepared& p, bool normals)
+template <bool Portable> void skin(benchmark::State& state, Prepared& p, bool normals)
 {
     const SkinnedMeshData& mesh = p.meshes[0];
     std::vector<float> out(mesh.positions.size());

@@ -50,9 +50,9 @@ QByteArray skinnedFixture(bool withSkin = true)
     if (withSkin) {
         tinygltf::Skin skin;
         skin.joints = {root, child};
-        skin.inverseBindMatrices =
-            b.addFloats({1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, -1, 0, 1},
-                        TINYGLTF_TYPE_MAT4);
+        skin.inverseBindMatrices = b.addFloats(
+            {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, -1, 0, 1},
+            TINYGLTF_TYPE_MAT4);
         m.skins.push_back(skin);
         m.nodes[std::size_t(body)].skin = 0;
     }

@@ -139,7 +139,8 @@ private Q_SLOTS:
             QVERIFY2(std::abs(sphere.radius - radius) <= 1e-5 * scale,
                      qPrintable(QStringLiteral("radius %1, expected %2").arg(sphere.radius).arg(radius)));
         if (!center.isEmpty())
-            QVERIFY(glm::length(glm::dvec3(sphere.center) - glm::dvec3(center[0], center[1], center[2])) <= 1e-5 * scale);
+            QVERIFY(glm::length(glm::dvec3(sphere.center) - glm::dvec3(center[0], center[1], center[2])) <=
+                    1e-5 * scale);
         if (points.size() / 3 <= 60)
             QVERIFY(std::abs(sphere.radius - test::bruteForceMinimalRadius(points)) <= 1e-5 * scale);
 
@@ -194,10 +195,15 @@ private Q_SLOTS:
                     while (glm::length(q) > 1.0);
                     break;
                 case 2: q = glm::dvec3(normal(random), normal(random), normal(random)); break;
-                case 3: q = glm::dvec3(double(i % 3), 0.0, double(i % 2)) + 0.01 * glm::dvec3(u(random), u(random), u(random)); break;
+                case 3:
+                    q = glm::dvec3(double(i % 3), 0.0, double(i % 2)) +
+                        0.01 * glm::dvec3(u(random), u(random), u(random));
+                    break;
                 case 4: q = glm::dvec3(u(random), u(random), 0.0); break;
                 case 5: q = glm::normalize(glm::dvec3(normal(random), normal(random), normal(random)) + 1e-9); break;
-                default: q = glm::dvec3(std::round(3 * u(random)), std::round(3 * u(random)), std::round(3 * u(random))); break;
+                default:
+                    q = glm::dvec3(std::round(3 * u(random)), std::round(3 * u(random)), std::round(3 * u(random)));
+                    break;
                 }
                 q = q * scale + offset;
                 add(p, q.x, q.y, q.z);
@@ -309,7 +315,8 @@ private Q_SLOTS:
         const Sphere loose = incrementalGrowSphere(ball);
         const Sphere exact = computeMinimalSphere(ball);
         QVERIFY(test::checkContainment(ball, loose).empty());
-        QVERIFY2(loose.radius > exact.radius * 1.01f, qPrintable(QStringLiteral("%1 vs %2").arg(loose.radius).arg(exact.radius)));
+        QVERIFY2(loose.radius > exact.radius * 1.01f,
+                 qPrintable(QStringLiteral("%1 vs %2").arg(loose.radius).arg(exact.radius)));
     }
 
     void enclosing_data()
@@ -325,8 +332,8 @@ private Q_SLOTS:
                                       << QVector<double>{1, 2, 3, 4};
         QTest::newRow("nested") << QVector<double>{0, 0, 0, 5} << QVector<double>{1, 0, 0, 2}
                                 << QVector<double>{0, 0, 0, 5};
-        QTest::newRow("nested other way") << QVector<double>{1, 0, 0, 2} << QVector<double>{0, 0, 0, 5}
-                                          << QVector<double>{0, 0, 0, 5};
+        QTest::newRow("nested other way")
+            << QVector<double>{1, 0, 0, 2} << QVector<double>{0, 0, 0, 5} << QVector<double>{0, 0, 0, 5};
         QTest::newRow("equal") << QVector<double>{1, 1, 1, 1} << QVector<double>{1, 1, 1, 1}
                                << QVector<double>{1, 1, 1, 1};
         QTest::newRow("apart") << QVector<double>{0, 0, 0, 1} << QVector<double>{4, 0, 0, 1}

@@ -58,8 +58,8 @@ private Q_SLOTS:
             QCOMPARE(frame.box.min, box.min);
             QCOMPARE(frame.box.max, box.max);
             QVERIFY(test::checkContainment(evaluator.positions(), frame.sphere).empty());
-            const std::string support = test::checkSupport(evaluator.positions(), frame.sphere,
-                                                           evaluator.sphereContext().supportIndices());
+            const std::string support =
+                test::checkSupport(evaluator.positions(), frame.sphere, evaluator.sphereContext().supportIndices());
             QVERIFY2(support.empty(), support.c_str());
             const double fraction = double(countOutside(evaluator.positions(), evaluator.bindPose().box)) / 1400.0;
             QVERIFY(std::abs(frame.outsideBindPose - fraction) < 1e-6);

@@ -38,6 +38,27 @@ private:
     }
 
 private Q_SLOTS:
+    // Weights that do not sum to 1 (RobotExpressive's hands reach 1.755) are renormalised, and said so.
+    void weightsNotSummingToOneWarn()
+    {
+        FixtureBuilder builder;
+        buildFixture(builder);
+        tinygltf::Model& m = builder.model();
+        const tinygltf::Accessor& a = m.accessors[std::size_t(m.meshes[0].primitives[0].attributes.at("WEIGHTS_0"))];
+        const tinygltf::BufferView& view = m.bufferViews[std::size_t(a.bufferView)];
+        float* w = reinterpret_cast<float*>(m.buffers[0].data.data() + view.byteOffset + a.byteOffset);
+        for (int k = 0; k < 4; ++k)
+            w[k] *= 1.5f; // vertex 0 now sums to 1.5
+        Result<Character> c = loadBytes(QStringLiteral("overweight.glb"), builder.toGlb());
+        QVERIFY2(c.ok(), c.ok() ? "" : c.error().toString().c_str());
+        QCOMPARE(c->warnings.size(), std::size_t(1));
+        const QString warning = QString::fromStdString(c->warnings[0]);
+        QVERIFY2(warning.contains(QLatin1String("1 vertices have weights that do not sum to 1 (worst sum 1.5")),
+                 qPrintable(warning));
+        const glm::vec4 w0 = c->meshes[0].primitives[0].weights[0];
+        QVERIFY(near(w0.x + w0.y + w0.z + w0.w, 1.0f, 1e-5f));
+    }
+
     void accessorVariants_data()
     {
         QTest::addColumn<FixtureSpec>("spec");

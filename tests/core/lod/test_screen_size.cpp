@@ -103,8 +103,8 @@ private Q_SLOTS:
                  qPrintable(QStringLiteral("%1 vs %2").arg(size.areaPixels).arg(integrated)));
         // Far from the camera the circle is low by cos^3 of the angle.
         if (radius / distance < 0.1) {
-            const double circle = circleApproximationArea(sphereAt(c, float(radius)), glm::mat4(1.0f), projection,
-                                                          {1000, 1000});
+            const double circle =
+                circleApproximationArea(sphereAt(c, float(radius)), glm::mat4(1.0f), projection, {1000, 1000});
             const double ratio = circle / size.areaPixels;
             QVERIFY2(std::abs(ratio - std::pow(std::cos(a), 3.0)) < 0.01, qPrintable(QString::number(ratio)));
         }
@@ -191,8 +191,8 @@ private Q_SLOTS:
             << QVector<bool>{true, true, false, false, false, true, true, false, true, false};
         QTest::newRow("no hysteresis") << 10.0 << 0.0 << QVector<double>{9, 10, 9.99, 10}
                                        << QVector<bool>{false, true, false, true};
-        QTest::newRow("large hysteresis") << 10.0 << 1.0 << QVector<double>{5, 15, 19.9, 20, 10}
-                                          << QVector<bool>{false, false, false, true, true};
+        QTest::newRow("large hysteresis")
+            << 10.0 << 1.0 << QVector<double>{5, 15, 19.9, 20, 10} << QVector<bool>{false, false, false, true, true};
     }
     void hysteresis()
     {

@@ -156,6 +156,11 @@ private Q_SLOTS:
         QTest::newRow("glued finger") << "lefthandindex1" << true << none;
         QTest::newRow("glued spring") << "Ponytail_02" << true << none;
         QTest::newRow("forearm is not an ear") << "forearm_r" << false << roleIndex(BoneRole::Forearm);
+        QTest::newRow("cat arm palm is the hand") << "BaseHumanLArmPalm" << false << roleIndex(BoneRole::Hand);
+        QTest::newRow("cat leg digit is a toe") << "BaseHumanLLegDigit11" << false << roleIndex(BoneRole::Toe);
+        QTest::newRow("cat arm digit is a finger") << "BaseHumanLArmDigit11" << true << roleIndex(BoneRole::UpperArm);
+        QTest::newRow("palm without its limb") << "DEF-palm.01.L" << true << none;
+        QTest::newRow("hand palm") << "LeftHandPalm" << true << roleIndex(BoneRole::Hand);
         QTest::newRow("anonymous") << "Bone.001" << false << none;
         QTest::newRow("joint12") << "joint12" << false << none;
     }

@@ -199,6 +199,30 @@ private Q_SLOTS:
         QTest::newRow("weighted sword") << "simple_no_clavicle"
                                         << "Sword"
                                         << "";
+        QTest::newRow("CAT palm is the hand") << "max_cat"
+                                              << "BaseHumanLArmPalm"
+                                              << "hand-left";
+        QTest::newRow("CAT leg digit is the toe") << "max_cat"
+                                                  << "BaseHumanRLegDigit11"
+                                                  << "toe-right";
+        QTest::newRow("SL offset helper is not the spine") << "second_life_bento"
+                                                           << "mSpine1"
+                                                           << "";
+        QTest::newRow("SL mTorso is the spine") << "second_life_bento"
+                                                << "mTorso"
+                                                << "spine";
+        QTest::newRow("SL mFoot is the toe") << "second_life_bento"
+                                             << "mFootLeft"
+                                             << "toe-left";
+        QTest::newRow("SL hind limb") << "second_life_bento"
+                                      << "mHindLimb1Left"
+                                      << "";
+        QTest::newRow("OpenXR subtalar is not the toe") << "openxr_meta_body"
+                                                        << "LeftFootSubtalar"
+                                                        << "";
+        QTest::newRow("OpenXR foot ball is the toe") << "openxr_meta_body"
+                                                     << "RightFootBall"
+                                                     << "toe-right";
         QTest::newRow("pole") << "simple_no_clavicle"
                               << "Pole_Knee.L"
                               << "";

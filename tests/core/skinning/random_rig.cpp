@@ -77,9 +77,9 @@ Character makeRandomCharacter(const RandomRigOptions& options)
                 primitive.positions.emplace_back(random.uniform(-1, 1), random.uniform(-1, 1) + m,
                                                  random.uniform(-1, 1));
                 if (options.withNormals)
-                    primitive.normals.push_back(glm::normalize(
-                        glm::vec3(random.uniform(-1, 1), random.uniform(-1, 1), random.uniform(-1, 1)) +
-                        glm::vec3(0.0f, 0.0f, 0.01f)));
+                    primitive.normals.push_back(
+                        glm::normalize(glm::vec3(random.uniform(-1, 1), random.uniform(-1, 1), random.uniform(-1, 1)) +
+                                       glm::vec3(0.0f, 0.0f, 0.01f)));
                 glm::u16vec4 joints;
                 glm::vec4 weights(0.0f);
                 const int used = random.integer(1, 4);
@@ -98,8 +98,8 @@ Character makeRandomCharacter(const RandomRigOptions& options)
                 primitive.weights.push_back(weights);
             }
             for (int v = 0; v + 2 < options.vertexCount; v += 3)
-                primitive.indices.insert(primitive.indices.end(), {std::uint32_t(v), std::uint32_t(v + 1),
-                                                                   std::uint32_t(v + 2)});
+                primitive.indices.insert(primitive.indices.end(),
+                                         {std::uint32_t(v), std::uint32_t(v + 1), std::uint32_t(v + 2)});
             mesh.primitives.push_back(std::move(primitive));
         }
         c.meshes.push_back(std::move(mesh));

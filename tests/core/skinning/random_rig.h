@@ -12,13 +12,13 @@ namespace rigscope::test {
 
 struct RandomRigOptions {
     std::uint32_t seed = 1;
-    int vertexCount = 1000;   // per primitive
+    int vertexCount = 1000; // per primitive
     int jointCount = 20;
     int primitiveCount = 1;
-    int meshCount = 1;        // skinned mesh nodes, all sharing the skin
+    int meshCount = 1; // skinned mesh nodes, all sharing the skin
     bool withNormals = true;
     bool withClip = true;
-    int keyCount = 5;         // keys per channel of the clip, over 1 second
+    int keyCount = 5; // keys per channel of the clip, over 1 second
 };
 
 Character makeRandomCharacter(const RandomRigOptions& options);

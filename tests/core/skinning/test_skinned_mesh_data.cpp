@@ -71,7 +71,8 @@ private Q_SLOTS:
             mesh.positions.insert(mesh.positions.end(), {0.0f, 0.0f, 0.0f});
             mesh.joints.insert(mesh.joints.end(), {0, 0, 0, 0});
             const bool three = v == kSkinBlock + 5;
-            mesh.weights.insert(mesh.weights.end(), {three ? 0.5f : 1.0f, three ? 0.3f : 0.0f, three ? 0.2f : 0.0f, 0.0f});
+            mesh.weights.insert(mesh.weights.end(),
+                                {three ? 0.5f : 1.0f, three ? 0.3f : 0.0f, three ? 0.2f : 0.0f, 0.0f});
         }
         updateBlockInfluences(mesh);
         QCOMPARE(mesh.blockInfluences, (std::vector<std::uint8_t>{1, 3}));

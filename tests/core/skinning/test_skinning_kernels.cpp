@@ -122,8 +122,8 @@ private Q_SLOTS:
         QTest::newRow("three primitives") << 6 << 1001 << 40 << 3 << true;
         QTest::newRow("no normals") << 7 << 2500 << 30 << 1 << false;
         for (int seed = 10; seed < 30; ++seed)
-            QTest::newRow(qPrintable(QStringLiteral("seed %1").arg(seed))) << seed << 200 + 37 * seed << 1 + seed
-                                                                          << 1 + seed % 3 << (seed % 2 == 0);
+            QTest::newRow(qPrintable(QStringLiteral("seed %1").arg(seed)))
+                << seed << 200 + 37 * seed << 1 + seed << 1 + seed % 3 << (seed % 2 == 0);
     }
     void randomRigs()
     {

@@ -6,9 +6,9 @@ hips, one chest = the torso bone the neck and clavicles hang from; a single tors
 written from public documentation of its convention (joint lists of the SDK or the avatar specification).
 """
 
-import math
+import os
 
-from generate_rigs import Rig, SIDES, spine_points, neck_points
+from generate_rigs import HERE, Rig, SIDES, spine_points, neck_points
 
 
 def roblox_r15():
@@ -340,11 +340,102 @@ def spanish_rig():
     return r
 
 
+def azure_kinect():
+    r = Rig("azure_kinect", "Azure Kinect body tracking (PELVIS, SPINE_NAVAL, SPINE_CHEST, CLAVICLE_LEFT, SHOULDER_LEFT = "
+            "upper arm, WRIST_LEFT = hand, HAND/HANDTIP/THUMB points, FOOT_LEFT = toe; no mesh)", 1.75, "T", "yup-z",
+            weights=False)
+    r.add("PELVIS", None, r.v(0, 0.53, 0), "hips")
+    r.add("SPINE_NAVAL", "PELVIS", r.v(0, 0.62, -0.01), "spine")
+    r.add("SPINE_CHEST", "SPINE_NAVAL", r.v(0, 0.745, -0.01), "chest")
+    r.add("NECK", "SPINE_CHEST", r.v(0, 0.835, 0), "neck")
+    r.add("HEAD", "NECK", r.v(0, 0.9, 0.01), "head")
+    r.add("NOSE", "HEAD", r.v(0, 0.92, 0.07))
+    for s, L, side in SIDES:
+        S = "LEFT" if s > 0 else "RIGHT"
+        r.add("EYE_" + S, "HEAD", r.v(s * 0.03, 0.93, 0.06))
+        r.add("EAR_" + S, "HEAD", r.v(s * 0.07, 0.92, 0.0))
+    for s, L, side in SIDES:
+        S = "LEFT" if s > 0 else "RIGHT"
+        r.add("CLAVICLE_" + S, "SPINE_CHEST", r.v(s * 0.02, 0.8, 0), "shoulder-" + side)
+        r.add("SHOULDER_" + S, "CLAVICLE_" + S, r.arm_point(s, 0), "upper-arm-" + side)
+        r.add("ELBOW_" + S, "SHOULDER_" + S, r.arm_point(s, 0.165), "forearm-" + side)
+        r.add("WRIST_" + S, "ELBOW_" + S, r.arm_point(s, 0.315), "hand-" + side)
+        r.add("HAND_" + S, "WRIST_" + S, r.arm_point(s, 0.35))
+        r.add("HANDTIP_" + S, "HAND_" + S, r.arm_point(s, 0.41))
+        w = r.pos["WRIST_" + S]
+        r.add("THUMB_" + S, "WRIST_" + S, (w[0] + s * 0.03 * r.h, w[1], w[2] + 0.035 * r.h))
+        r.add("HIP_" + S, "PELVIS", r.leg_point(s, "socket"), "thigh-" + side)
+        r.add("KNEE_" + S, "HIP_" + S, r.leg_point(s, "knee"), "shin-" + side)
+        r.add("ANKLE_" + S, "KNEE_" + S, r.leg_point(s, "ankle"), "foot-" + side)
+        r.add("FOOT_" + S, "ANKLE_" + S, r.leg_point(s, "ball"), "toe-" + side)
+    return r
+
+
+def source2_citizen():
+    r = Rig("source2_citizen", "Source 2 / Half-Life: Alyx style (pelvis, spine_0..3, arm_upper_L, arm_lower_L, "
+            "leg_upper_L, leg_lower_L, ankle_L, ball_L, *_twist, weapon_hand_R; inches, Z-up)", 72.0, "A", "zup-y")
+    r.add("pelvis", None, r.v(0, 0.53, 0), "hips")
+    prev = "pelvis"
+    for i, y in enumerate((0.58, 0.64, 0.69, 0.745)):
+        prev = r.add("spine_%d" % i, prev, r.v(0, y, -0.005), "spine" if i == 0 else ("chest" if i == 3 else "-"))
+    r.add("neck_0", "spine_3", r.v(0, 0.835, 0), "neck")
+    r.add("head", "neck_0", r.v(0, 0.89, 0.01), "head")
+    for s, L, side in SIDES:
+        r.add("clavicle_" + L, "spine_3", r.v(s * 0.02, 0.8, 0.01), "shoulder-" + side)
+        r.add("arm_upper_" + L, "clavicle_" + L, r.arm_point(s, 0), "upper-arm-" + side)
+        r.add("arm_upper_%s_twist0" % L, "arm_upper_" + L, r.arm_point(s, 0.05))
+        r.add("arm_upper_%s_twist1" % L, "arm_upper_" + L, r.arm_point(s, 0.11))
+        r.add("arm_lower_" + L, "arm_upper_" + L, r.arm_point(s, 0.165), "forearm-" + side)
+        r.add("arm_lower_%s_twist0" % L, "arm_lower_" + L, r.arm_point(s, 0.22))
+        r.add("arm_lower_%s_twist1" % L, "arm_lower_" + L, r.arm_point(s, 0.27))
+        r.add("hand_" + L, "arm_lower_" + L, r.arm_point(s, 0.315), "hand-" + side)
+        r.fingers(s, "hand_" + L, lambda f, k: "finger_%s_%d_%s" % (f, k - 1, L), nub=True)
+        r.add("leg_upper_" + L, "pelvis", r.leg_point(s, "socket"), "thigh-" + side)
+        r.add("leg_upper_%s_twist0" % L, "leg_upper_" + L, r.lerp(r.leg_point(s, "socket"), r.leg_point(s, "knee"), 0.4))
+        r.add("leg_lower_" + L, "leg_upper_" + L, r.leg_point(s, "knee"), "shin-" + side)
+        r.add("ankle_" + L, "leg_lower_" + L, r.leg_point(s, "ankle"), "foot-" + side)
+        r.add("ball_" + L, "ankle_" + L, r.leg_point(s, "ball"), "toe-" + side)
+    r.add("weapon_hand_R", "hand_R", r.arm_point(-1, 0.35), "-", False)
+    return r
+
+
+def chinese_names():
+    r = Rig("chinese_names", "Chinese-named rig (骨盆 脊柱 胸 颈 头, 左/右 锁骨 上臂 前臂 手 大腿 小腿 脚 脚趾, 手指)",
+            1.65, "A", "yup+z")
+    r.add("根", None, r.v(0, 0, 0), "-", False)
+    r.add("骨盆", "根", r.v(0, 0.53, 0), "hips")
+    r.add("脊柱", "骨盆", r.v(0, 0.6, 0), "spine")
+    r.add("脊柱2", "脊柱", r.v(0, 0.67, 0))
+    r.add("胸", "脊柱2", r.v(0, 0.745, 0), "chest")
+    r.add("颈", "胸", r.v(0, 0.835, 0), "neck")
+    r.add("头", "颈", r.v(0, 0.89, 0), "head")
+    r.add("头顶", "头", r.v(0, 1.0, 0), "-", False)
+    for s, L, side in SIDES:
+        x = "左" if s > 0 else "右"
+        r.add(x + "眼", "头", r.v(s * 0.03, 0.93, 0.06))
+        r.add(x + "锁骨", "胸", r.v(s * 0.02, 0.8, 0.0), "shoulder-" + side)
+        r.add(x + "上臂", x + "锁骨", r.arm_point(s, 0), "upper-arm-" + side)
+        r.add(x + "前臂", x + "上臂", r.arm_point(s, 0.165), "forearm-" + side)
+        r.add(x + "手", x + "前臂", r.arm_point(s, 0.315), "hand-" + side)
+        fn = {"thumb": "拇指", "index": "食指", "middle": "中指", "ring": "无名指", "pinky": "小指"}
+        r.fingers(s, x + "手", lambda f, k: "%s%s%d" % (x, fn[f], k))
+        r.add(x + "大腿", "骨盆", r.leg_point(s, "socket"), "thigh-" + side)
+        r.add(x + "小腿", x + "大腿", r.leg_point(s, "knee"), "shin-" + side)
+        r.add(x + "脚", x + "小腿", r.leg_point(s, "ankle"), "foot-" + side)
+        r.add(x + "脚趾", x + "脚", r.leg_point(s, "ball"), "toe-" + side)
+    return r
+
+
 ALL = [roblox_r15, second_life, xsens_mvn, arkit_body, openxr_meta_body, metahuman, daz_genesis9, cat_rig,
-       spanish_rig]
+       spanish_rig, azure_kinect, source2_citizen, chinese_names]
 
 if __name__ == "__main__":
     for make in ALL:
         rig = make()
         rig.write()
+        path = os.path.join(HERE, rig.key + ".rig")
+        with open(path, encoding="utf-8") as f:
+            text = f.read().replace("# Generated by generate_rigs.py", "# Generated by generate_heldout_rigs.py", 1)
+        with open(path, "w", encoding="utf-8") as f:
+            f.write(text)
         print("wrote", rig.key, len(rig.bones), "bones")
