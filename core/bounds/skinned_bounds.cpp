@@ -30,11 +30,20 @@ SkinnedBoundsEvaluator::SkinnedBoundsEvaluator(const Character& character, std::
     m_positions.resize(floats);
     m_meshBoxes.resize(m_selection.size());
 
-    // Bind pose: where skinning puts the vertices when every joint sits at its bind transform (the inverse
-    // of its inverse bind matrix): the stored positions, already in world space by the glTF skinning rule.
+    // Bind pose: the stored positions placed by the instancing node's rest world matrix.
+    m_pose.restPose(m_local);
+    m_pose.computeWorldMatrices(m_local, m_world);
     for (std::size_t s = 0; s < m_selection.size(); ++s) {
-        const std::vector<float>& stored = m_meshes[m_selection[s]].positions;
-        std::copy(stored.begin(), stored.end(), m_positions.begin() + std::ptrdiff_t(m_offsets[s]));
+        const SkinnedMeshData& mesh = m_meshes[m_selection[s]];
+        const glm::mat4& world = m_world[mesh.node];
+        float* out = m_positions.data() + m_offsets[s];
+        for (std::size_t v = 0; v < mesh.vertexCount(); ++v) {
+            const glm::vec4 p =
+                world * glm::vec4(mesh.positions[3 * v], mesh.positions[3 * v + 1], mesh.positions[3 * v + 2], 1.0f);
+            out[3 * v] = p.x;
+            out[3 * v + 1] = p.y;
+            out[3 * v + 2] = p.z;
+        }
     }
     m_bindPose.box = computeAabb(m_positions);
     MinimalSphereContext cold;

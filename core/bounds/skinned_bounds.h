@@ -3,11 +3,11 @@
 // vertices outside the bind-pose box), the bind-pose bounds engines cull with by default, and clip bounds
 // (one static box and sphere that hold every vertex at every sampled time of a clip).
 //
-// All bounds are in world space. "Bind pose" is the mesh where skinning puts it when every joint sits at
-// its bind transform (jointWorld = inverse(inverseBind), so every skinning matrix is the identity): the
-// POSITION values as stored, which by the glTF rule are already world space (the instancing node's own
-// transform does not apply). It is the volume an engine that computes bounds once from the bind-pose
-// vertices culls with, whatever pose the character is in.
+// All bounds are in world space. "Bind pose" is the mesh as stored in the file (the POSITION bind shape)
+// placed by the rest-pose world matrix of the node that instances it: the volume an engine that never
+// skins its bounds culls with (three.js before r151 culled a SkinnedMesh with its geometry's bounds under
+// the mesh's matrixWorld). For files whose mesh node carries a scale the joints do not (Mixamo exports
+// under an Armature scaled 0.01), that volume is far from the skinned mesh: the fraction outside is 1.
 
 #include "core/animation/pose.h"
 #include "core/bounds/aabb.h"

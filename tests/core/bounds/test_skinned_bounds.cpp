@@ -86,23 +86,24 @@ private Q_SLOTS:
         QVERIFY(std::equal(slice.begin(), slice.end(), second.positions().begin()));
     }
 
-    void bindPoseIsStoredShape()
+    void bindPoseIsStoredShapeUnderNode()
     {
         const Character character = randomCharacter(1);
         SkinnedBoundsEvaluator evaluator(character);
-        // The stored positions, whatever the mesh node's transform (the random rig moves and scales it).
+        // The random rig's mesh node is scaled by 2 and moved by (5, -3, 2) in the root's frame.
         const SkinnedMeshData& mesh = evaluator.meshes()[0];
         const Aabb stored = computeAabb(mesh.positions);
-        QCOMPARE(evaluator.bindPose().box.min, stored.min);
-        QCOMPARE(evaluator.bindPose().box.max, stored.max);
-        QCOMPARE(evaluator.bindPose().sphere.radius, computeMinimalSphere(mesh.positions).radius);
-        // The random rig's inverse binds invert its rest pose: at rest nothing is outside the bind box...
+        const glm::vec3 offset = character.nodes[0].rest.translation + glm::vec3(5.0f, -3.0f, 2.0f);
+        QVERIFY(glm::length(evaluator.bindPose().box.min - (stored.min * 2.0f + offset)) < 1e-4f);
+        QVERIFY(glm::length(evaluator.bindPose().box.max - (stored.max * 2.0f + offset)) < 1e-4f);
+        QVERIFY(std::abs(evaluator.bindPose().sphere.radius - 2.0f * computeMinimalSphere(mesh.positions).radius) <
+                1e-4f);
+        // The rest pose of the random rig gives back the stored shape (inverse binds invert the rest pose),
+        // which lies outside the moved and scaled bind box almost everywhere.
         const FrameBounds rest = evaluator.evaluate(nullptr, 3.0f);
         QCOMPARE(rest.time, 0.0f);
         QVERIFY(glm::length(rest.box.min - stored.min) < 1e-4f);
-        QVERIFY(rest.outsideBindPose < 0.01f);
-        // ...while the animated joints move most vertices out of it.
-        QVERIFY(evaluator.evaluate(&character.clips[0], 0.5f).outsideBindPose > 0.3f);
+        QVERIFY(rest.outsideBindPose > 0.5f);
     }
 
     void clipBoundsAreExactOverFrames()

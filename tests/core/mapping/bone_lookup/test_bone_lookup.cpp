@@ -82,8 +82,12 @@ private Q_SLOTS:
         // Deep enough to overflow a recursive walk's stack; iterative walks do not care.
         Character c;
         int parent = -1;
-        for (int i = 0; i < 200000; ++i)
-            parent = addNode(c, "n" + std::to_string(i), parent);
+        for (int i = 0; i < 200000; ++i) {
+            // Appended rather than `"n" + std::to_string(i)`: GCC 12 at -O3 warns falsely (-Wrestrict) on that.
+            std::string name = std::to_string(i);
+            name.insert(name.begin(), 'n');
+            parent = addNode(c, name, parent);
+        }
         QCOMPARE(findNodeByName(c, "n199999"), 199999);
         const Result<int> missing = findBoneByName(c, "n199999x");
         QVERIFY(!missing.ok());
