@@ -1,5 +1,7 @@
 #include "core/io/structural_validation.h"
 
+#include "core/rig/hierarchy.h"
+
 #include "core/io/accessor_reader.h"
 
 #include <cmath>
@@ -137,23 +139,9 @@ Result<void> checkNodes(const tinygltf::Model& m)
             parent[std::size_t(child)] = int(i);
         }
     }
-    // With one parent per node, a cycle is a parent chain that never reaches a root. Walk each chain once:
-    // 0 = unvisited, 1 = on the current walk, 2 = known to reach a root.
-    std::vector<unsigned char> state(count, 0);
-    std::vector<int> walk;
-    for (std::size_t start = 0; start < count; ++start) {
-        walk.clear();
-        int n = int(start);
-        while (n != -1 && state[std::size_t(n)] == 0) {
-            state[std::size_t(n)] = 1;
-            walk.push_back(n);
-            n = parent[std::size_t(n)];
-        }
-        if (n != -1 && state[std::size_t(n)] == 1)
-            return makeError(at("nodes", std::size_t(n)), "is part of a node cycle");
-        for (int w : walk)
-            state[std::size_t(w)] = 2;
-    }
+    // With one parent per node, a cycle is a parent chain that never reaches a root.
+    if (const int n = findNodeOnParentCycle(count, [&](std::size_t node) { return parent[node]; }); n != -1)
+        return makeError(at("nodes", std::size_t(n)), "is part of a node cycle");
     for (std::size_t s = 0; s < m.scenes.size(); ++s)
         for (std::size_t k = 0; k < m.scenes[s].nodes.size(); ++k)
             if (!requiredIndex(m.scenes[s].nodes[k], count))

@@ -1,5 +1,7 @@
 #include "core/rig/validate.h"
 
+#include "core/rig/hierarchy.h"
+
 #include <algorithm>
 #include <cmath>
 #include <string>
@@ -39,22 +41,9 @@ Result<void> validateNodes(const Character& c)
         if (node.skin != -1 && !inRange(node.skin, c.skins.size()))
             return makeError(at("nodes", i), "skin " + std::to_string(node.skin) + " does not exist");
     }
-    // Parent chains must end at a root; more steps than nodes means a cycle.
-    std::vector<unsigned char> state(count, 0); // 0 unvisited, 1 on this walk, 2 reaches a root
-    std::vector<int> walk;
-    for (std::size_t start = 0; start < count; ++start) {
-        walk.clear();
-        int n = int(start);
-        while (n != -1 && state[std::size_t(n)] == 0) {
-            state[std::size_t(n)] = 1;
-            walk.push_back(n);
-            n = c.nodes[std::size_t(n)].parent;
-        }
-        if (n != -1 && state[std::size_t(n)] == 1)
-            return makeError(at("nodes", std::size_t(n)), "is part of a node cycle");
-        for (int w : walk)
-            state[std::size_t(w)] = 2;
-    }
+    // Parent chains must end at a root.
+    if (const int n = findNodeOnParentCycle(count, [&](std::size_t node) { return c.nodes[node].parent; }); n != -1)
+        return makeError(at("nodes", std::size_t(n)), "is part of a node cycle");
     for (int root : c.sceneRoots)
         if (!inRange(root, count) || c.nodes[std::size_t(root)].parent != -1)
             return makeError("scene", "root " + std::to_string(root) + " is not a root node");
