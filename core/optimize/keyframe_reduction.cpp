@@ -75,12 +75,13 @@ std::size_t meepImpl(float* times, float* values, std::size_t count, std::size_t
     return write + 1;
 }
 
-template <std::size_t FixedComponents>
+// `Cubic` is a template parameter so that the LINEAR/STEP loop carries no CUBICSPLINE tests at all.
+template <std::size_t FixedComponents, bool Cubic>
 std::size_t losslessImpl(float* times, float* values, std::size_t count, std::size_t runtimeComponents,
                          Interpolation interpolation, ReductionCounts& removed)
 {
     const std::size_t c = strideOf<FixedComponents>(runtimeComponents);
-    const bool cubic = interpolation == Interpolation::CubicSpline;
+    constexpr bool cubic = Cubic;
     const std::size_t stride = cubic ? 3 * c : c;
     const std::size_t valueAt = cubic ? c : 0; // offset of the value inside a record
     const std::size_t outAt = 2 * c;           // offset of the out-tangent (CUBICSPLINE)
@@ -116,11 +117,13 @@ std::size_t losslessImpl(float* times, float* values, std::size_t count, std::si
             removed.sameTime += drop;
         } else {
             bool constant = !sameAsNext & equalBefore & ((interpolation == Interpolation::Step) | equalNext);
-            if (constant && cubic) {
-                const float* previous = key - stride;
-                const float* next = key + stride;
-                constant =
-                    allZero(previous + outAt, c) && allZero(key, c) && allZero(key + outAt, c) && allZero(next, c);
+            if constexpr (cubic) {
+                if (constant) {
+                    const float* previous = key - stride;
+                    const float* next = key + stride;
+                    constant =
+                        allZero(previous + outAt, c) && allZero(key, c) && allZero(key + outAt, c) && allZero(next, c);
+                }
             }
             removed.constant += constant;
             drop = constant;
@@ -146,6 +149,15 @@ std::size_t losslessImpl(float* times, float* values, std::size_t count, std::si
     return write + 1;
 }
 
+template <std::size_t FixedComponents>
+std::size_t dispatchCubic(float* times, float* values, std::size_t count, std::size_t components,
+                          Interpolation interpolation, ReductionCounts& removed)
+{
+    if (interpolation == Interpolation::CubicSpline)
+        return losslessImpl<FixedComponents, true>(times, values, count, components, interpolation, removed);
+    return losslessImpl<FixedComponents, false>(times, values, count, components, interpolation, removed);
+}
+
 } // namespace
 
 std::size_t reduceMeep(float* times, float* values, std::size_t count, std::size_t stride, bool smooth,
@@ -167,10 +179,10 @@ std::size_t reduceLossless(float* times, float* values, std::size_t count, std::
     assert(components > 0);
     assert(count == 0 || (times != nullptr && values != nullptr));
     switch (components) {
-    case 1: return losslessImpl<1>(times, values, count, components, interpolation, removed);
-    case 3: return losslessImpl<3>(times, values, count, components, interpolation, removed);
-    case 4: return losslessImpl<4>(times, values, count, components, interpolation, removed);
-    default: return losslessImpl<0>(times, values, count, components, interpolation, removed);
+    case 1: return dispatchCubic<1>(times, values, count, components, interpolation, removed);
+    case 3: return dispatchCubic<3>(times, values, count, components, interpolation, removed);
+    case 4: return dispatchCubic<4>(times, values, count, components, interpolation, removed);
+    default: return dispatchCubic<0>(times, values, count, components, interpolation, removed);
     }
 }
 
