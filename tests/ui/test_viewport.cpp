@@ -11,6 +11,8 @@
 #include "ui/panels/bounds_panel.h"
 #include "ui/viewport/viewport_widget.h"
 
+#include "core/animation/pose.h"
+
 #include <QDir>
 #include <QImage>
 #include <QSet>
@@ -79,6 +81,7 @@ private Q_SLOTS:
     void rendersTheSample();
     void survivesReparenting();
     void screenSizeAndLodFollowTheCamera();
+    void clickSelectsTheJointUnderTheCursor();
 
 private:
     QImage renderFrame(MainWindow& window);
@@ -197,6 +200,56 @@ void TestViewport::screenSizeAndLodFollowTheCamera()
     // Back close: ticked again (past the hysteresis band).
     viewport->frameAll();
     QVERIFY(bounds->lod().ticking);
+}
+
+void TestViewport::clickSelectsTheJointUnderTheCursor()
+{
+    MainWindow window(std::make_unique<test::FakeUserInteraction>());
+    window.document().setCharacter(test::makeUiTestRig(), QStringLiteral("rig.glb"));
+    renderFrame(window);
+    ViewportWidget* viewport = window.viewport();
+
+    // Where each joint is drawn, from the rest pose (the window shows it before any clip is chosen).
+    const Character& character = window.document().character();
+    const PoseEvaluator evaluator(character);
+    std::vector<Transform> local(evaluator.nodeCount());
+    std::vector<glm::mat4> world(evaluator.nodeCount());
+    evaluator.restPose(local);
+    evaluator.computeWorldMatrices(local, world);
+    const glm::mat4 viewProjection = viewport->projectionMatrix() * viewport->viewMatrix();
+    const std::vector<int>& joints = window.document().mappedSkin()->joints;
+    std::vector<QPoint> pixels;
+    for (int node : joints) {
+        const glm::vec4 clip = viewProjection * glm::vec4(glm::vec3(world[std::size_t(node)][3]), 1.0f);
+        const glm::vec2 ndc = glm::vec2(clip) / clip.w;
+        pixels.emplace_back(qRound((ndc.x * 0.5f + 0.5f) * float(viewport->width())),
+                            qRound((0.5f - ndc.y * 0.5f) * float(viewport->height())));
+    }
+    // A joint drawn well apart from every other one, so the expected answer is unambiguous.
+    int target = -1;
+    for (std::size_t j = 0; j < pixels.size() && target < 0; ++j) {
+        bool apart = viewport->rect().contains(pixels[j]);
+        for (std::size_t k = 0; k < pixels.size() && apart; ++k)
+            apart = k == j || (pixels[j] - pixels[k]).manhattanLength() > 40;
+        if (apart)
+            target = int(j);
+    }
+    QVERIFY2(target >= 0, "the test rig has no joint drawn apart from the others");
+
+    QTest::mouseClick(viewport, Qt::LeftButton, {}, pixels[std::size_t(target)] + QPoint(2, -1));
+    QCOMPARE(window.document().selectedJoint(), target);
+
+    // A drag orbits and keeps the selection; a click on empty space clears it.
+    const QPoint start = pixels[std::size_t(target)];
+    QTest::mousePress(viewport, Qt::LeftButton, {}, start);
+    QMouseEvent move(QEvent::MouseMove, QPointF(start + QPoint(60, 0)),
+                     viewport->mapToGlobal(QPointF(start + QPoint(60, 0))), Qt::NoButton, Qt::LeftButton,
+                     Qt::NoModifier);
+    QCoreApplication::sendEvent(viewport, &move);
+    QTest::mouseRelease(viewport, Qt::LeftButton, {}, start + QPoint(60, 0));
+    QCOMPARE(window.document().selectedJoint(), target);
+    QTest::mouseClick(viewport, Qt::LeftButton, {}, QPoint(1, 1));
+    QCOMPARE(window.document().selectedJoint(), -1);
 }
 
 QTEST_MAIN(TestViewport)

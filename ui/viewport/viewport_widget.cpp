@@ -1,5 +1,7 @@
 #include "ui/viewport/viewport_widget.h"
 
+#include "core/picking/joint_picking.h"
+
 #include "ui/animation/character_pose.h"
 #include "ui/document/character_document.h"
 #include "ui/viewport/shaders.h"
@@ -474,6 +476,7 @@ void ViewportWidget::paintGL()
 void ViewportWidget::mousePressEvent(QMouseEvent* event)
 {
     m_lastMouse = event->position().toPoint();
+    m_pressPosition = m_lastMouse;
     const bool shift = event->modifiers() & Qt::ShiftModifier;
     if (event->button() == Qt::MiddleButton || (event->button() == Qt::LeftButton && shift))
         m_drag = Drag::Pan;
@@ -499,8 +502,28 @@ void ViewportWidget::mouseMoveEvent(QMouseEvent* event)
 
 void ViewportWidget::mouseReleaseEvent(QMouseEvent* event)
 {
+    // A left click that did not drag selects the joint under the cursor (or clears the selection).
+    const bool click = m_drag == Drag::Orbit && event->button() == Qt::LeftButton &&
+                       (event->position().toPoint() - m_pressPosition).manhattanLength() <= kClickSlopPx;
     m_drag = Drag::None;
+    if (click)
+        selectJointAt(event->position());
     event->accept();
+}
+
+int ViewportWidget::jointAt(const QPointF& position) const
+{
+    const Skin* skin = m_document.mappedSkin();
+    if (!skin)
+        return -1;
+    const glm::mat4 viewProjection = projectionMatrix() * m_camera.viewMatrix();
+    return pickJoint(skin->joints, m_pose.worldMatrices(), viewProjection, glm::vec2(float(width()), float(height())),
+                     glm::vec2(float(position.x()), float(position.y())), kPickRadiusPx);
+}
+
+void ViewportWidget::selectJointAt(const QPointF& position)
+{
+    m_document.setSelectedJoint(jointAt(position));
 }
 
 void ViewportWidget::wheelEvent(QWheelEvent* event)

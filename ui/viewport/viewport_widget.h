@@ -41,6 +41,9 @@ public:
     const OrbitCamera& camera() const { return m_camera; }
     glm::mat4 viewMatrix() const { return m_camera.viewMatrix(); }
     glm::mat4 projectionMatrix() const;
+    // The joint (index into the mapped skin) drawn under `position` (widget pixels), or -1; what a click selects.
+    int jointAt(const QPointF& position) const;
+    void selectJointAt(const QPointF& position);
 
     // The live bounds (box and exact sphere of this frame) and the bind-pose bounds, from the pose.
     void setBoundsVisible(bool visible);
@@ -69,6 +72,7 @@ protected:
     void mousePressEvent(QMouseEvent* event) override;
     void mouseMoveEvent(QMouseEvent* event) override;
     void mouseReleaseEvent(QMouseEvent* event) override;
+
     void wheelEvent(QWheelEvent* event) override;
     void keyPressEvent(QKeyEvent* event) override;
 
@@ -122,6 +126,9 @@ private:
     std::vector<char> m_isJoint; // per node: a joint of some skin (built with the mesh buffers)
 
     QPoint m_lastMouse;
+    QPoint m_pressPosition;
+    static constexpr int kClickSlopPx = 4;        // a press and release this close is a click, not a drag
+    static constexpr float kPickRadiusPx = 12.0f; // how near a joint's dot a click must land
     enum class Drag { None, Orbit, Pan } m_drag = Drag::None;
 };
 

@@ -1,0 +1,1 @@
+rigscope_add_test(NAME test_picking_joint SOURCES test_joint_picking.cpp)
