@@ -17,6 +17,9 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include <memory>
+#include <utility>
+
 using namespace rigscope;
 using namespace rigscope::ui;
 
@@ -29,6 +32,16 @@ const QByteArray kTinyGltf =
 void editMapping(CharacterDocument& document)
 {
     document.undoStack()->push(new AssignBoneType(document, 10, HumanoidBoneType::ToeLeft));
+}
+
+// A main window showing the UI test rig as "rig.glb", and the fake it asks its questions through.
+std::pair<std::unique_ptr<MainWindow>, test::FakeUserInteraction*> makeWindowWithTestRig()
+{
+    auto fake = std::make_unique<test::FakeUserInteraction>();
+    test::FakeUserInteraction* asked = fake.get();
+    auto window = std::make_unique<MainWindow>(std::move(fake));
+    window->document().setCharacter(test::makeUiTestRig(), QStringLiteral("rig.glb"));
+    return {std::move(window), asked};
 }
 
 } // namespace
@@ -139,10 +152,8 @@ void TestDocument::brokenFileKeepsTheCharacter()
 
 void TestDocument::windowReportsABrokenFileInOneLine()
 {
-    auto fake = std::make_unique<test::FakeUserInteraction>();
-    test::FakeUserInteraction* asked = fake.get();
-    MainWindow window(std::move(fake));
-    window.document().setCharacter(test::makeUiTestRig(), QStringLiteral("rig.glb"));
+    auto [owner, asked] = makeWindowWithTestRig();
+    MainWindow& window = *owner;
     const QString path = m_dir.filePath(QStringLiteral("garbage2.glb"));
     QVERIFY(test::writeFile(path, "garbage"));
     QVERIFY(!window.openFile(path));
@@ -155,10 +166,8 @@ void TestDocument::windowReportsABrokenFileInOneLine()
 
 void TestDocument::guardCancelKeepsEverything()
 {
-    auto fake = std::make_unique<test::FakeUserInteraction>();
-    test::FakeUserInteraction* asked = fake.get();
-    MainWindow window(std::move(fake));
-    window.document().setCharacter(test::makeUiTestRig(), QStringLiteral("rig.glb"));
+    auto [owner, asked] = makeWindowWithTestRig();
+    MainWindow& window = *owner;
     editMapping(window.document());
     asked->unsavedAnswer = UnsavedEditsChoice::Cancel;
     QVERIFY(!window.openFile(m_tiny));
@@ -170,10 +179,8 @@ void TestDocument::guardCancelKeepsEverything()
 
 void TestDocument::guardDiscardOpensTheFile()
 {
-    auto fake = std::make_unique<test::FakeUserInteraction>();
-    test::FakeUserInteraction* asked = fake.get();
-    MainWindow window(std::move(fake));
-    window.document().setCharacter(test::makeUiTestRig(), QStringLiteral("rig.glb"));
+    auto [owner, asked] = makeWindowWithTestRig();
+    MainWindow& window = *owner;
     editMapping(window.document());
     asked->unsavedAnswer = UnsavedEditsChoice::Discard;
     QVERIFY(window.openFile(m_tiny));
@@ -184,10 +191,8 @@ void TestDocument::guardDiscardOpensTheFile()
 
 void TestDocument::guardSaveExportsTheProfileThenOpens()
 {
-    auto fake = std::make_unique<test::FakeUserInteraction>();
-    test::FakeUserInteraction* asked = fake.get();
-    MainWindow window(std::move(fake));
-    window.document().setCharacter(test::makeUiTestRig(), QStringLiteral("rig.glb"));
+    auto [owner, asked] = makeWindowWithTestRig();
+    MainWindow& window = *owner;
     editMapping(window.document());
     asked->unsavedAnswer = UnsavedEditsChoice::Save;
     asked->saveAnswer = m_dir.filePath(QStringLiteral("saved.mapping.json"));
@@ -207,10 +212,8 @@ void TestDocument::guardSaveExportsTheProfileThenOpens()
 
 void TestDocument::guardSaveCancelledKeepsEverything()
 {
-    auto fake = std::make_unique<test::FakeUserInteraction>();
-    test::FakeUserInteraction* asked = fake.get();
-    MainWindow window(std::move(fake));
-    window.document().setCharacter(test::makeUiTestRig(), QStringLiteral("rig.glb"));
+    auto [owner, asked] = makeWindowWithTestRig();
+    MainWindow& window = *owner;
     editMapping(window.document());
     asked->unsavedAnswer = UnsavedEditsChoice::Save;
     asked->saveAnswer.clear(); // the user cancels the file dialog
@@ -222,10 +225,8 @@ void TestDocument::guardSaveCancelledKeepsEverything()
 
 void TestDocument::guardSaveFailingKeepsEverything()
 {
-    auto fake = std::make_unique<test::FakeUserInteraction>();
-    test::FakeUserInteraction* asked = fake.get();
-    MainWindow window(std::move(fake));
-    window.document().setCharacter(test::makeUiTestRig(), QStringLiteral("rig.glb"));
+    auto [owner, asked] = makeWindowWithTestRig();
+    MainWindow& window = *owner;
     editMapping(window.document());
     asked->unsavedAnswer = UnsavedEditsChoice::Save;
     asked->saveAnswer = m_dir.filePath(QStringLiteral("no/such/folder/x.json"));
@@ -238,10 +239,8 @@ void TestDocument::guardSaveFailingKeepsEverything()
 
 void TestDocument::uneditedMappingIsNotAskedAbout()
 {
-    auto fake = std::make_unique<test::FakeUserInteraction>();
-    test::FakeUserInteraction* asked = fake.get();
-    MainWindow window(std::move(fake));
-    window.document().setCharacter(test::makeUiTestRig(), QStringLiteral("rig.glb"));
+    auto [owner, asked] = makeWindowWithTestRig();
+    MainWindow& window = *owner;
     editMapping(window.document());
     window.document().undoStack()->undo(); // back to the state as opened
     QVERIFY(window.openFile(m_tiny));
@@ -250,10 +249,8 @@ void TestDocument::uneditedMappingIsNotAskedAbout()
 
 void TestDocument::closeIsGuarded()
 {
-    auto fake = std::make_unique<test::FakeUserInteraction>();
-    test::FakeUserInteraction* asked = fake.get();
-    MainWindow window(std::move(fake));
-    window.document().setCharacter(test::makeUiTestRig(), QStringLiteral("rig.glb"));
+    auto [owner, asked] = makeWindowWithTestRig();
+    MainWindow& window = *owner;
     editMapping(window.document());
     asked->unsavedAnswer = UnsavedEditsChoice::Cancel;
     QVERIFY(!window.close());
@@ -279,10 +276,8 @@ void TestDocument::recentFilesRemembered()
 
 void TestDocument::malformedProfileIsReported()
 {
-    auto fake = std::make_unique<test::FakeUserInteraction>();
-    test::FakeUserInteraction* asked = fake.get();
-    MainWindow window(std::move(fake));
-    window.document().setCharacter(test::makeUiTestRig(), QStringLiteral("rig.glb"));
+    auto [owner, asked] = makeWindowWithTestRig();
+    MainWindow& window = *owner;
     const QString bad = m_dir.filePath(QStringLiteral("bad.mapping.json"));
     QVERIFY(test::writeFile(bad, "{\"format\": \"rigscope-mapping-profile\", \"version\": 99}"));
     asked->openAnswer = bad;
@@ -294,10 +289,8 @@ void TestDocument::malformedProfileIsReported()
 
 void TestDocument::profileRoundTripThroughTheWindow()
 {
-    auto fake = std::make_unique<test::FakeUserInteraction>();
-    test::FakeUserInteraction* asked = fake.get();
-    MainWindow window(std::move(fake));
-    window.document().setCharacter(test::makeUiTestRig(), QStringLiteral("rig.glb"));
+    auto [owner, asked] = makeWindowWithTestRig();
+    MainWindow& window = *owner;
     editMapping(window.document());
     asked->saveAnswer = m_dir.filePath(QStringLiteral("roundtrip.mapping.json"));
     QVERIFY(window.exportMappingProfile());
