@@ -85,6 +85,27 @@ Result<Span> baseSpan(const tinygltf::Model& model, int index, const ElementLayo
     return Span{*start, stride};
 }
 
+struct SparseViews {
+    const unsigned char* indices;
+    const unsigned char* values;
+};
+
+// The byte ranges of a sparse accessor's indices and values, range-checked against their bufferViews; used
+// by both the structural check and the reader so the two can never disagree.
+Result<SparseViews> sparseViews(const tinygltf::Model& model, const decltype(tinygltf::Accessor::sparse)& sp,
+                                int indexBytes, const ElementLayout& layout, const std::string& place)
+{
+    Result<const unsigned char*> indices = viewRange(model, sp.indices.bufferView, u64(sp.indices.byteOffset),
+                                                     u64(sp.count) * u64(indexBytes), place + ".sparse.indices");
+    if (!indices)
+        return indices.error();
+    Result<const unsigned char*> values = viewRange(model, sp.values.bufferView, u64(sp.values.byteOffset),
+                                                    u64(sp.count) * u64(layout.elementBytes), place + ".sparse.values");
+    if (!values)
+        return values.error();
+    return SparseViews{*indices, *values};
+}
+
 float toFloat(const unsigned char* p, int componentType, bool normalized)
 {
     switch (componentType) {
@@ -167,18 +188,14 @@ Result<std::vector<T>> readAccessor(const tinygltf::Model& model, int index, Con
     if (a.sparse.isSparse) {
         const auto& sp = a.sparse;
         const int indexBytes = componentSize(sp.indices.componentType);
-        Result<const unsigned char*> indices = viewRange(model, sp.indices.bufferView, u64(sp.indices.byteOffset),
-                                                         u64(sp.count) * u64(indexBytes), place + ".sparse.indices");
-        if (!indices)
-            return indices.error();
-        Result<const unsigned char*> values =
-            viewRange(model, sp.values.bufferView, u64(sp.values.byteOffset), u64(sp.count) * u64(layout.elementBytes),
-                      place + ".sparse.values");
-        if (!values)
-            return values.error();
+        Result<SparseViews> views = sparseViews(model, sp, indexBytes, layout, place);
+        if (!views)
+            return views.error();
+        const unsigned char* const indices = views->indices;
+        const unsigned char* const values = views->values;
         u64 previous = 0;
         for (int i = 0; i < sp.count; ++i) {
-            const u64 target = toUint(*indices + std::size_t(i) * std::size_t(indexBytes), sp.indices.componentType);
+            const u64 target = toUint(indices + std::size_t(i) * std::size_t(indexBytes), sp.indices.componentType);
             if (target >= a.count)
                 return makeError(place + ".sparse.indices", "index " + n(target) + " at position " + std::to_string(i) +
                                                                 " is not below the accessor count " + n(a.count));
@@ -186,7 +203,7 @@ Result<std::vector<T>> readAccessor(const tinygltf::Model& model, int index, Con
                 return makeError(place + ".sparse.indices",
                                  "indices are not strictly increasing at position " + std::to_string(i));
             previous = target;
-            readElement(*values + std::size_t(i) * std::size_t(layout.elementBytes),
+            readElement(values + std::size_t(i) * std::size_t(layout.elementBytes),
                         out.data() + target * u64(layout.components));
         }
     }
@@ -271,15 +288,8 @@ Result<void> checkAccessorRanges(const tinygltf::Model& model, int index)
             sp.indices.componentType == TINYGLTF_COMPONENT_TYPE_SHORT)
             return makeError(place + ".sparse.indices",
                              "componentType " + std::to_string(sp.indices.componentType) + " is not unsigned");
-        Result<const unsigned char*> indices = viewRange(model, sp.indices.bufferView, u64(sp.indices.byteOffset),
-                                                         u64(sp.count) * u64(indexBytes), place + ".sparse.indices");
-        if (!indices)
-            return indices.error();
-        Result<const unsigned char*> values =
-            viewRange(model, sp.values.bufferView, u64(sp.values.byteOffset), u64(sp.count) * u64(layout.elementBytes),
-                      place + ".sparse.values");
-        if (!values)
-            return values.error();
+        if (Result<SparseViews> views = sparseViews(model, sp, indexBytes, layout, place); !views)
+            return views.error();
     }
     return {};
 }
