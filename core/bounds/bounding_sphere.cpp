@@ -211,17 +211,22 @@ Sphere computeMinimalSphere(std::span<const float> xyz, const Aabb& box, Minimal
     SupportBall ball;
     MoveToFront<MinimalSphereContext::Entry> mtf{working, ball, kRecursionTolerance * scale2};
     double farthest2 = 0.0;
-    bool converged = false;
-    for (int pivot = 0; pivot < kPivotLimit; ++pivot) {
+    std::uint32_t far = 0;
+    // Solves the ball of the working set, then finds the point farthest outside it. Only points that may lie
+    // outside are measured in double; the rest are provably inside.
+    const auto solveAndScan = [&] {
         ball.clear(scale2);
         mtf.supportCount = 0;
         mtf.run(working.size());
-        // Only points that may lie outside are measured in double; the rest are provably inside.
         const detail::ScanCenter center = detail::makeScanCenter(
             origin[0] + ball.center()[0], origin[1] + ball.center()[1], origin[2] + ball.center()[2]);
-        std::uint32_t far = 0;
+        far = 0;
         farthest2 = detail::farthestAbove(xyz, center, detail::insideThreshold(ball.radius2(), center), far);
         ++context.m_lastScans;
+    };
+    bool converged = false;
+    for (int pivot = 0; pivot < kPivotLimit; ++pivot) {
+        solveAndScan();
         if (farthest2 - ball.radius2() <= kScanTolerance * scale2) {
             converged = true;
             break;
@@ -247,14 +252,7 @@ Sphere computeMinimalSphere(std::span<const float> xyz, const Aabb& box, Minimal
         working.clear();
         for (std::uint32_t i : order)
             working.push_back(entry(i));
-        ball.clear(scale2);
-        mtf.supportCount = 0;
-        mtf.run(working.size());
-        const detail::ScanCenter center = detail::makeScanCenter(
-            origin[0] + ball.center()[0], origin[1] + ball.center()[1], origin[2] + ball.center()[2]);
-        std::uint32_t far = 0;
-        farthest2 = detail::farthestAbove(xyz, center, detail::insideThreshold(ball.radius2(), center), far);
-        ++context.m_lastScans;
+        solveAndScan();
     }
     std::copy(mtf.support, mtf.support + mtf.supportCount, context.m_support);
     context.m_supportCount = mtf.supportCount;
