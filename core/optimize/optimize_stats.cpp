@@ -4,30 +4,33 @@
 
 namespace rigscope {
 
+namespace {
+
+// TrackStats and ReductionTotals name their counts alike; only the track count differs.
+template <typename Counts> void addCounts(ReductionTotals& totals, const Counts& counts)
+{
+    totals.keysBefore += counts.keysBefore;
+    totals.keysAfter += counts.keysAfter;
+    totals.removedSameTime += counts.removedSameTime;
+    totals.removedConstant += counts.removedConstant;
+    totals.removedByTolerance += counts.removedByTolerance;
+    totals.bytesBefore += counts.bytesBefore;
+    totals.bytesAfter += counts.bytesAfter;
+    totals.maxError = std::max(totals.maxError, counts.maxError);
+}
+
+} // namespace
+
 void ReductionTotals::add(const TrackStats& track)
 {
     ++tracks;
-    keysBefore += track.keysBefore;
-    keysAfter += track.keysAfter;
-    removedSameTime += track.removedSameTime;
-    removedConstant += track.removedConstant;
-    removedByTolerance += track.removedByTolerance;
-    bytesBefore += track.bytesBefore;
-    bytesAfter += track.bytesAfter;
-    maxError = std::max(maxError, track.maxError);
+    addCounts(*this, track);
 }
 
 void ReductionTotals::add(const ReductionTotals& other)
 {
     tracks += other.tracks;
-    keysBefore += other.keysBefore;
-    keysAfter += other.keysAfter;
-    removedSameTime += other.removedSameTime;
-    removedConstant += other.removedConstant;
-    removedByTolerance += other.removedByTolerance;
-    bytesBefore += other.bytesBefore;
-    bytesAfter += other.bytesAfter;
-    maxError = std::max(maxError, other.maxError);
+    addCounts(*this, other);
 }
 
 double ReductionTotals::percentKeysSaved() const
