@@ -29,27 +29,10 @@ QString nodeLabel(const TrackStats& track)
                                   : QString::fromStdString(track.nodeName);
 }
 
-QJsonObject toJson(const ReductionTotals& t)
+// The counts TrackStats and ReductionTotals share, under the names the JSON gives them.
+template <typename Counts> QJsonObject countsJson(const Counts& t)
 {
-    return QJsonObject{{QStringLiteral("tracks"), qint64(t.tracks)},
-                       {QStringLiteral("keysBefore"), qint64(t.keysBefore)},
-                       {QStringLiteral("keysAfter"), qint64(t.keysAfter)},
-                       {QStringLiteral("removedSameTime"), qint64(t.removedSameTime)},
-                       {QStringLiteral("removedConstant"), qint64(t.removedConstant)},
-                       {QStringLiteral("removedByTolerance"), qint64(t.removedByTolerance)},
-                       {QStringLiteral("bytesBefore"), qint64(t.bytesBefore)},
-                       {QStringLiteral("bytesAfter"), qint64(t.bytesAfter)},
-                       {QStringLiteral("maxError"), t.maxError},
-                       {QStringLiteral("percentKeysSaved"), t.percentKeysSaved()},
-                       {QStringLiteral("percentSaved"), t.percentBytesSaved()}};
-}
-
-QJsonObject toJson(const TrackStats& t)
-{
-    return QJsonObject{{QStringLiteral("node"), nodeLabel(t)},
-                       {QStringLiteral("path"), QString::fromLatin1(toString(t.path))},
-                       {QStringLiteral("interpolation"), QString::fromLatin1(toString(t.interpolation))},
-                       {QStringLiteral("keysBefore"), qint64(t.keysBefore)},
+    return QJsonObject{{QStringLiteral("keysBefore"), qint64(t.keysBefore)},
                        {QStringLiteral("keysAfter"), qint64(t.keysAfter)},
                        {QStringLiteral("removedSameTime"), qint64(t.removedSameTime)},
                        {QStringLiteral("removedConstant"), qint64(t.removedConstant)},
@@ -57,6 +40,24 @@ QJsonObject toJson(const TrackStats& t)
                        {QStringLiteral("bytesBefore"), qint64(t.bytesBefore)},
                        {QStringLiteral("bytesAfter"), qint64(t.bytesAfter)},
                        {QStringLiteral("maxError"), t.maxError}};
+}
+
+QJsonObject toJson(const ReductionTotals& t)
+{
+    QJsonObject json = countsJson(t);
+    json.insert(QStringLiteral("tracks"), qint64(t.tracks));
+    json.insert(QStringLiteral("percentKeysSaved"), t.percentKeysSaved());
+    json.insert(QStringLiteral("percentSaved"), t.percentBytesSaved());
+    return json;
+}
+
+QJsonObject toJson(const TrackStats& t)
+{
+    QJsonObject json = countsJson(t);
+    json.insert(QStringLiteral("node"), nodeLabel(t));
+    json.insert(QStringLiteral("path"), QString::fromLatin1(toString(t.path)));
+    json.insert(QStringLiteral("interpolation"), QString::fromLatin1(toString(t.interpolation)));
+    return json;
 }
 
 QJsonObject toJson(const FileStats& stats, const QString& file, OptimizeMode mode)
