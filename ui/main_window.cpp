@@ -7,6 +7,7 @@
 #include "ui/animation/animation_controller.h"
 #include "ui/commands/apply_mapping_profile.h"
 #include "ui/document/character_document.h"
+#include "ui/document/document_loader.h"
 #include "ui/document/user_interaction.h"
 #include "ui/panels/animation_panel.h"
 #include "ui/panels/bone_mapping_panel.h"
@@ -26,6 +27,9 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QMimeData>
+#include <QProgressBar>
+#include <QToolButton>
+#include <QElapsedTimer>
 #include <QSettings>
 #include <QStatusBar>
 #include <QUndoStack>
@@ -58,13 +62,57 @@ MainWindow::MainWindow(std::unique_ptr<UserInteraction> interaction, QWidget* pa
         m_interaction = std::make_unique<DialogUserInteraction>(this);
     m_document = new CharacterDocument(this);
     m_animation = new AnimationController(*m_document, this);
-    m_viewport = new ViewportWidget(*m_document, m_animation->pose(), this);
+    m_viewport = new ViewportWidget(*m_document, *m_animation, this);
     setCentralWidget(m_viewport);
-    connect(m_animation, &AnimationController::poseRebuilt, m_viewport, &ViewportWidget::characterReplaced);
-    connect(m_animation, &AnimationController::poseChanged, m_viewport, &ViewportWidget::poseChanged);
+    connect(m_animation, &AnimationController::poseRebuilt, m_viewport, &ViewportWidget::replaceCharacter);
+    connect(m_animation, &AnimationController::poseChanged, m_viewport, &ViewportWidget::showNewFrame);
 
     m_statusLabel = new QLabel(this);
     statusBar()->addWidget(m_statusLabel, 1);
+    m_openProgress = new QProgressBar(this);
+    m_openProgress->setMaximumWidth(180);
+    m_openProgress->setVisible(false);
+    m_cancelOpen = new QToolButton(this);
+    m_cancelOpen->setText(tr("Cancel"));
+    m_cancelOpen->setToolTip(tr("Stop opening this file; the current character stays"));
+    m_cancelOpen->setVisible(false);
+    statusBar()->addPermanentWidget(m_openProgress);
+    statusBar()->addPermanentWidget(m_cancelOpen);
+    m_loader = new DocumentLoader(this);
+    connect(m_cancelOpen, &QToolButton::clicked, this, &MainWindow::cancelOpening);
+    connect(m_loader, &DocumentLoader::progress, this,
+            [this](const QString& path, int stage, int stages, const QString& what) {
+                m_openProgress->setRange(0, stages);
+                m_openProgress->setValue(stage - 1);
+                m_statusLabel->setText(tr("Opening %1: %2…").arg(QFileInfo(path).fileName(), what));
+            });
+    const auto idle = [this] {
+        m_openProgress->setVisible(false);
+        m_cancelOpen->setVisible(false);
+    };
+    connect(m_loader, &DocumentLoader::opened, this,
+            [this, idle](const QString& path, std::shared_ptr<OpenedFile> file) {
+                idle();
+                m_document->adopt(std::move(*file), path);
+                showOpened(path);
+                Q_EMIT fileOpened(path);
+            });
+    connect(m_loader, &DocumentLoader::failed, this, [this, idle](const QString& path, const Error& error) {
+        idle();
+        m_statusLabel->setText(tr("Could not open %1").arg(QFileInfo(path).fileName()));
+        Error named = error;
+        if (named.file.empty())
+            named.file = path.toStdString();
+        m_interaction->showError(tr("Could not open character"), oneLine(named));
+        Q_EMIT fileOpenFailed(path);
+    });
+    connect(m_loader, &DocumentLoader::cancelled, this, [this, idle](const QString& path) {
+        if (m_loader->isBusy())
+            return; // superseded by a newer file, which shows its own progress
+        idle();
+        m_statusLabel->setText(tr("Opening %1 cancelled").arg(QFileInfo(path).fileName()));
+        Q_EMIT fileOpenFailed(path);
+    });
     createDocks();
     createActions();
     connect(m_document, &CharacterDocument::characterChanged, this, &MainWindow::updateTitle);
@@ -181,12 +229,42 @@ bool MainWindow::openFile(const QString& path)
     if (!confirmDropEdits())
         return false;
     m_statusLabel->setText(tr("Opening %1…").arg(QFileInfo(path).fileName()));
-    const Result<void> loaded = m_document->load(path);
-    if (!loaded.ok()) {
-        m_statusLabel->setText(tr("Could not open %1").arg(QFileInfo(path).fileName()));
-        m_interaction->showError(tr("Could not open character"), oneLine(loaded.error()));
-        return false;
+    m_openProgress->setRange(0, 0); // busy until the first stage reports
+    m_openProgress->setVisible(true);
+    m_cancelOpen->setVisible(true);
+    m_loader->open(path);
+    return true;
+}
+
+bool MainWindow::openFileAndWait(const QString& path, int timeoutMs)
+{
+    bool done = false, ok = false;
+    const QMetaObject::Connection opened = connect(this, &MainWindow::fileOpened, this, [&](const QString& p) {
+        if (p == path)
+            done = ok = true;
+    });
+    const QMetaObject::Connection failed = connect(this, &MainWindow::fileOpenFailed, this, [&](const QString& p) {
+        if (p == path)
+            done = true;
+    });
+    if (openFile(path)) {
+        QElapsedTimer clock;
+        clock.start();
+        while (!done && clock.elapsed() < timeoutMs)
+            QCoreApplication::processEvents(QEventLoop::AllEvents | QEventLoop::WaitForMoreEvents, 20);
     }
+    disconnect(opened);
+    disconnect(failed);
+    return ok;
+}
+
+void MainWindow::cancelOpening()
+{
+    m_loader->cancel();
+}
+
+void MainWindow::showOpened(const QString& path)
+{
     addRecentFile(QFileInfo(path).absoluteFilePath());
     const Character& character = m_document->character();
     std::size_t vertices = 0;
@@ -199,7 +277,6 @@ bool MainWindow::openFile(const QString& path)
                                .arg(character.skins.size())
                                .arg(vertices)
                                .arg(character.clips.size()));
-    return true;
 }
 
 bool MainWindow::confirmDropEdits()
@@ -276,13 +353,14 @@ bool MainWindow::writeExtras()
                                  tr("%1: refusing to overwrite the open file; choose another name").arg(path));
         return false;
     }
-    // The document is read again from the file: the character in memory is the rig model, not the file.
-    const Result<GltfDocument> document = readGltfDocument(m_document->filePath().toStdString());
-    if (!document.ok()) {
-        m_interaction->showError(tr("Could not write extras"), oneLine(document.error()));
+    // The file's own document, as opened: everything the extras do not change is written back as it was.
+    const OpenedCharacterPtr opened = m_document->opened();
+    if (!opened || !opened->hasFile()) {
+        m_interaction->showError(tr("Could not write extras"),
+                                 tr("%1: this character was not opened from a glTF file").arg(m_document->filePath()));
         return false;
     }
-    const Result<void> written = writeMappingExtras(*document, m_document->mapping(), path.toStdString());
+    const Result<void> written = writeMappingExtras(opened->file, m_document->mapping(), path.toStdString());
     if (!written.ok()) {
         m_interaction->showError(tr("Could not write extras"), oneLine(written.error()));
         return false;

@@ -3,6 +3,10 @@
 // panels as docks, menus (File, Edit, View, Help), recent files and window layout in QSettings, and files
 // dropped onto the window opened.
 //
+// Opening runs off the GUI thread (DocumentLoader): the status bar shows its progress with a Cancel
+// button, opening another file cancels the first, and the document changes only when a file has opened
+// whole.
+//
 // Saving: the mapping is the only thing the user edits, so "Save" exports it as a mapping profile (.json;
 // see core/profile). The unsaved-edits guard (quit, open another file) offers Save / Discard / Cancel
 // whenever the mapping was edited since the file was opened or last saved. A file that fails to open is
@@ -19,6 +23,8 @@
 class QDockWidget;
 class QLabel;
 class QMenu;
+class QProgressBar;
+class QToolButton;
 
 namespace rigscope::ui {
 
@@ -27,6 +33,7 @@ class AnimationPanel;
 class BoneMappingPanel;
 class BoundsPanel;
 class CharacterDocument;
+class DocumentLoader;
 class OptimizePanel;
 class ViewportWidget;
 
@@ -49,15 +56,24 @@ public:
     static QString fileFilter();
 
 public Q_SLOTS:
-    // Opens `path` after the unsaved-edits guard. True when it is now the open file. On failure the error
-    // is shown and the current character stays.
+    // Starts opening `path` after the unsaved-edits guard (false when the user kept the current one). The
+    // outcome arrives later: fileOpened(), or the error in a message box with the current character kept.
     bool openFile(const QString& path);
+    // openFile() and wait (processing events) until it finished: true when `path` is now the open file.
+    // For tests and the command line's screenshot mode; the GUI never waits.
+    bool openFileAndWait(const QString& path, int timeoutMs = 120000);
+    // Cancels the file being opened, if any.
+    void cancelOpening();
     // The unsaved-edits guard: true when the current mapping may be dropped (not edited, saved, or discarded).
     bool confirmDropEdits();
     // Asks for a file name and exports the mapping profile there. True when written.
     bool exportMappingProfile();
     bool importMappingProfile();
     bool writeExtras();
+
+Q_SIGNALS:
+    void fileOpened(const QString& path);
+    void fileOpenFailed(const QString& path);
 
 protected:
     void closeEvent(QCloseEvent* event) override;
@@ -73,6 +89,7 @@ private:
     void showAbout();
     void restoreLayout();
     void saveLayout();
+    void showOpened(const QString& path);
 
     std::unique_ptr<UserInteraction> m_interaction;
     CharacterDocument* m_document;
@@ -85,6 +102,9 @@ private:
     QMenu* m_recentMenu = nullptr;
     QMenu* m_viewMenu = nullptr;
     QLabel* m_statusLabel = nullptr;
+    DocumentLoader* m_loader = nullptr;
+    QProgressBar* m_openProgress = nullptr;
+    QToolButton* m_cancelOpen = nullptr;
 };
 
 } // namespace rigscope::ui

@@ -12,8 +12,10 @@
 
 #include "app/cli/cli_command.h"
 #include "app/cli/cli_output.h"
-#include "core/bounds/skinned_bounds.h"
+#include "core/animation/sample_times.h"
+#include "core/evaluation/clip_bounds.h"
 #include "core/io/character_import.h"
+#include "core/rig/clip_lookup.h"
 
 #include <QCommandLineParser>
 #include <QJsonArray>
@@ -28,6 +30,7 @@ namespace rigscope::cli {
 namespace {
 
 constexpr qsizetype kMaxSamples = 1000000;
+constexpr int kMaxThreads = 1024;
 
 struct BoundsRequest {
     QString file;
@@ -36,6 +39,7 @@ struct BoundsRequest {
     std::optional<int> samples; // --samples
     std::optional<double> fps;  // --fps
     QString mesh;               // empty: all skinned meshes combined
+    int threads = 0;            // --threads; 0: all hardware threads
     bool json = false;
 };
 
@@ -52,10 +56,12 @@ std::optional<int> parseRequest(const QStringList& arguments, BoundsRequest& req
         "Bounding box, exact minimal sphere and the fraction of vertices outside the bind-pose box of the\n"
         "skinned meshes (world space, combined unless --mesh) per sampled time, plus the clip's bounds\n"
         "(one box and sphere holding every sampled frame) and the bind-pose bounds.\n"
+        "Each sample and the clip bounds also give `character`: every skinned mesh and the rigid meshes the\n"
+        "skeleton carries (what an engine culls as one object).\n"
         "--time, --samples and --fps combine (union of the times, sorted); with --clip and none of them every\n"
         "key time of the clip is sampled; without --clip the rest pose is the only sample.\n"
         "Exit codes: 0 ok, 2 bad usage (also an unknown clip or mesh, a time past the clip's end),\n"
-        "3 unreadable or invalid file, or no skinned mesh in it."));
+        "3 unreadable or invalid file, no skinned mesh in it, or a pose whose vertices are not finite."));
     const QCommandLineOption clip(QStringLiteral("clip"),
                                   QStringLiteral("Clip by name, or by index if no clip has that name."),
                                   QStringLiteral("NAME|INDEX"));
@@ -69,8 +75,12 @@ std::optional<int> parseRequest(const QStringList& arguments, BoundsRequest& req
     const QCommandLineOption mesh(QStringLiteral("mesh"),
                                   QStringLiteral("Only the skinned mesh with this mesh or node name."),
                                   QStringLiteral("NAME"));
+    const QCommandLineOption threads(QStringLiteral("threads"),
+                                     QStringLiteral("Worker threads over the frames (default: all cores); the "
+                                                    "results are identical for any count."),
+                                     QStringLiteral("N"));
     const QCommandLineOption json(QStringLiteral("json"), QStringLiteral("Write JSON instead of text."));
-    parser.addOptions({clip, time, samples, fps, mesh, json});
+    parser.addOptions({clip, time, samples, fps, mesh, threads, json});
     parser.addPositionalArgument(QStringLiteral("FILE"), QStringLiteral("The glTF 2.0 character (.glb or .gltf)."));
     const int parsed = parseArguments(parser, QStringLiteral("bounds"), arguments);
     if (parsed >= 0)
@@ -126,27 +136,28 @@ std::optional<int> parseRequest(const QStringList& arguments, BoundsRequest& req
         printError(QStringLiteral("bounds: --mesh needs a name"));
         return ExitUsage;
     }
+    if (parser.isSet(threads)) {
+        bool ok = false;
+        const int n = parser.value(threads).toInt(&ok);
+        if (!ok || n < 1 || n > kMaxThreads) {
+            printError(QStringLiteral("bounds: --threads '%1' is not a count from 1 to %2")
+                           .arg(parser.value(threads))
+                           .arg(kMaxThreads));
+            return ExitUsage;
+        }
+        request.threads = n;
+    }
     request.json = parser.isSet(json);
     return std::nullopt;
 }
 
-int findClip(const Character& character, const QString& wanted, const QString& file)
+int findClipOrReport(const Character& character, const QString& wanted, const QString& file)
 {
-    for (std::size_t i = 0; i < character.clips.size(); ++i)
-        if (QString::fromStdString(character.clips[i].name) == wanted)
-            return int(i);
-    bool isIndex = false;
-    const int index = wanted.toInt(&isIndex);
-    if (isIndex && index >= 0 && std::size_t(index) < character.clips.size())
-        return index;
-    QStringList choices;
-    for (std::size_t i = 0; i < character.clips.size(); ++i)
-        choices << QStringLiteral("%1 '%2'").arg(i).arg(QString::fromStdString(character.clips[i].name));
-    printError(QStringLiteral("%1: no clip '%2' (%3)")
-                   .arg(fileLabel(file), wanted,
-                        choices.isEmpty() ? QStringLiteral("the file has no clips")
-                                          : QStringLiteral("clips: ") + choices.join(QStringLiteral(", "))));
-    return -1;
+    const int index = findClip(character, wanted.toStdString());
+    if (index < 0)
+        printError(QStringLiteral("%1: no clip '%2' (%3)")
+                       .arg(fileLabel(file), wanted, QString::fromStdString(describeClips(character))));
+    return index;
 }
 
 // Indices into buildSkinnedMeshData order whose node or mesh is called `wanted`; empty after an error.
@@ -225,7 +236,7 @@ int runBounds(const QStringList& arguments)
 
     const Clip* clip = nullptr;
     if (!request.clip.isEmpty()) {
-        const int index = findClip(character, request.clip, request.file);
+        const int index = findClipOrReport(character, request.clip, request.file);
         if (index < 0)
             return ExitUsage;
         clip = &character.clips[std::size_t(index)];
@@ -271,24 +282,48 @@ int runBounds(const QStringList& arguments)
         times.erase(std::unique(times.begin(), times.end()), times.end());
     }
 
-    const std::vector<SkinnedMeshData> meshData = buildSkinnedMeshData(character);
+    const CharacterEvaluation evaluation(character);
+    const std::vector<SkinnedMeshData>& meshData = evaluation.skinnedMeshes();
     const std::optional<std::vector<int>> selection = findMeshes(character, meshData, request.mesh, request.file);
     if (!selection)
         return ExitUsage;
-    SkinnedBoundsEvaluator evaluator(character, *selection);
-    const ClipBounds bounds = computeClipBounds(evaluator, clip, times);
+    FrameEvaluatorOptions frameOptions;
+    frameOptions.selection = *selection;
+    const FrameEvaluator evaluator(evaluation, frameOptions);
+    ClipBoundsOptions clipOptions;
+    clipOptions.threads = request.threads;
+    const ClipBounds bounds = computeClipBounds(evaluation, frameOptions, clip, times, clipOptions);
+    if (!bounds.finite) {
+        const auto bad = std::find_if(bounds.frames.begin(), bounds.frames.end(),
+                                      [](const FrameBounds& frame) { return !frame.finite; });
+        printError(
+            QStringLiteral("%1: %2 at t=%3 s: skinned or attached vertices are not finite (a position, joint "
+                           "transform or key overflows); no bounds can be given")
+                .arg(fileLabel(request.file), clip ? QStringLiteral("clip '%1'").arg(QString::fromStdString(clip->name))
+                                                   : QStringLiteral("rest pose"))
+                .arg(double(bad->time)));
+        return ExitInvalidInput;
+    }
 
     if (request.json) {
         QJsonArray samples;
         for (const FrameBounds& frame : bounds.frames)
-            samples.append(QJsonObject{{QStringLiteral("time"), double(frame.time)},
-                                       {QStringLiteral("aabb"), toJson(frame.box)},
-                                       {QStringLiteral("sphere"), toJson(frame.sphere)},
-                                       {QStringLiteral("outsideBindPose"), double(frame.outsideBindPose)}});
+            samples.append(
+                QJsonObject{{QStringLiteral("time"), double(frame.time)},
+                            {QStringLiteral("aabb"), toJson(frame.box)},
+                            {QStringLiteral("sphere"), toJson(frame.sphere)},
+                            {QStringLiteral("outsideBindPose"), double(frame.outsideBindPose)},
+                            {QStringLiteral("character"), toJson(frame.character.box, frame.character.sphere)}});
         QJsonObject root{{QStringLiteral("file"), request.file},
                          {QStringLiteral("clip"), clip ? QJsonValue(QString::fromStdString(clip->name)) : QJsonValue()},
                          {QStringLiteral("samples"), samples},
-                         {QStringLiteral("clipBounds"), toJson(bounds.box, bounds.sphere)},
+                         {QStringLiteral("clipBounds"),
+                          [&] {
+                              QJsonObject clipBounds = toJson(bounds.box, bounds.sphere);
+                              clipBounds.insert(QStringLiteral("character"),
+                                                toJson(bounds.character.box, bounds.character.sphere));
+                              return clipBounds;
+                          }()},
                          {QStringLiteral("bindPose"), toJson(evaluator.bindPose().box, evaluator.bindPose().sphere)}};
         printJson(root);
         return ExitOk;
@@ -303,13 +338,15 @@ int runBounds(const QStringList& arguments)
                       .arg(bounds.frames.size() == 1 ? "" : "s")
                       .arg(selection->empty() ? meshData.size() : selection->size())
                       .arg((selection->empty() ? meshData.size() : selection->size()) == 1 ? "" : "es")
-                      .arg(evaluator.vertexCount());
+                      .arg(evaluator.selectedVertexCount());
     for (const FrameBounds& frame : bounds.frames)
-        out += QStringLiteral("t=%1 s: %2, %3% outside the bind-pose box\n")
+        out += QStringLiteral("t=%1 s: %2, %3% outside the bind-pose box\n    character: %4\n")
                    .arg(double(frame.time), 0, 'g', 7)
                    .arg(text(frame.box, frame.sphere))
-                   .arg(100.0 * frame.outsideBindPose, 0, 'f', 2);
-    out += QStringLiteral("clip bounds: %1\n").arg(text(bounds.box, bounds.sphere));
+                   .arg(100.0 * frame.outsideBindPose, 0, 'f', 2)
+                   .arg(text(frame.character.box, frame.character.sphere));
+    out += QStringLiteral("clip bounds: %1\n    character: %2\n")
+               .arg(text(bounds.box, bounds.sphere), text(bounds.character.box, bounds.character.sphere));
     out += QStringLiteral("bind pose: %1\n").arg(text(evaluator.bindPose().box, evaluator.bindPose().sphere));
     printOut(out);
     return ExitOk;

@@ -1,17 +1,72 @@
-// rigscope [FILE]: opens FILE, or the bundled sample character when no file is given.
+// rigscope [FILE] [--clip NAME|INDEX] [--time T] [--screenshot OUT.png]: opens FILE (or the bundled sample
+// character), poses the clip at the time, and with --screenshot writes the whole window to OUT.png once
+// everything is drawn and exits: 0 written, 1 the picture could not be written, 2 bad usage (also an
+// unknown clip or a time past its end), 3 the file could not be opened. Each error is one line on stderr.
 
+#include "core/rig/clip_lookup.h"
+#include "ui/animation/animation_controller.h"
+#include "ui/document/character_document.h"
+#include "ui/document/user_interaction.h"
 #include "ui/main_window.h"
 #include "ui/sample_character.h"
+#include "ui/window_screenshot.h"
 
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QStatusBar>
 #include <QSurfaceFormat>
 
+#include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <optional>
 
 namespace {
+
+// Screenshot runs answer no questions: errors go to stderr as one line, edits are never pending.
+class ConsoleUserInteraction final : public rigscope::ui::UserInteraction {
+public:
+    rigscope::ui::UnsavedEditsChoice askUnsavedEdits(const QString&) override
+    {
+        return rigscope::ui::UnsavedEditsChoice::Discard;
+    }
+    void showError(const QString&, const QString& message) override
+    {
+        std::fprintf(stderr, "rigscope: %s\n", qPrintable(message));
+    }
+    QString askOpenFileName(const QString&, const QString&, const QString&) override { return {}; }
+    QString askSaveFileName(const QString&, const QString&, const QString&) override { return {}; }
+};
+
+struct PoseRequest {
+    QString clip;               // empty: the rest pose
+    std::optional<double> time; // seconds
+};
+
+// Applies --clip/--time to the opened character; false (after one line on stderr) when they do not fit it.
+bool applyPose(rigscope::ui::MainWindow& window, const QString& file, const PoseRequest& pose)
+{
+    if (pose.clip.isEmpty())
+        return true;
+    const rigscope::Character& character = window.document().character();
+    const int clip = rigscope::findClip(character, pose.clip.toStdString());
+    if (clip < 0) {
+        std::fprintf(stderr, "rigscope: %s: no clip '%s' (%s)\n", qPrintable(file), qPrintable(pose.clip),
+                     rigscope::describeClips(character).c_str());
+        return false;
+    }
+    window.animation().setClip(clip);
+    if (pose.time) {
+        const double duration = double(character.clips[std::size_t(clip)].duration());
+        if (*pose.time > duration) {
+            std::fprintf(stderr, "rigscope: %s: --time %g is past the end of clip '%s' (duration %g s)\n",
+                         qPrintable(file), *pose.time, character.clips[std::size_t(clip)].name.c_str(), duration);
+            return false;
+        }
+        window.animation().setTime(float(*pose.time));
+    }
+    return true;
+}
 
 void describeArguments(QCommandLineParser& parser)
 {
@@ -22,6 +77,13 @@ void describeArguments(QCommandLineParser& parser)
     parser.addPositionalArgument(QStringLiteral("file"),
                                  QStringLiteral("A .gltf or .glb character (default: the bundled sample)."),
                                  QStringLiteral("[FILE]"));
+    parser.addOption(
+        {QStringLiteral("clip"), QStringLiteral("Pose this clip (name, or index)."), QStringLiteral("NAME|INDEX")});
+    parser.addOption(
+        {QStringLiteral("time"), QStringLiteral("At T seconds into the clip (needs --clip)."), QStringLiteral("T")});
+    parser.addOption({QStringLiteral("screenshot"),
+                      QStringLiteral("Write the whole window to OUT.png once everything is drawn, then exit."),
+                      QStringLiteral("OUT.png")});
 }
 
 // --help and --version must work without a display, so they are answered before QApplication exists.
@@ -68,16 +130,67 @@ int main(int argc, char* argv[])
         std::fputs("rigscope: expected at most one FILE\n", stderr);
         return 2;
     }
+    PoseRequest pose;
+    pose.clip = parser.value(QStringLiteral("clip"));
+    if (parser.isSet(QStringLiteral("clip")) && pose.clip.isEmpty()) {
+        std::fputs("rigscope: --clip needs a name or an index\n", stderr);
+        return 2;
+    }
+    if (parser.isSet(QStringLiteral("time"))) {
+        bool ok = false;
+        const double t = parser.value(QStringLiteral("time")).toDouble(&ok);
+        if (!ok || !std::isfinite(t) || t < 0.0) {
+            std::fprintf(stderr, "rigscope: --time '%s' is not a time in seconds >= 0\n",
+                         qPrintable(parser.value(QStringLiteral("time"))));
+            return 2;
+        }
+        if (pose.clip.isEmpty()) {
+            std::fputs("rigscope: --time needs --clip\n", stderr);
+            return 2;
+        }
+        pose.time = t;
+    }
+    const QString screenshot = parser.value(QStringLiteral("screenshot"));
+    if (parser.isSet(QStringLiteral("screenshot")) && screenshot.isEmpty()) {
+        std::fputs("rigscope: --screenshot needs a file name\n", stderr);
+        return 2;
+    }
 
-    rigscope::ui::MainWindow window;
-    window.show();
     const QString file = parser.positionalArguments().isEmpty()
                              ? rigscope::ui::findSampleCharacter(QApplication::applicationDirPath(),
                                                                  QStringLiteral(RIGSCOPE_SAMPLE_CHARACTER))
                              : parser.positionalArguments().constFirst();
-    if (!file.isEmpty())
-        window.openFile(file); // a failure is shown in a message box naming the file; the window stays open
-    else
+    if (!screenshot.isEmpty()) {
+        rigscope::ui::MainWindow window(std::make_unique<ConsoleUserInteraction>());
+        window.resize(1440, 900);
+        window.show();
+        if (file.isEmpty()) {
+            std::fputs("rigscope: no FILE given and no bundled sample found\n", stderr);
+            return 3;
+        }
+        if (!window.openFileAndWait(file))
+            return 3; // the loader's error was printed as one line
+        if (!applyPose(window, file, pose))
+            return 2;
+        const rigscope::Result<void> written = rigscope::ui::saveWindowScreenshot(window, screenshot);
+        if (!written.ok()) {
+            std::fprintf(stderr, "rigscope: %s\n", written.error().toString().c_str());
+            return 1;
+        }
+        return 0;
+    }
+
+    rigscope::ui::MainWindow window;
+    window.show();
+    if (!file.isEmpty()) {
+        // The pose is applied once the file has opened (off the GUI thread); a failure is shown in a
+        // message box naming the file and the window stays open.
+        QObject::connect(
+            &window, &rigscope::ui::MainWindow::fileOpened, &window,
+            [&window, pose](const QString& path) { applyPose(window, path, pose); }, Qt::SingleShotConnection);
+        window.openFile(file);
+    } else {
         window.statusBar()->showMessage(QStringLiteral("No bundled sample found: open a character with File > Open."));
+    }
     return app.exec();
 }

@@ -3,7 +3,9 @@
 
 #include <glm/glm.hpp>
 
+#include <cmath>
 #include <limits>
+#include <span>
 
 namespace rigscope {
 
@@ -25,5 +27,16 @@ struct Aabb {
     glm::vec3 center() const { return (min + max) * 0.5f; }
     glm::vec3 size() const { return max - min; }
 };
+
+// True when the box is non-empty and every coordinate of its corners is finite. A NaN coordinate never
+// extends a box (min/max ignore it), so callers that must reject NaN check the points' own finiteness too.
+inline bool isFinite(const Aabb& box)
+{
+    return !box.isEmpty() && std::isfinite(box.min.x) && std::isfinite(box.min.y) && std::isfinite(box.min.z) &&
+           std::isfinite(box.max.x) && std::isfinite(box.max.y) && std::isfinite(box.max.z);
+}
+
+// Fraction [0, 1] of the points (3 floats each) outside `box` (0 for no points).
+float fractionOutside(std::span<const float> xyz, const Aabb& box);
 
 } // namespace rigscope

@@ -166,6 +166,13 @@ Sphere computeMinimalSphere(std::span<const float> xyz, const Aabb& box, Minimal
         context.m_warm = false;
         return {};
     }
+    if (!isFinite(box)) {
+        // Infinite or NaN coordinates have no minimal sphere, and the support-set updates would never settle
+        // on them (every NaN point looks outside forever): report the set as unbounded instead of looping.
+        context.m_supportCount = 0;
+        context.m_warm = false;
+        return unboundedSphere();
+    }
     const glm::dvec3 boxCenter = (glm::dvec3(box.min) + glm::dvec3(box.max)) * 0.5;
     const double origin[3] = {boxCenter.x, boxCenter.y, boxCenter.z};
     const glm::dvec3 half = (glm::dvec3(box.max) - glm::dvec3(box.min)) * 0.5;

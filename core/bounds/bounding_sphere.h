@@ -17,7 +17,9 @@
 
 #include <glm/glm.hpp>
 
+#include <cmath>
 #include <cstdint>
+#include <limits>
 #include <span>
 #include <vector>
 
@@ -28,7 +30,18 @@ struct Sphere {
     float radius = -1.0f; // negative: empty (no points)
 
     bool isEmpty() const { return radius < 0.0f; }
+    // False for the sphere of a point set with an infinite or NaN coordinate (see unboundedSphere()).
+    bool isFinite() const
+    {
+        return std::isfinite(radius) && std::isfinite(center.x) && std::isfinite(center.y) && std::isfinite(center.z);
+    }
 };
+
+// What the sphere functions return for points with a non-finite coordinate: centre 0, radius +infinity.
+inline Sphere unboundedSphere()
+{
+    return Sphere{glm::vec3(0.0f), std::numeric_limits<float>::infinity()};
+}
 
 // The box of the points (empty for no points). xyz.size() must be a multiple of 3.
 Aabb computeAabb(std::span<const float> xyz);
@@ -66,7 +79,8 @@ private:
 };
 
 // The exact minimal bounding sphere of the points. `box` must be the points' box (computeAabb, or the box
-// computeSkinnedVertices returns). Empty sphere for no points; radius 0 for one distinct point.
+// computeSkinnedVertices returns). Empty sphere for no points; radius 0 for one distinct point; the
+// unboundedSphere() when the box is not finite (a point with an infinite or NaN coordinate), at once.
 Sphere computeMinimalSphere(std::span<const float> xyz, const Aabb& box, MinimalSphereContext& context);
 // Convenience: computes the box and uses a fresh context (cold start).
 Sphere computeMinimalSphere(std::span<const float> xyz);

@@ -62,7 +62,7 @@ std::vector<SkinnedMeshData> buildSkinnedMeshData(const Character& character)
         data.node = nodeIndex;
         data.mesh = node.mesh;
         data.skin = node.skin;
-        data.jointCount = static_cast<std::uint16_t>(character.skins[node.skin].joints.size());
+        data.jointCount = character.skins[node.skin].joints.size();
         bool allNormals = true;
         std::size_t vertices = 0;
         for (const Primitive& primitive : mesh.primitives) {

@@ -37,7 +37,9 @@ struct SkinnedMeshData {
     std::vector<float> weights;         // 4 per vertex, decreasing, summing to 1 as imported
     std::vector<std::uint32_t> indices; // triangle list into the concatenated vertices (triangle primitives only)
     std::vector<std::uint8_t> blockInfluences; // per block of kSkinBlock vertices: its largest influence count (1-4)
-    std::uint16_t jointCount = 0;              // skin.joints.size(): the size of the joint matrix span to pass
+    // skin.joints.size(): the size of the joint matrix span to pass. Not 16-bit: a skin may list more joints
+    // than JOINTS_0 can address (65,536 and more), and the span must still hold them all.
+    std::size_t jointCount = 0;
 
     std::size_t vertexCount() const { return positions.size() / 3; }
 };
@@ -54,7 +56,9 @@ std::vector<SkinnedMeshData> buildSkinnedMeshData(const Character& character);
 void buildJointMatrices(const Skin& skin, std::span<const glm::mat4> worldMatrices, std::span<JointMatrix4x3> out);
 
 // Skins every vertex of `mesh` into outPositions (3 floats per vertex). When outNormals is non-empty the
-// normals are skinned too (by the upper 3x3 of the same matrices; renormalised; a zero result stays zero).
+// normals are skinned too, by the inverse transpose of the blended upper 3x3 as the glTF spec asks (so a
+// non-uniformly scaled joint keeps normals perpendicular to the surface), renormalised; a normal whose
+// blended matrix is singular, or whose result is zero, is written as zero.
 // Returns the box of the skinned positions, computed in the same pass (empty for an empty mesh).
 // Preconditions (asserted): jointMatrices.size() >= mesh.jointCount, outPositions.size() == 3 * vertices,
 // outNormals empty or 3 * vertices with mesh.normals present. Uses AVX2/FMA when the CPU has them

@@ -22,6 +22,37 @@ namespace rigscope {
 
 namespace {
 
+// The normal through the inverse transpose of the blended matrix's upper 3x3 (rows a, b, c, each the first
+// three of four floats of `r`): M^-T n = ((b x c).n, (c x a).n, (a x b).n) / det, so the direction is the
+// cofactor product scaled by the sign of the determinant; normalising removes the magnitude. This costs a
+// few more multiplies than the plain 3x3 but keeps normals right under non-uniform and mirrored scales.
+inline void skinNormalInverseTranspose(const float* r, float nx, float ny, float nz, float* out)
+{
+    const float* a = r;
+    const float* b = r + 4;
+    const float* c = r + 8;
+    const float bc[3] = {b[1] * c[2] - b[2] * c[1], b[2] * c[0] - b[0] * c[2], b[0] * c[1] - b[1] * c[0]};
+    const float ca[3] = {c[1] * a[2] - c[2] * a[1], c[2] * a[0] - c[0] * a[2], c[0] * a[1] - c[1] * a[0]};
+    const float ab[3] = {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+    const float det = a[0] * bc[0] + a[1] * bc[1] + a[2] * bc[2];
+    const float n[3] = {bc[0] * nx + bc[1] * ny + bc[2] * nz, ca[0] * nx + ca[1] * ny + ca[2] * nz,
+                        ab[0] * nx + ab[1] * ny + ab[2] * nz};
+    const float length2 = n[0] * n[0] + n[1] * n[1] + n[2] * n[2];
+    const float scale = det != 0.0f && length2 > 0.0f ? std::copysign(1.0f / std::sqrt(length2), det) : 0.0f;
+    out[0] = n[0] * scale;
+    out[1] = n[1] * scale;
+    out[2] = n[2] * scale;
+}
+
+// The kernels' box, made non-finite when any output coordinate was (so isFinite(box) tells the caller).
+Aabb finishBox(const float* lo, const float* hi, float poison)
+{
+    Aabb box;
+    box.min = glm::vec3(lo[0], lo[1], lo[2]) + poison;
+    box.max = glm::vec3(hi[0], hi[1], hi[2]) + poison;
+    return box;
+}
+
 struct KernelArgs {
     const float* positions;
     const float* normals;
@@ -33,8 +64,10 @@ struct KernelArgs {
     std::size_t count;
 };
 
+// `poison` accumulates value * 0 over every output coordinate: it stays 0 while they are finite and becomes
+// NaN (sticky) at the first infinite or NaN one, which min/max alone would hide.
 template <int K, bool WithNormals>
-void skinRangePortable(const KernelArgs& a, std::size_t begin, std::size_t end, float* lo, float* hi)
+void skinRangePortable(const KernelArgs& a, std::size_t begin, std::size_t end, float* lo, float* hi, float& poison)
 {
     for (std::size_t v = begin; v < end; ++v) {
         const std::uint16_t* j = a.joints + 4 * v;
@@ -55,17 +88,11 @@ void skinRangePortable(const KernelArgs& a, std::size_t begin, std::size_t end, 
             out[c] = value;
             lo[c] = value < lo[c] ? value : lo[c];
             hi[c] = value > hi[c] ? value : hi[c];
+            poison += value * 0.0f;
         }
-        if constexpr (WithNormals) {
-            const float nx = a.normals[3 * v], ny = a.normals[3 * v + 1], nz = a.normals[3 * v + 2];
-            float n[3];
-            for (int c = 0; c < 3; ++c)
-                n[c] = r[4 * c] * nx + r[4 * c + 1] * ny + r[4 * c + 2] * nz;
-            const float length2 = n[0] * n[0] + n[1] * n[1] + n[2] * n[2];
-            const float scale = length2 > 0.0f ? 1.0f / std::sqrt(length2) : 0.0f;
-            for (int c = 0; c < 3; ++c)
-                a.outNormals[3 * v + c] = n[c] * scale;
-        }
+        if constexpr (WithNormals)
+            skinNormalInverseTranspose(r, a.normals[3 * v], a.normals[3 * v + 1], a.normals[3 * v + 2],
+                                       a.outNormals + 3 * v);
     }
 }
 
@@ -74,26 +101,24 @@ template <bool WithNormals> Aabb skinPortable(const SkinnedMeshData& mesh, const
     float lo[3] = {std::numeric_limits<float>::max(), std::numeric_limits<float>::max(),
                    std::numeric_limits<float>::max()};
     float hi[3] = {-lo[0], -lo[1], -lo[2]};
+    float poison = 0.0f;
     for (std::size_t b = 0; b * kSkinBlock < a.count; ++b) {
         const std::size_t begin = b * kSkinBlock, end = std::min(a.count, begin + kSkinBlock);
         switch (mesh.blockInfluences[b]) {
-        case 1: skinRangePortable<1, WithNormals>(a, begin, end, lo, hi); break;
-        case 2: skinRangePortable<2, WithNormals>(a, begin, end, lo, hi); break;
-        case 3: skinRangePortable<3, WithNormals>(a, begin, end, lo, hi); break;
-        default: skinRangePortable<4, WithNormals>(a, begin, end, lo, hi); break;
+        case 1: skinRangePortable<1, WithNormals>(a, begin, end, lo, hi, poison); break;
+        case 2: skinRangePortable<2, WithNormals>(a, begin, end, lo, hi, poison); break;
+        case 3: skinRangePortable<3, WithNormals>(a, begin, end, lo, hi, poison); break;
+        default: skinRangePortable<4, WithNormals>(a, begin, end, lo, hi, poison); break;
         }
     }
-    Aabb box;
-    box.min = glm::vec3(lo[0], lo[1], lo[2]);
-    box.max = glm::vec3(hi[0], hi[1], hi[2]);
-    return box;
+    return finishBox(lo, hi, poison);
 }
 
 #if RIGSCOPE_SKINNING_X86
 
 template <int K, bool WithNormals>
 __attribute__((target("avx2,fma"))) inline void skinRangeAvx2(const KernelArgs& a, std::size_t begin, std::size_t end,
-                                                              __m128& lo, __m128& hi)
+                                                              __m128& lo, __m128& hi, __m128& poison)
 {
     const __m128 one = _mm_set1_ps(1.0f);
     for (std::size_t v = begin; v < end; ++v) {
@@ -119,6 +144,7 @@ __attribute__((target("avx2,fma"))) inline void skinRangeAvx2(const KernelArgs& 
         const __m128 result = _mm_hadd_ps(h01, _mm_hadd_ps(t2, t2)); // x', y', z', z'
         lo = _mm_min_ps(lo, result);
         hi = _mm_max_ps(hi, result);
+        poison = _mm_fmadd_ps(result, _mm_setzero_ps(), poison);
         float* out = a.outPositions + 3 * v;
         if (!last) {
             _mm_storeu_ps(out, result);
@@ -130,24 +156,11 @@ __attribute__((target("avx2,fma"))) inline void skinRangeAvx2(const KernelArgs& 
             out[2] = tail[2];
         }
         if constexpr (WithNormals) {
-            const float* nin = a.normals + 3 * v;
-            const __m128 zero = _mm_setzero_ps();
-            const __m128 n =
-                last ? _mm_setr_ps(nin[0], nin[1], nin[2], 0.0f) : _mm_blend_ps(_mm_loadu_ps(nin), zero, 8);
-            const __m256 n2 = _mm256_insertf128_ps(_mm256_castps128_ps256(n), n, 1);
-            const __m256 u01 = _mm256_mul_ps(r01, n2);
-            const __m128 u2 = _mm_mul_ps(r2, n);
-            const __m128 g01 = _mm_hadd_ps(_mm256_castps256_ps128(u01), _mm256_extractf128_ps(u01, 1));
-            __m128 skinned = _mm_hadd_ps(g01, _mm_hadd_ps(u2, u2));
-            skinned = _mm_blend_ps(skinned, zero, 8);
-            const __m128 length2 = _mm_dp_ps(skinned, skinned, 0x7f);
-            const __m128 mask = _mm_cmpgt_ps(length2, zero);
-            skinned = _mm_and_ps(_mm_div_ps(skinned, _mm_sqrt_ps(length2)), mask);
-            alignas(16) float nout[4];
-            _mm_store_ps(nout, skinned);
-            a.outNormals[3 * v] = nout[0];
-            a.outNormals[3 * v + 1] = nout[1];
-            a.outNormals[3 * v + 2] = nout[2];
+            alignas(32) float r[12];
+            _mm256_store_ps(r, r01);
+            _mm_store_ps(r + 8, r2);
+            skinNormalInverseTranspose(r, a.normals[3 * v], a.normals[3 * v + 1], a.normals[3 * v + 2],
+                                       a.outNormals + 3 * v);
         }
     }
 }
@@ -162,22 +175,21 @@ __attribute__((target("avx2,fma"))) Aabb skinAvx2(const SkinnedMeshData& mesh, c
 {
     __m128 lo = _mm_set1_ps(std::numeric_limits<float>::max());
     __m128 hi = _mm_set1_ps(-std::numeric_limits<float>::max());
+    __m128 poison = _mm_setzero_ps();
     for (std::size_t b = 0; b * kSkinBlock < a.count; ++b) {
         const std::size_t begin = b * kSkinBlock, end = std::min(a.count, begin + kSkinBlock);
         switch (mesh.blockInfluences[b]) {
-        case 1: skinRangeAvx2<1, WithNormals>(a, begin, end, lo, hi); break;
-        case 2: skinRangeAvx2<2, WithNormals>(a, begin, end, lo, hi); break;
-        case 3: skinRangeAvx2<3, WithNormals>(a, begin, end, lo, hi); break;
-        default: skinRangeAvx2<4, WithNormals>(a, begin, end, lo, hi); break;
+        case 1: skinRangeAvx2<1, WithNormals>(a, begin, end, lo, hi, poison); break;
+        case 2: skinRangeAvx2<2, WithNormals>(a, begin, end, lo, hi, poison); break;
+        case 3: skinRangeAvx2<3, WithNormals>(a, begin, end, lo, hi, poison); break;
+        default: skinRangeAvx2<4, WithNormals>(a, begin, end, lo, hi, poison); break;
         }
     }
-    alignas(16) float l[4], h[4];
+    alignas(16) float l[4], h[4], p[4];
     _mm_store_ps(l, lo);
     _mm_store_ps(h, hi);
-    Aabb box;
-    box.min = glm::vec3(l[0], l[1], l[2]);
-    box.max = glm::vec3(h[0], h[1], h[2]);
-    return box;
+    _mm_store_ps(p, poison);
+    return finishBox(l, h, p[0] + p[1] + p[2]);
 }
 
 bool detectAvx2()

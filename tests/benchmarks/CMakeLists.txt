@@ -9,7 +9,7 @@ function(rigscope_add_benchmark)
   set_target_properties(${B_NAME} PROPERTIES AUTOMOC OFF)
 endfunction()
 
-foreach(dir mapping skinning bounds optimize io)
+foreach(dir mapping skinning bounds optimize io tools gui)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()

@@ -66,6 +66,8 @@ private Q_SLOTS:
     void malformedProfileIsReported();
     void profileRoundTripThroughTheWindow();
     void extrasWrittenIntoACopy();
+    void openingRunsOffTheGuiThreadAndLatestWins();
+    void cancelledOpenLeavesTheDocument();
 
 private:
     QTemporaryDir m_dir;
@@ -156,7 +158,7 @@ void TestDocument::windowReportsABrokenFileInOneLine()
     MainWindow& window = *owner;
     const QString path = m_dir.filePath(QStringLiteral("garbage2.glb"));
     QVERIFY(test::writeFile(path, "garbage"));
-    QVERIFY(!window.openFile(path));
+    QVERIFY(!window.openFileAndWait(path));
     QCOMPARE(asked->errors.size(), 1);
     QVERIFY(asked->errors[0].contains(QStringLiteral("garbage2.glb")));
     QVERIFY(!asked->errors[0].contains(QLatin1Char('\n')));
@@ -170,7 +172,7 @@ void TestDocument::guardCancelKeepsEverything()
     MainWindow& window = *owner;
     editMapping(window.document());
     asked->unsavedAnswer = UnsavedEditsChoice::Cancel;
-    QVERIFY(!window.openFile(m_tiny));
+    QVERIFY(!window.openFileAndWait(m_tiny));
     QCOMPARE(asked->unsavedAsked, QStringList{QStringLiteral("rig.glb")});
     QCOMPARE(window.document().filePath(), QStringLiteral("rig.glb"));
     QVERIFY(window.document().isDirty());
@@ -183,7 +185,7 @@ void TestDocument::guardDiscardOpensTheFile()
     MainWindow& window = *owner;
     editMapping(window.document());
     asked->unsavedAnswer = UnsavedEditsChoice::Discard;
-    QVERIFY(window.openFile(m_tiny));
+    QVERIFY(window.openFileAndWait(m_tiny));
     QCOMPARE(asked->unsavedAsked.size(), 1);
     QCOMPARE(window.document().filePath(), m_tiny);
     QVERIFY(!window.document().isDirty());
@@ -196,7 +198,7 @@ void TestDocument::guardSaveExportsTheProfileThenOpens()
     editMapping(window.document());
     asked->unsavedAnswer = UnsavedEditsChoice::Save;
     asked->saveAnswer = m_dir.filePath(QStringLiteral("saved.mapping.json"));
-    QVERIFY(window.openFile(m_tiny));
+    QVERIFY(window.openFileAndWait(m_tiny));
     QCOMPARE(window.document().filePath(), m_tiny);
     const Result<MappingProfile> profile = importMappingProfile(asked->saveAnswer.toStdString());
     QVERIFY2(profile.ok(), profile.ok() ? "" : profile.error().toString().c_str());
@@ -217,7 +219,7 @@ void TestDocument::guardSaveCancelledKeepsEverything()
     editMapping(window.document());
     asked->unsavedAnswer = UnsavedEditsChoice::Save;
     asked->saveAnswer.clear(); // the user cancels the file dialog
-    QVERIFY(!window.openFile(m_tiny));
+    QVERIFY(!window.openFileAndWait(m_tiny));
     QCOMPARE(asked->saveTitles.size(), 1);
     QCOMPARE(window.document().filePath(), QStringLiteral("rig.glb"));
     QVERIFY(window.document().isDirty());
@@ -230,7 +232,7 @@ void TestDocument::guardSaveFailingKeepsEverything()
     editMapping(window.document());
     asked->unsavedAnswer = UnsavedEditsChoice::Save;
     asked->saveAnswer = m_dir.filePath(QStringLiteral("no/such/folder/x.json"));
-    QVERIFY(!window.openFile(m_tiny));
+    QVERIFY(!window.openFileAndWait(m_tiny));
     QCOMPARE(asked->errors.size(), 1);
     QVERIFY(asked->errors[0].contains(QStringLiteral("x.json")));
     QCOMPARE(window.document().filePath(), QStringLiteral("rig.glb"));
@@ -243,7 +245,7 @@ void TestDocument::uneditedMappingIsNotAskedAbout()
     MainWindow& window = *owner;
     editMapping(window.document());
     window.document().undoStack()->undo(); // back to the state as opened
-    QVERIFY(window.openFile(m_tiny));
+    QVERIFY(window.openFileAndWait(m_tiny));
     QVERIFY(asked->unsavedAsked.isEmpty());
 }
 
@@ -264,13 +266,13 @@ void TestDocument::closeIsGuarded()
 void TestDocument::recentFilesRemembered()
 {
     MainWindow window(std::make_unique<test::FakeUserInteraction>());
-    QVERIFY(window.openFile(m_tiny));
+    QVERIFY(window.openFileAndWait(m_tiny));
     const QStringList recent = QSettings().value(QStringLiteral("recentFiles")).toStringList();
     QCOMPARE(recent.size(), 1);
     QCOMPARE(QFileInfo(recent[0]).fileName(), QStringLiteral("tiny.gltf"));
     // Opening it again does not duplicate it; a failed open is not remembered.
-    QVERIFY(window.openFile(m_tiny));
-    QVERIFY(!window.openFile(m_dir.filePath(QStringLiteral("missing.glb"))));
+    QVERIFY(window.openFileAndWait(m_tiny));
+    QVERIFY(!window.openFileAndWait(m_dir.filePath(QStringLiteral("missing.glb"))));
     QCOMPARE(QSettings().value(QStringLiteral("recentFiles")).toStringList().size(), 1);
 }
 
@@ -319,7 +321,7 @@ void TestDocument::extrasWrittenIntoACopy()
     auto fake = std::make_unique<test::FakeUserInteraction>();
     test::FakeUserInteraction* asked = fake.get();
     MainWindow window(std::move(fake));
-    QVERIFY(window.openFile(sample));
+    QVERIFY(window.openFileAndWait(sample));
     CharacterDocument& doc = window.document();
     QVERIFY(doc.jointCount() > 0);
     doc.undoStack()->push(new AssignBoneType(doc, doc.jointCount() - 1, HumanoidBoneType::ToeRight));
@@ -338,6 +340,38 @@ void TestDocument::extrasWrittenIntoACopy()
     QCOMPARE(extras->size(), std::size_t(doc.jointCount()));
     for (std::size_t j = 0; j < extras->size(); ++j)
         QCOMPARE((*extras)[j], doc.mapping().bones[j].type);
+}
+
+void TestDocument::openingRunsOffTheGuiThreadAndLatestWins()
+{
+    MainWindow window(std::make_unique<test::FakeUserInteraction>());
+    QSignalSpy opened(&window, &MainWindow::fileOpened);
+    QSignalSpy changed(&window.document(), &CharacterDocument::characterChanged);
+    // openFile returns at once; the document changes only when the file has opened.
+    QVERIFY(window.openFile(test::samplePath()));
+    QVERIFY(!window.document().hasCharacter());
+    // A second request supersedes the first, which is dropped whole.
+    QVERIFY(window.openFile(m_tiny));
+    QTRY_COMPARE_WITH_TIMEOUT(opened.count(), 1, 60000);
+    QCOMPARE(opened.first().first().toString(), m_tiny);
+    QCOMPARE(window.document().filePath(), m_tiny);
+    QCOMPARE(changed.count(), 1);
+    QTest::qWait(100);
+    QCOMPARE(opened.count(), 1); // nothing of the sample arrives later
+}
+
+void TestDocument::cancelledOpenLeavesTheDocument()
+{
+    MainWindow window(std::make_unique<test::FakeUserInteraction>());
+    QVERIFY(window.openFileAndWait(m_tiny));
+    QSignalSpy failed(&window, &MainWindow::fileOpenFailed);
+    QSignalSpy changed(&window.document(), &CharacterDocument::characterChanged);
+    QVERIFY(window.openFile(test::samplePath()));
+    window.cancelOpening();
+    QTRY_COMPARE_WITH_TIMEOUT(failed.count(), 1, 60000);
+    QCOMPARE(changed.count(), 0);
+    QCOMPARE(window.document().filePath(), m_tiny);
+    QVERIFY(window.document().hasCharacter());
 }
 
 QTEST_MAIN(TestDocument)

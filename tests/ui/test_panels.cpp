@@ -31,6 +31,7 @@ private Q_SLOTS:
     void treeSelectionIsTheDocumentsSelection();
     void algorithmComboRemaps();
     void controllerPlaysAClip();
+    void scrubbingCoalesces();
     void controllerRefusesBadInput();
     void animationPanelScrubs();
     void sampleLocatorPrefersAnInstalledCopy();
@@ -83,19 +84,25 @@ void TestPanels::controllerPlaysAClip()
     CharacterDocument doc;
     AnimationController controller(doc);
     doc.setCharacter(test::makeUiTestRig(), QStringLiteral("rig.glb"));
-    QVERIFY(controller.pose().isValid());
-    const Aabb rest = controller.pose().box();
+    // Frames are evaluated on the worker thread: the first arrives shortly after the character.
+    QVERIFY(controller.waitForFrame());
+    QVERIFY(controller.frame() != nullptr);
+    const Aabb rest = controller.frame()->frame.bounds.box;
     QVERIFY(!rest.isEmpty());
     controller.setClip(0);
     QCOMPARE(controller.clip(), 0);
-    QSignalSpy posed(&controller, &AnimationController::poseChanged);
     QCOMPARE(controller.duration(), 1.0f);
+    QSignalSpy posed(&controller, &AnimationController::poseChanged);
     controller.setTime(1.0f);
-    QCOMPARE(posed.count(), 1);
+    QVERIFY(controller.waitForFrame());
+    QVERIFY(posed.count() >= 1);
+    QCOMPARE(controller.frame()->clip, 0);
+    QCOMPARE(controller.frame()->time, 1.0f);
     // Bending the spine moves the top of the box.
-    QVERIFY(glm::length(controller.pose().box().max - rest.max) > 1e-3f);
-    QVERIFY(controller.pose().bounds().outsideBindPose > 0.0f);
-    QVERIFY(!controller.pose().bounds().sphere.isEmpty());
+    const FrameBounds& bent = controller.frame()->frame.bounds;
+    QVERIFY(glm::length(bent.box.max - rest.max) > 1e-3f);
+    QVERIFY(bent.outsideBindPose > 0.0f);
+    QVERIFY(!bent.sphere.isEmpty());
     // Looping wraps, non-looping stops at the end.
     controller.setTime(0.5f);
     controller.advance(0.75f);
@@ -116,7 +123,25 @@ void TestPanels::controllerPlaysAClip()
     // Back to the rest pose.
     controller.setClip(-1);
     QCOMPARE(controller.currentClip(), nullptr);
-    QCOMPARE(controller.pose().box().max, rest.max);
+    QVERIFY(controller.waitForFrame());
+    QCOMPARE(controller.frame()->frame.bounds.box.max, rest.max);
+}
+
+void TestPanels::scrubbingCoalesces()
+{
+    CharacterDocument doc;
+    AnimationController controller(doc);
+    doc.setCharacter(test::makeUiTestRig(), QStringLiteral("rig.glb"));
+    controller.setClip(0);
+    QVERIFY(controller.waitForFrame());
+    // A burst of requests without returning to the event loop: only the latest matters, and it is the one
+    // finally shown.
+    QSignalSpy posed(&controller, &AnimationController::poseChanged);
+    for (int i = 0; i <= 200; ++i)
+        controller.setTime(float(i) / 200.0f);
+    QVERIFY(controller.waitForFrame());
+    QCOMPARE(controller.frame()->time, 1.0f);
+    QVERIFY2(posed.count() < 200, qPrintable(QString::number(posed.count())));
 }
 
 void TestPanels::controllerRefusesBadInput()
@@ -192,6 +217,7 @@ void TestPanels::optimizePanelOnTheSample()
     QAbstractItemModelTester tester(panel.model(), QAbstractItemModelTester::FailureReportingMode::QtTest);
     const Result<void> loaded = doc.load(sample);
     QVERIFY2(loaded.ok(), loaded.ok() ? "" : loaded.error().toString().c_str());
+    QVERIFY(panel.waitForAnalysis());
     QVERIFY(panel.hasResult());
     const FileStats& stats = panel.model()->stats();
     QCOMPARE(stats.clips.size(), doc.character().clips.size());
@@ -200,8 +226,11 @@ void TestPanels::optimizePanelOnTheSample()
     QVERIFY(stats.totals.keysAfter < stats.totals.keysBefore);
     QCOMPARE(stats.totals.maxError, 0.0);
     // Lossy with a tolerance removes at least as many.
+    const std::uint64_t losslessKeys = stats.totals.keysAfter;
     panel.modeBox()->setCurrentIndex(panel.modeBox()->findData(2));
-    QVERIFY(panel.model()->stats().totals.keysAfter <= stats.totals.keysAfter);
+    QVERIFY(!panel.hasResult()); // the old result is gone at once, the new one follows from the worker
+    QVERIFY(panel.waitForAnalysis());
+    QVERIFY(panel.model()->stats().totals.keysAfter <= losslessKeys);
 
     // Writing: cancelled, refused (the open file itself), then written.
     asked.saveAnswer.clear();

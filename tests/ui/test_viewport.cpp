@@ -14,6 +14,9 @@
 #include "core/animation/pose.h"
 
 #include <QDir>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
 #include <QImage>
 #include <QSet>
 #include <QSurfaceFormat>
@@ -79,6 +82,7 @@ private Q_SLOTS:
     void initTestCase();
     void rendersTheTestRig();
     void rendersTheSample();
+    void showsTheNumbersOfTheCli();
     void survivesReparenting();
     void screenSizeAndLodFollowTheCamera();
     void clickSelectsTheJointUnderTheCursor();
@@ -98,7 +102,7 @@ QImage TestViewport::renderFrame(MainWindow& window)
 {
     window.resize(1100, 760);
     window.show();
-    if (!QTest::qWaitForWindowExposed(&window))
+    if (!QTest::qWaitForWindowExposed(&window) || !window.animation().waitForFrame())
         return {};
     return window.viewport()->grabFramebuffer();
 }
@@ -125,6 +129,7 @@ void TestViewport::rendersTheTestRig()
     window.document().setSelectedJoint(-1);
     window.animation().setClip(0);
     window.animation().setTime(1.0f);
+    QVERIFY(window.animation().waitForFrame());
     const QImage posed = window.viewport()->grabFramebuffer();
     save(posed, QStringLiteral("viewport_test_rig_posed.png"));
     QVERIFY(differingPixels(rest, posed) > 200);
@@ -138,7 +143,7 @@ void TestViewport::rendersTheSample()
     auto fake = std::make_unique<test::FakeUserInteraction>();
     test::FakeUserInteraction* asked = fake.get();
     MainWindow window(std::move(fake));
-    QVERIFY(window.openFile(sample));
+    QVERIFY(window.openFileAndWait(sample));
     QVERIFY(asked->errors.isEmpty());
     const QImage frame = renderFrame(window);
     QVERIFY2(window.viewport()->isGlReady(), qPrintable(window.viewport()->glError()));
@@ -149,11 +154,46 @@ void TestViewport::rendersTheSample()
     if (!window.document().character().clips.empty()) {
         window.animation().setClip(0);
         window.animation().setTime(window.animation().duration() * 0.5f);
+        QVERIFY(window.animation().waitForFrame());
         save(window.viewport()->grabFramebuffer(), QStringLiteral("viewport_sample_posed.png"));
     }
     // The whole window (panels included), with a joint selected, for a look at the layout.
     window.document().setSelectedJoint(window.document().jointCount() / 3);
     save(window.grab().toImage(), QStringLiteral("window_sample.png"));
+}
+
+void TestViewport::showsTheNumbersOfTheCli()
+{
+    // The bounds the GUI shows for a clip and time are those `rigscope-cli bounds` prints for them: one
+    // evaluator in core serves both.
+    MainWindow window(std::make_unique<test::FakeUserInteraction>());
+    QVERIFY(window.openFileAndWait(test::samplePath()));
+    QVERIFY(!renderFrame(window).isNull());
+    window.animation().setClip(1);
+    window.animation().setTime(1.25f);
+    QVERIFY(window.animation().waitForFrame());
+    const FrameBounds shown = window.animation().frame()->frame.bounds;
+    QCOMPARE(window.animation().frame()->time, 1.25f);
+    const test::CliRun run =
+        test::runCli({QStringLiteral("bounds"), test::samplePath(), QStringLiteral("--clip"), QStringLiteral("1"),
+                      QStringLiteral("--time"), QStringLiteral("1.25"), QStringLiteral("--json")});
+    QCOMPARE(run.exitCode, 0);
+    const QJsonObject sample =
+        QJsonDocument::fromJson(run.out).object()[QStringLiteral("samples")].toArray().first().toObject();
+    const auto vec = [](const QJsonValue& v) {
+        const QJsonArray a = v.toArray();
+        return glm::vec3(float(a[0].toDouble()), float(a[1].toDouble()), float(a[2].toDouble()));
+    };
+    const QJsonObject aabb = sample[QStringLiteral("aabb")].toObject();
+    QCOMPARE(shown.box.min, vec(aabb[QStringLiteral("min")]));
+    QCOMPARE(shown.box.max, vec(aabb[QStringLiteral("max")]));
+    const float radius = float(sample[QStringLiteral("sphere")][QStringLiteral("radius")].toDouble());
+    QVERIFY(std::abs(shown.sphere.radius - radius) <= 1e-6f * radius);
+    QCOMPARE(shown.outsideBindPose, float(sample[QStringLiteral("outsideBindPose")].toDouble()));
+    // And the panel prints that radius.
+    window.boundsPanel()->refresh();
+    QVERIFY2(window.boundsPanel()->summary().contains(QString::number(double(radius), 'f', 3)),
+             qPrintable(window.boundsPanel()->summary()));
 }
 
 void TestViewport::survivesReparenting()

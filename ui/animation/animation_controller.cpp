@@ -2,14 +2,21 @@
 
 #include "ui/document/character_document.h"
 
+#include <QCoreApplication>
+#include <QElapsedTimer>
+
 #include <algorithm>
 #include <cmath>
 
 namespace rigscope::ui {
 
 AnimationController::AnimationController(CharacterDocument& document, QObject* parent)
-    : QObject(parent), m_document(document)
+    : QObject(parent), m_document(document), m_worker(new PoseWorker(this))
 {
+    connect(m_worker, &PoseWorker::frameReady, this, [this] {
+        if (frame())
+            Q_EMIT poseChanged();
+    });
     m_timer.setInterval(16);
     m_timer.setTimerType(Qt::PreciseTimer);
     connect(&m_timer, &QTimer::timeout, this, &AnimationController::tick);
@@ -31,16 +38,38 @@ float AnimationController::duration() const
     return clip ? clip->duration() : 0.0f;
 }
 
+const EvaluatedFrame* AnimationController::frame() const
+{
+    const EvaluatedFrame* latest = m_worker->frame();
+    return latest && latest->character == m_document.opened() ? latest : nullptr;
+}
+
+const CharacterEvaluation* AnimationController::evaluation() const
+{
+    return m_document.opened() ? &m_document.opened()->evaluation : nullptr;
+}
+
+bool AnimationController::waitForFrame(int timeoutMs)
+{
+    QElapsedTimer clock;
+    clock.start();
+    while (!(m_worker->isIdle() && frame())) {
+        if (!m_document.hasCharacter() || clock.elapsed() > timeoutMs)
+            return false;
+        QCoreApplication::processEvents(QEventLoop::AllEvents, 5);
+    }
+    return true;
+}
+
 void AnimationController::characterChanged()
 {
     pause();
     m_clip = -1;
     m_time = 0.0f;
-    m_pose.rebuild(m_document.character());
     Q_EMIT poseRebuilt();
     Q_EMIT clipChanged(-1);
     Q_EMIT timeChanged(0.0f);
-    Q_EMIT poseChanged();
+    evaluate();
 }
 
 void AnimationController::setClip(int clip)
@@ -126,8 +155,8 @@ void AnimationController::tick()
 
 void AnimationController::evaluate()
 {
-    m_pose.evaluate(currentClip(), m_time);
-    Q_EMIT poseChanged();
+    if (m_document.hasCharacter())
+        m_worker->request(m_document.opened(), m_clip, m_time);
 }
 
 } // namespace rigscope::ui

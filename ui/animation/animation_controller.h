@@ -1,10 +1,11 @@
 #pragma once
 // Plays the document's clips: the current clip (or the rest pose), the time, play/pause and looping.
-// Owns the CharacterPose and re-evaluates it whenever the clip or the time changes, then emits
-// poseChanged(). Playback is driven by a QTimer and measured with a QElapsedTimer, so a slow frame
-// advances the clip by the time that really passed rather than by a fixed step.
+// The clip and time live here, on the GUI thread; the frames are evaluated by a PoseWorker on its own
+// thread, asked for whenever the clip or the time changes (requests coalesce: latest wins), and
+// poseChanged() says a newer frame has arrived. Playback is driven by a QTimer and measured with a
+// QElapsedTimer, so a slow frame advances the clip by the time that really passed, not by a fixed step.
 
-#include "ui/animation/character_pose.h"
+#include "ui/animation/pose_worker.h"
 
 #include <QElapsedTimer>
 #include <QObject>
@@ -20,7 +21,14 @@ public:
     // `document` must outlive the controller.
     explicit AnimationController(CharacterDocument& document, QObject* parent = nullptr);
 
-    const CharacterPose& pose() const { return m_pose; }
+    // The latest evaluated frame of the open character, or null (none yet, or still of the previous
+    // character). It may trail the requested clip and time by a frame while the worker catches up.
+    const EvaluatedFrame* frame() const;
+    // The open character's evaluation data, or null.
+    const CharacterEvaluation* evaluation() const;
+    // Processes events until the frame of the current clip and time has arrived (tests, screenshots).
+    // False after `timeoutMs` milliseconds.
+    bool waitForFrame(int timeoutMs = 30000);
     int clip() const { return m_clip; }   // -1: the rest pose
     const Clip* currentClip() const;      // nullptr for the rest pose
     float time() const { return m_time; } // seconds
@@ -39,8 +47,8 @@ public Q_SLOTS:
     void advance(float seconds);
 
 Q_SIGNALS:
-    void poseRebuilt(); // a new character: the pose's buffers were rebuilt
-    void poseChanged(); // the pose was evaluated again
+    void poseRebuilt(); // a new character: views rebuild what they keep per character
+    void poseChanged(); // a newer frame arrived (frame())
     void clipChanged(int clip);
     void timeChanged(float seconds);
     void playingChanged(bool playing);
@@ -51,7 +59,7 @@ private:
     void tick();
 
     CharacterDocument& m_document;
-    CharacterPose m_pose;
+    PoseWorker* m_worker;
     int m_clip = -1;
     float m_time = 0.0f;
     bool m_looping = true;

@@ -1,7 +1,5 @@
 #include "ui/document/character_document.h"
 
-#include "core/io/character_import.h"
-
 #include <cassert>
 
 namespace rigscope::ui {
@@ -13,24 +11,29 @@ CharacterDocument::CharacterDocument(QObject* parent) : QObject(parent)
 
 Result<void> CharacterDocument::load(const QString& path)
 {
-    Result<Character> loaded = loadCharacter(path.toStdString());
-    if (!loaded.ok()) {
-        Error error = loaded.error();
+    Result<OpenedFile> opened = openCharacterFile(path.toStdString());
+    if (!opened.ok()) {
+        Error error = opened.error();
         if (error.file.empty())
             error.file = path.toStdString();
         return error;
     }
-    setCharacter(std::move(loaded).value(), path);
+    adopt(std::move(opened).value(), path);
     return {};
 }
 
 void CharacterDocument::setCharacter(Character character, const QString& path, MappingAlgorithm algorithm)
 {
+    adopt(openCharacter(std::move(character), algorithm), path);
+}
+
+void CharacterDocument::adopt(OpenedFile opened, const QString& path)
+{
+    assert(opened.character);
     // The undo stack refers to the old character's joints: it goes with it.
     m_undoStack.clear();
-    m_character = std::move(character);
-    m_mapping = mapBones(m_character, algorithm, 0);
-    m_hasCharacter = true;
+    m_opened = std::move(opened.character);
+    m_mapping = std::move(opened.mapping);
     m_filePath = path;
     m_selectedJoint = -1;
     rebuildJointLookup();
@@ -39,12 +42,18 @@ void CharacterDocument::setCharacter(Character character, const QString& path, M
     Q_EMIT dirtyChanged(false);
 }
 
+const Character& CharacterDocument::character() const
+{
+    static const Character none;
+    return m_opened ? m_opened->character : none;
+}
+
 const Skin* CharacterDocument::mappedSkin() const
 {
     const int skin = m_mapping.skin;
-    if (skin < 0 || skin >= static_cast<int>(m_character.skins.size()))
+    if (skin < 0 || skin >= static_cast<int>(character().skins.size()))
         return nullptr;
-    return &m_character.skins[static_cast<std::size_t>(skin)];
+    return &character().skins[static_cast<std::size_t>(skin)];
 }
 
 int CharacterDocument::nodeOfJoint(int joint) const
@@ -67,7 +76,7 @@ QString CharacterDocument::jointName(int joint) const
     const int node = nodeOfJoint(joint);
     if (node < 0)
         return {};
-    return QString::fromStdString(m_character.nodes[static_cast<std::size_t>(node)].name);
+    return QString::fromStdString(character().nodes[static_cast<std::size_t>(node)].name);
 }
 
 void CharacterDocument::setSelectedJoint(int joint)
@@ -96,7 +105,7 @@ void CharacterDocument::setMapping(BoneMapping mapping)
 
 void CharacterDocument::rebuildJointLookup()
 {
-    m_jointOfNode.assign(m_character.nodes.size(), -1);
+    m_jointOfNode.assign(character().nodes.size(), -1);
     if (const Skin* skin = mappedSkin()) {
         for (std::size_t j = 0; j < skin->joints.size(); ++j) {
             const int node = skin->joints[j];

@@ -1,8 +1,10 @@
 #pragma once
-// The open character: the imported rig (core data, owned here), its current bone mapping, the file it came
-// from, the undo stack of the user's edits and the selected joint. Panels and the viewport read the core
-// data in place through const references and listen to the change signals; only undo commands mutate the
-// mapping (through setAssignment / setMapping), so every edit is undoable.
+// The open character: the file opened once (core OpenedCharacter: the parsed glTF document, the rig model
+// and its evaluation data, shared immutably with the panels and the worker threads), its current bone
+// mapping, the undo stack of the user's edits and the selected joint. Panels and the viewport read the
+// core data in place and listen to the change signals; nothing re-reads the file or copies the character.
+// Only undo commands mutate the mapping (through setAssignment / setMapping), so every edit is undoable.
+// Opening a file off the GUI thread is DocumentLoader's; adopt() takes its result.
 //
 // Dirty means "the mapping was edited since the file was opened or the mapping last saved" and follows the
 // undo stack's clean state, so undoing back to the saved state clears it.
@@ -10,6 +12,7 @@
 #include "core/common/result.h"
 #include "core/mapping/bone_mapping.h"
 #include "core/rig/character.h"
+#include "core/session/opened_character.h"
 
 #include <QObject>
 #include <QString>
@@ -22,15 +25,20 @@ class CharacterDocument : public QObject {
 public:
     explicit CharacterDocument(QObject* parent = nullptr);
 
-    // Imports `path`. On success the character, a fresh smart mapping and an empty undo stack replace the
-    // current ones and characterChanged() is emitted; on failure nothing changes and the core Error (naming
-    // the file and the place) is returned.
+    // Opens `path` on the calling thread (tests, the command line); the GUI opens through DocumentLoader.
+    // On success the character, a fresh smart mapping and an empty undo stack replace the current ones and
+    // characterChanged() is emitted; on failure nothing changes and the core Error (naming the file and the
+    // place) is returned.
     Result<void> load(const QString& path);
     // Replaces the character with one built in memory (tests, generated rigs) and maps it with `algorithm`.
     void setCharacter(Character character, const QString& path, MappingAlgorithm algorithm = MappingAlgorithm::Smart);
+    // Replaces the character with an opened file (DocumentLoader's result), as load() does on success.
+    void adopt(OpenedFile opened, const QString& path);
 
-    bool hasCharacter() const { return m_hasCharacter; }
-    const Character& character() const { return m_character; }
+    bool hasCharacter() const { return m_opened != nullptr; }
+    const Character& character() const;
+    // The opened file (document, character, evaluation data), or null: shared with workers by pointer.
+    const OpenedCharacterPtr& opened() const { return m_opened; }
     const BoneMapping& mapping() const { return m_mapping; }
     // The skin the mapping is about, or nullptr when the character has none.
     const Skin* mappedSkin() const;
@@ -65,9 +73,8 @@ Q_SIGNALS:
 private:
     void rebuildJointLookup();
 
-    Character m_character;
+    OpenedCharacterPtr m_opened;
     BoneMapping m_mapping;
-    bool m_hasCharacter = false;
     QString m_filePath;
     QUndoStack m_undoStack;
     int m_selectedJoint = -1;

@@ -1,6 +1,7 @@
 #include "ui/panels/bounds_panel.h"
 
 #include "ui/animation/animation_controller.h"
+#include "core/evaluation/frame_evaluator.h"
 #include "ui/viewport/viewport_widget.h"
 
 #include <QCheckBox>
@@ -23,7 +24,7 @@ QString describe(const Aabb& box, const Sphere& sphere)
     if (box.isEmpty())
         return QObject::tr("none");
     const glm::vec3 size = box.size();
-    return QObject::tr("box %1 x %2 x %3, sphere r %4")
+    return QObject::tr("box %1 x %2 x %3 m, sphere r %4 m")
         .arg(double(size.x), 0, 'f', 3)
         .arg(double(size.y), 0, 'f', 3)
         .arg(double(size.z), 0, 'f', 3)
@@ -40,12 +41,16 @@ BoundsPanel::BoundsPanel(AnimationController& controller, ViewportWidget& viewpo
     m_live = new QLabel(this);
     m_bind = new QLabel(this);
     m_outside = new QLabel(this);
+    m_character = new QLabel(this);
+    m_character->setToolTip(tr("Every skinned mesh and the rigid meshes the skeleton carries: what an engine culls "
+                               "as one object"));
     m_screen = new QLabel(this);
     auto* layout = new QFormLayout(this);
     layout->setContentsMargins(6, 6, 6, 6);
     layout->addRow(m_show);
     layout->addRow(new QLabel(swatch(ViewportWidget::kLiveBoundsColor, tr("Live (this frame)")), this), m_live);
     layout->addRow(new QLabel(swatch(ViewportWidget::kBindBoundsColor, tr("Bind pose")), this), m_bind);
+    layout->addRow(new QLabel(swatch(ViewportWidget::kCharacterBoundsColor, tr("Whole character")), this), m_character);
     layout->addRow(tr("Outside bind box:"), m_outside);
     layout->addRow(tr("Screen size:"), m_screen);
 
@@ -57,11 +62,26 @@ BoundsPanel::BoundsPanel(AnimationController& controller, ViewportWidget& viewpo
 
 void BoundsPanel::refresh()
 {
-    const PoseBounds& bounds = m_controller.pose().bounds();
-    m_live->setText(describe(bounds.box, bounds.sphere));
-    m_bind->setText(describe(bounds.bindBox, bounds.bindSphere));
+    const EvaluatedFrame* frame = m_controller.frame();
+    if (!frame) {
+        for (QLabel* label : {m_live, m_bind, m_outside, m_character})
+            label->setText(m_controller.evaluation() ? tr("evaluating…") : tr("no character"));
+        m_screenSize = ScreenSize{};
+        m_screen->setText(QString());
+        return;
+    }
+    const FrameBounds& bounds = frame->frame.bounds;
+    const BoundsPair& bind = frame->character->evaluation.bindPose();
+    if (!bounds.finite) {
+        m_live->setText(tr("not finite: a vertex or joint overflows in this pose"));
+        m_character->setText(m_live->text());
+    } else {
+        m_live->setText(describe(bounds.box, bounds.sphere));
+        m_character->setText(describe(bounds.character.box, bounds.character.sphere));
+    }
+    m_bind->setText(describe(bind.box, bind.sphere));
     m_outside->setText(tr("%1 % of the vertices").arg(double(bounds.outsideBindPose) * 100.0, 0, 'f', 1));
-    if (bounds.sphere.isEmpty() || m_viewport.width() <= 0 || m_viewport.height() <= 0) {
+    if (bounds.sphere.isEmpty() || !bounds.finite || m_viewport.width() <= 0 || m_viewport.height() <= 0) {
         m_screenSize = ScreenSize{};
         m_screen->setText(tr("no skinned mesh"));
         return;
@@ -79,8 +99,8 @@ void BoundsPanel::refresh()
 
 QString BoundsPanel::summary() const
 {
-    return tr("Live: %1 | Bind: %2 | Outside: %3 | %4")
-        .arg(m_live->text(), m_bind->text(), m_outside->text(), m_screen->text());
+    return tr("Live: %1 | Character: %2 | Bind: %3 | Outside: %4 | %5")
+        .arg(m_live->text(), m_character->text(), m_bind->text(), m_outside->text(), m_screen->text());
 }
 
 } // namespace rigscope::ui

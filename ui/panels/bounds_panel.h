@@ -39,6 +39,7 @@ private:
     QLabel* m_live;
     QLabel* m_bind;
     QLabel* m_outside;
+    QLabel* m_character;
     QLabel* m_screen;
 };
 

@@ -15,8 +15,13 @@
 #include <QHeaderView>
 #include <QLabel>
 #include <QPushButton>
+#include <QCoreApplication>
+#include <QElapsedTimer>
+#include <QFutureWatcher>
+#include <QTimer>
 #include <QTreeView>
 #include <QVBoxLayout>
+#include <QtConcurrent/QtConcurrentRun>
 
 #include <numbers>
 
@@ -71,14 +76,16 @@ OptimizePanel::OptimizePanel(CharacterDocument& document, UserInteraction& inter
     layout->addLayout(left);
     layout->addWidget(m_tree, 1);
 
+    // Live: every change of a setting schedules an analysis, and a burst of changes (typing, spinning) runs one.
+    m_debounce = new QTimer(this);
+    m_debounce->setSingleShot(true);
+    m_debounce->setInterval(150);
+    connect(m_debounce, &QTimer::timeout, this, &OptimizePanel::startAnalysis);
     connect(m_mode, &QComboBox::currentIndexChanged, this, &OptimizePanel::analyse);
     for (QDoubleSpinBox* box : {m_tolerance, m_rotation, m_errorDistance})
-        connect(box, &QDoubleSpinBox::editingFinished, this, &OptimizePanel::analyse);
+        connect(box, &QDoubleSpinBox::valueChanged, this, &OptimizePanel::analyse);
     connect(write, &QPushButton::clicked, this, &OptimizePanel::writeOptimizedFile);
-    connect(&m_document, &CharacterDocument::characterChanged, this, [this] {
-        m_source.reset();
-        analyse();
-    });
+    connect(&m_document, &CharacterDocument::characterChanged, this, &OptimizePanel::analyse);
     updateControls();
 }
 
@@ -93,21 +100,49 @@ void OptimizePanel::updateControls()
 void OptimizePanel::analyse()
 {
     updateControls();
+    ++m_generation;
     m_optimized.reset();
-    if (!m_document.hasCharacter() || m_document.character().clips.empty()) {
-        m_model->setStats({});
-        m_summary->setText(m_document.hasCharacter() ? tr("This character has no clips.") : QString());
+    m_debounce->start();
+}
+
+namespace {
+
+struct Analysis {
+    FileStats stats;
+    Character optimized;
+    OptimizeMode mode;
+};
+
+// What the optimizer reads and changes: the clips, and node names for the statistics. The meshes, which
+// are most of a character's memory, are not copied.
+Character animationOf(const Character& character)
+{
+    Character copy;
+    copy.sourcePath = character.sourcePath;
+    copy.nodes = character.nodes;
+    copy.clips = character.clips;
+    return copy;
+}
+
+} // namespace
+
+void OptimizePanel::startAnalysis()
+{
+    if (m_running) {
+        m_rerun = true; // one analysis at a time: the newest settings run when this one ends
         return;
     }
-    if (!m_source) {
-        // The byte statistics and the export need the file as it is (component types, everything kept).
-        Result<GltfDocument> source = readGltfDocument(m_document.filePath().toStdString());
-        if (!source.ok()) {
-            m_model->setStats({});
-            m_summary->setText(QString::fromStdString(source.error().toString()));
-            return;
-        }
-        m_source = std::move(source).value();
+    const OpenedCharacterPtr opened = m_document.opened();
+    if (!opened || opened->character.clips.empty()) {
+        m_model->setStats({});
+        m_summary->setText(opened ? tr("This character has no clips.") : QString());
+        return;
+    }
+    if (!opened->hasFile()) {
+        m_model->setStats({});
+        m_summary->setText(tr("This character was not opened from a file: the reduction needs the file's "
+                              "component types."));
+        return;
     }
     OptimizeOptions options;
     options.mode = static_cast<OptimizeMode>(m_mode->currentData().toInt());
@@ -115,29 +150,64 @@ void OptimizePanel::analyse()
     options.tolerances = OptimizeTolerances::fromLinear(m_tolerance->value(), distance);
     options.tolerances.rotation =
         OptimizeTolerances::rotationFromAngle(m_rotation->value() * std::numbers::pi / 180.0, distance);
-    Character optimized = m_document.character();
-    const std::vector<std::vector<int>> componentBytes = outputComponentBytes(*m_source, optimized);
-    KeyframeOptimizer optimizer(options);
-    FileStats stats = optimizer.optimizeCharacter(optimized, componentBytes);
-    const ReductionTotals totals = stats.totals;
-    m_model->setStats(std::move(stats));
-    m_optimized = std::move(optimized);
-    m_summary->setText(tr("%1: %2 → %3 keys (%4 % saved), %5 → %6 bytes (%7 % saved), max error %8")
-                           .arg(QLatin1String(toString(options.mode)))
-                           .arg(totals.keysBefore)
-                           .arg(totals.keysAfter)
-                           .arg(totals.percentKeysSaved(), 0, 'f', 1)
-                           .arg(totals.bytesBefore)
-                           .arg(totals.bytesAfter)
-                           .arg(totals.percentBytesSaved(), 0, 'f', 1)
-                           .arg(totals.maxError, 0, 'g', 3));
+    m_summary->setText(tr("Analysing…"));
+    m_running = true;
+    const std::uint64_t generation = m_generation;
+    auto* watcher = new QFutureWatcher<Analysis>(this);
+    connect(watcher, &QFutureWatcherBase::finished, this, [this, watcher, generation, opened] {
+        watcher->deleteLater();
+        m_running = false;
+        // Dropped when the settings or the character changed meanwhile: a newer analysis is on its way.
+        if (generation == m_generation && opened == m_document.opened()) {
+            Analysis result = watcher->result();
+            const ReductionTotals totals = result.stats.totals;
+            m_model->setStats(std::move(result.stats));
+            m_optimized = std::move(result.optimized);
+            m_summary->setText(tr("%1: %2 → %3 keys (%4 % saved), %5 → %6 bytes (%7 % saved), max error %8")
+                                   .arg(QLatin1String(toString(result.mode)))
+                                   .arg(totals.keysBefore)
+                                   .arg(totals.keysAfter)
+                                   .arg(totals.percentKeysSaved(), 0, 'f', 1)
+                                   .arg(totals.bytesBefore)
+                                   .arg(totals.bytesAfter)
+                                   .arg(totals.percentBytesSaved(), 0, 'f', 1)
+                                   .arg(totals.maxError, 0, 'g', 3));
+        }
+        if (m_rerun || generation != m_generation) {
+            m_rerun = false;
+            startAnalysis();
+        }
+    });
+    watcher->setFuture(QtConcurrent::run([opened, options] {
+        Analysis analysis;
+        analysis.mode = options.mode;
+        analysis.optimized = animationOf(opened->character);
+        const std::vector<std::vector<int>> componentBytes = outputComponentBytes(opened->file, analysis.optimized);
+        KeyframeOptimizer optimizer(options);
+        analysis.stats = optimizer.optimizeCharacter(analysis.optimized, componentBytes);
+        return analysis;
+    }));
+}
+
+bool OptimizePanel::waitForAnalysis(int timeoutMs)
+{
+    QElapsedTimer clock;
+    clock.start();
+    while (m_running || m_debounce->isActive()) {
+        if (clock.elapsed() > timeoutMs)
+            return false;
+        QCoreApplication::processEvents(QEventLoop::AllEvents, 5);
+    }
+    return true;
 }
 
 bool OptimizePanel::writeOptimizedFile()
 {
-    if (!m_optimized || !m_source)
+    if (!m_optimized && !m_running && !m_debounce->isActive())
         analyse();
-    if (!m_optimized || !m_source)
+    waitForAnalysis();
+    const OpenedCharacterPtr opened = m_document.opened();
+    if (!m_optimized || !opened)
         return false;
     const QFileInfo input(m_document.filePath());
     const QString suggestion =
@@ -146,13 +216,14 @@ bool OptimizePanel::writeOptimizedFile()
         m_interaction.askSaveFileName(tr("Write optimized file"), suggestion, tr("glTF characters (*.glb *.gltf)"));
     if (path.isEmpty())
         return false;
-    const Result<void> written = exportOptimizedDocument(*m_source, *m_optimized, path.toStdString());
+    const Result<void> written = exportOptimizedDocument(opened->file, *m_optimized, path.toStdString());
     if (!written.ok()) {
         m_interaction.showError(tr("Could not write the optimized file"),
                                 QString::fromStdString(written.error().toString()));
         return false;
     }
-    m_summary->setText(m_summary->text() + tr("\nWritten to %1").arg(QFileInfo(path).fileName()));
+    m_summary->setText(m_summary->text() +
+                       tr("\nWritten to %1 (%2 bytes)").arg(QFileInfo(path).fileName()).arg(QFileInfo(path).size()));
     return true;
 }
 

@@ -1,17 +1,21 @@
 #pragma once
 // Keyframe reduction: choose a mode (meep / lossless / lossy) and the lossy tolerances, see per clip and
-// per track what the reduction removes (core/optimize KeyframeOptimizer run on a copy of the character;
-// the open character is never changed), and write the optimized clips into a new file (atomic, never over
-// the open file). Statistics are recomputed when the settings or the character change.
+// per track what the reduction removes, and write the optimized clips into a new file (atomic, never over
+// the open file). The analysis (core/optimize KeyframeOptimizer over a copy of the clips and node names,
+// never the meshes; the open character is never changed) runs on a worker thread, debounced while the
+// settings change; a newer request supersedes an older one, whose result is dropped. The file's own
+// document (held by the CharacterDocument) gives the component types and is what the export writes back.
 
-#include "core/io/gltf_document.h"
 #include "core/rig/character.h"
+
+#include <cstdint>
 
 #include <QWidget>
 
 #include <optional>
 
 class QComboBox;
+class QTimer;
 class QDoubleSpinBox;
 class QLabel;
 class QTreeView;
@@ -33,16 +37,21 @@ public:
     QDoubleSpinBox* toleranceBox() const { return m_tolerance; }
     QDoubleSpinBox* rotationBox() const { return m_rotation; }
     QDoubleSpinBox* errorDistanceBox() const { return m_errorDistance; }
-    // True when the last analysis ran (a character with clips is open and its file could be read).
+    // True when the last analysis finished (a character with clips, opened from a file, is open).
     bool hasResult() const { return m_optimized.has_value(); }
+    bool isAnalysing() const { return m_running; }
+    // Processes events until no analysis is pending (tests, and writing right after a change).
+    bool waitForAnalysis(int timeoutMs = 60000);
 
 public Q_SLOTS:
+    // Schedules an analysis with the current settings (debounced).
     void analyse();
     // Asks for a file name and writes the optimized character there. True when written.
     bool writeOptimizedFile();
 
 private:
     void updateControls();
+    void startAnalysis();
 
     CharacterDocument& m_document;
     UserInteraction& m_interaction;
@@ -53,8 +62,11 @@ private:
     QDoubleSpinBox* m_errorDistance;
     QLabel* m_summary;
     QTreeView* m_tree;
-    std::optional<GltfDocument> m_source; // the open file as read for export (read once per character)
-    std::optional<Character> m_optimized; // the last analysis' result
+    QTimer* m_debounce;
+    std::uint64_t m_generation = 0; // of the latest request; older results are dropped
+    bool m_running = false;
+    bool m_rerun = false;                 // settings changed while an analysis ran
+    std::optional<Character> m_optimized; // the last analysis' result (clips and node names only)
 };
 
 } // namespace rigscope::ui

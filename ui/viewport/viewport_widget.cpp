@@ -1,12 +1,15 @@
 #include "ui/viewport/viewport_widget.h"
 
+#include "core/evaluation/viewing.h"
 #include "core/picking/joint_picking.h"
 
-#include "ui/animation/character_pose.h"
+#include "ui/animation/animation_controller.h"
 #include "ui/document/character_document.h"
 #include "ui/viewport/shaders.h"
 
+#include <QElapsedTimer>
 #include <QKeyEvent>
+#include <QScopeGuard>
 #include <QMouseEvent>
 #include <QOpenGLContext>
 #include <QOpenGLShaderProgram>
@@ -53,8 +56,8 @@ float gridCellSize(float extent)
 
 } // namespace
 
-ViewportWidget::ViewportWidget(CharacterDocument& document, const CharacterPose& pose, QWidget* parent)
-    : QOpenGLWidget(parent), m_document(document), m_pose(pose)
+ViewportWidget::ViewportWidget(CharacterDocument& document, const AnimationController& animation, QWidget* parent)
+    : QOpenGLWidget(parent), m_document(document), m_animation(animation)
 {
     setFormat(viewportFormat());
     setFocusPolicy(Qt::StrongFocus);
@@ -94,50 +97,33 @@ void ViewportWidget::setSkeletonVisible(bool visible)
 
 void ViewportWidget::frameAll()
 {
-    // The skinned vertices and the joints: helper bones (IK targets, props) may lie outside the mesh.
-    Aabb box = m_pose.box();
-    if (const Character* character = m_pose.character()) {
-        const auto& world = m_pose.worldMatrices();
-        for (const Skin& skin : character->skins)
-            for (int node : skin.joints)
-                if (node >= 0 && node < static_cast<int>(world.size()))
-                    box.extend(glm::vec3(world[std::size_t(node)][3]));
-        // Unskinned parts, by the corners of their boxes placed by their nodes.
-        for (std::size_t node = 0; node < character->nodes.size() && node < world.size(); ++node) {
-            const int mesh = character->nodes[node].mesh;
-            if (mesh < 0 || mesh >= static_cast<int>(character->meshes.size()))
-                continue;
-            for (const Primitive& primitive : character->meshes[std::size_t(mesh)].primitives) {
-                if (character->nodes[node].skin >= 0 && primitive.isSkinned())
-                    continue;
-                Aabb local;
-                for (const glm::vec3& p : primitive.positions)
-                    local.extend(p);
-                if (local.isEmpty())
-                    continue;
-                for (int corner = 0; corner < 8; ++corner) {
-                    const glm::vec3 c(corner & 1 ? local.max.x : local.min.x, corner & 2 ? local.max.y : local.min.y,
-                                      corner & 4 ? local.max.z : local.min.z);
-                    box.extend(glm::vec3(world[node] * glm::vec4(c, 1.0f)));
-                }
-            }
-        }
+    const EvaluatedFrame* frame = m_animation.frame();
+    if (!frame) {
+        m_frameOnNextFrame = true; // the character's first frame is still being evaluated
+        return;
     }
-    m_camera.frame(box);
+    m_camera.frame(framingBox(frame->character->evaluation, frame->frame));
     Q_EMIT cameraChanged();
     update();
 }
 
-void ViewportWidget::poseChanged()
+void ViewportWidget::showNewFrame()
 {
+    if (m_frameOnNextFrame && m_animation.frame()) {
+        m_frameOnNextFrame = false;
+        rebuildGrid();
+        frameAll();
+    }
     update();
 }
 
-void ViewportWidget::characterReplaced()
+void ViewportWidget::replaceCharacter()
 {
     m_meshesDirty = true;
     m_tintDirty = true;
-    frameAll();
+    m_frameOnNextFrame = true;
+    m_grid.clear();
+    update();
 }
 
 void ViewportWidget::initializeGL()
@@ -196,7 +182,7 @@ void ViewportWidget::releaseGl()
     m_glReady = false;
     // A new context (after re-parenting) gets everything uploaded again.
     m_meshesDirty = true;
-    m_uploadedSerial = ~std::uint64_t(0);
+    m_uploadedFrame = nullptr;
 }
 
 void ViewportWidget::releaseMeshBuffers()
@@ -252,55 +238,44 @@ ViewportWidget::GpuMesh ViewportWidget::createGpuMesh(const float* positions, co
 void ViewportWidget::createMeshBuffers()
 {
     releaseMeshBuffers();
-    // Skinned meshes first (index i matches m_pose.meshes()[i]); their positions come with every pose.
-    for (const SkinnedMeshData& mesh : m_pose.meshes())
+    m_meshesDirty = false;
+    m_tintDirty = true;
+    m_uploadedFrame = nullptr;
+    const CharacterEvaluation* evaluation = m_animation.evaluation();
+    if (!evaluation)
+        return;
+    // Skinned meshes first (index i matches skinnedMeshes()[i]); their positions come with every frame.
+    for (const SkinnedMeshData& mesh : evaluation->skinnedMeshes()) {
         m_gpuMeshes.push_back(
             createGpuMesh(nullptr, nullptr, mesh.vertexCount(), mesh.indices.data(), mesh.indices.size(), true));
-    for (std::size_t i = 0; i < m_gpuMeshes.size(); ++i)
-        if (!m_pose.meshes()[i].normals.empty()) {
-            m_gpuMeshes[i].hasNormals = true;
-            glBindBuffer(GL_ARRAY_BUFFER, m_gpuMeshes[i].normals);
-            glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(m_pose.meshes()[i].normals.size() * sizeof(float)), nullptr,
-                         GL_DYNAMIC_DRAW);
-            glBindVertexArray(m_gpuMeshes[i].vao);
+        if (!mesh.normals.empty()) {
+            GpuMesh& gpu = m_gpuMeshes.back();
+            gpu.hasNormals = true;
+            glBindBuffer(GL_ARRAY_BUFFER, gpu.normals);
+            glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(mesh.normals.size() * sizeof(float)), nullptr, GL_DYNAMIC_DRAW);
+            glBindVertexArray(gpu.vao);
             glEnableVertexAttribArray(1);
             glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
             glBindVertexArray(0);
         }
+    }
     // Unskinned primitives (props, robot parts parented to bones) are placed by their node's world matrix.
-    if (const Character* character = m_pose.character()) {
-        for (std::size_t node = 0; node < character->nodes.size(); ++node) {
-            const int meshIndex = character->nodes[node].mesh;
-            if (meshIndex < 0 || meshIndex >= static_cast<int>(character->meshes.size()))
-                continue;
-            for (const Primitive& primitive : character->meshes[std::size_t(meshIndex)].primitives) {
-                if ((character->nodes[node].skin >= 0 && primitive.isSkinned()) || primitive.mode != 4 ||
-                    primitive.positions.empty())
-                    continue;
-                const bool normals = primitive.normals.size() == primitive.positions.size();
-                GpuMesh gpu = createGpuMesh(&primitive.positions[0].x, normals ? &primitive.normals[0].x : nullptr,
-                                            primitive.positions.size(), primitive.indices.data(),
-                                            primitive.indices.size(), false);
-                gpu.rigidNode = static_cast<int>(node);
-                m_gpuMeshes.push_back(gpu);
-            }
-        }
+    for (std::size_t r = 0; r < evaluation->rigidMeshes().size(); ++r) {
+        const RigidMeshData& rigid = evaluation->rigidMeshes()[r];
+        GpuMesh gpu = createGpuMesh(rigid.positions.data(), rigid.normals.empty() ? nullptr : rigid.normals.data(),
+                                    rigid.vertexCount(), rigid.indices.data(), rigid.indices.size(), false);
+        gpu.rigid = int(r);
+        m_gpuMeshes.push_back(gpu);
     }
     glBindBuffer(GL_ARRAY_BUFFER, 0);
-    m_meshesDirty = false;
-    m_tintDirty = true;
-    m_uploadedSerial = ~std::uint64_t(0);
+}
 
-    m_isJoint.assign(m_pose.worldMatrices().size(), 0);
-    if (const Character* character = m_pose.character())
-        for (const Skin& skin : character->skins)
-            for (int node : skin.joints)
-                if (node >= 0 && node < static_cast<int>(m_isJoint.size()))
-                    m_isJoint[std::size_t(node)] = 1;
-
+void ViewportWidget::rebuildGrid()
+{
     // The grid sits under the character's feet in the pose it was loaded in.
     m_grid.clear();
-    const Aabb& box = m_pose.box();
+    const EvaluatedFrame* frame = m_animation.frame();
+    const Aabb box = frame ? framingBox(frame->character->evaluation, frame->frame) : Aabb{};
     const float extent = box.isEmpty() ? 2.0f : std::max({box.size().x, box.size().y, box.size().z});
     const glm::vec3 center = box.isEmpty() ? glm::vec3(0.0f) : box.center();
     const float floor = box.isEmpty() ? 0.0f : box.min.y;
@@ -309,96 +284,83 @@ void ViewportWidget::createMeshBuffers()
                    kGridMajorColor);
 }
 
-void ViewportWidget::uploadPose()
+void ViewportWidget::uploadPose(const EvaluatedFrame& frame)
 {
-    for (std::size_t i = 0; i < m_gpuMeshes.size() && i < m_pose.meshes().size(); ++i) {
+    const std::size_t skinned = frame.character->evaluation.skinnedMeshes().size();
+    for (std::size_t i = 0; i < m_gpuMeshes.size() && i < skinned; ++i) {
         const GpuMesh& gpu = m_gpuMeshes[i];
-        if (gpu.rigidNode >= 0)
-            continue;
-        const std::span<const float> positions = m_pose.positions(i);
+        const std::span<const float> positions = frame.frame.skinnedPositions(i);
         glBindBuffer(GL_ARRAY_BUFFER, gpu.positions);
         glBufferSubData(GL_ARRAY_BUFFER, 0, GLsizeiptr(positions.size_bytes()), positions.data());
-        if (gpu.hasNormals) {
-            const std::span<const float> normals = m_pose.normals(i);
+        const std::span<const float> normals = frame.frame.skinnedNormals(i);
+        if (gpu.hasNormals && !normals.empty()) {
             glBindBuffer(GL_ARRAY_BUFFER, gpu.normals);
             glBufferSubData(GL_ARRAY_BUFFER, 0, GLsizeiptr(normals.size_bytes()), normals.data());
         }
     }
     glBindBuffer(GL_ARRAY_BUFFER, 0);
-    m_uploadedSerial = m_pose.serial();
+    m_uploadedFrame = &frame;
+    m_uploadedRequest = frame.request;
 }
 
 void ViewportWidget::uploadTint()
 {
+    m_tintDirty = false;
+    const CharacterEvaluation* evaluation = m_animation.evaluation();
+    if (!evaluation)
+        return;
     const int selectedNode = m_document.nodeOfJoint(m_document.selectedJoint());
-    const Character* character = m_pose.character();
-    const auto& meshes = m_pose.meshes();
-    for (std::size_t i = 0; i < m_gpuMeshes.size() && i < meshes.size(); ++i) {
-        const SkinnedMeshData& mesh = meshes[i];
-        // Each mesh indexes its own skin's joints: find the selected node among them.
-        int joint = -1;
-        if (character && selectedNode >= 0 && mesh.skin >= 0) {
-            const auto& joints = character->skins[static_cast<std::size_t>(mesh.skin)].joints;
-            for (std::size_t j = 0; j < joints.size(); ++j)
-                if (joints[j] == selectedNode)
-                    joint = static_cast<int>(j);
-        }
-        m_tintScratch.assign(mesh.vertexCount(), 0.0f);
-        if (joint >= 0) {
-            for (std::size_t v = 0; v < mesh.vertexCount(); ++v)
-                for (std::size_t k = 0; k < 4; ++k)
-                    if (mesh.joints[v * 4 + k] == joint)
-                        m_tintScratch[v] += mesh.weights[v * 4 + k];
-        }
-        glBindBuffer(GL_ARRAY_BUFFER, m_gpuMeshes[i].tint);
-        glBufferSubData(GL_ARRAY_BUFFER, 0, GLsizeiptr(m_tintScratch.size() * sizeof(float)), m_tintScratch.data());
-    }
-    // An unskinned part follows its nearest joint ancestor rigidly: fully tinted when that is the selection.
-    for (std::size_t i = meshes.size(); i < m_gpuMeshes.size() && character; ++i) {
-        int node = m_gpuMeshes[i].rigidNode;
-        for (std::size_t steps = 0; node >= 0 && steps < character->nodes.size(); ++steps) {
-            if (m_isJoint[std::size_t(node)])
-                break;
-            node = character->nodes[std::size_t(node)].parent;
-        }
-        m_tintScratch.assign(std::size_t(m_gpuMeshes[i].vertexCount), node >= 0 && node == selectedNode ? 1.0f : 0.0f);
-        glBindBuffer(GL_ARRAY_BUFFER, m_gpuMeshes[i].tint);
+    for (std::size_t i = 0; i < m_gpuMeshes.size(); ++i) {
+        const GpuMesh& gpu = m_gpuMeshes[i];
+        m_tintScratch.resize(std::size_t(gpu.vertexCount));
+        if (gpu.rigid < 0)
+            computeJointInfluence(*evaluation, i, selectedNode, m_tintScratch);
+        else
+            std::fill(m_tintScratch.begin(), m_tintScratch.end(),
+                      rigidJointInfluence(evaluation->rigidMeshes()[std::size_t(gpu.rigid)], selectedNode));
+        glBindBuffer(GL_ARRAY_BUFFER, gpu.tint);
         glBufferSubData(GL_ARRAY_BUFFER, 0, GLsizeiptr(m_tintScratch.size() * sizeof(float)), m_tintScratch.data());
     }
     glBindBuffer(GL_ARRAY_BUFFER, 0);
-    m_tintDirty = false;
 }
 
-void ViewportWidget::rebuildOverlayLines()
+void ViewportWidget::rebuildOverlayLines(const EvaluatedFrame& frame)
 {
     m_overlayLines.clear();
     m_jointPoints.clear();
     m_selectedPoints.clear();
-    if (m_boundsVisible) {
-        const PoseBounds& bounds = m_pose.bounds();
-        m_overlayLines.addBox(bounds.bindBox, kBindBoundsColor);
-        if (!bounds.bindSphere.isEmpty())
-            m_overlayLines.addSphere(bounds.bindSphere.center, bounds.bindSphere.radius, kBindBoundsColor * 0.8f);
+    const CharacterEvaluation& evaluation = frame.character->evaluation;
+    const FrameBounds& bounds = frame.frame.bounds;
+    if (m_boundsVisible && bounds.finite) {
+        const BoundsPair& bind = evaluation.bindPose();
+        m_overlayLines.addBox(bind.box, kBindBoundsColor);
+        if (!bind.sphere.isEmpty())
+            m_overlayLines.addSphere(bind.sphere.center, bind.sphere.radius, kBindBoundsColor * 0.8f);
         m_overlayLines.addBox(bounds.box, kLiveBoundsColor);
         if (!bounds.sphere.isEmpty())
             m_overlayLines.addSphere(bounds.sphere.center, bounds.sphere.radius, kLiveBoundsColor * 0.8f);
+        // Rigid parts the skeleton carries make the character's volume larger than the skinned one.
+        if (bounds.character.box.min != bounds.box.min || bounds.character.box.max != bounds.box.max)
+            m_overlayLines.addBox(bounds.character.box, kCharacterBoundsColor);
     }
-    const Character* character = m_pose.character();
-    if (!m_skeletonVisible || !character)
+    if (!m_skeletonVisible)
         return;
-    const auto& world = m_pose.worldMatrices();
+    const Character& character = evaluation.character();
+    const auto& world = frame.frame.world;
     const int selectedNode = m_document.nodeOfJoint(m_document.selectedJoint());
-    const std::vector<char>& isJoint = m_isJoint;
+    const std::vector<std::uint8_t>& isJoint = evaluation.isJoint();
     for (std::size_t node = 0; node < isJoint.size() && node < world.size(); ++node) {
         if (!isJoint[node])
             continue;
         const glm::vec3 position(world[node][3]);
         const bool selected = int(node) == selectedNode;
         (selected ? m_selectedPoints : m_jointPoints).addVertex(position, selected ? kSelectedColor : kBoneColor);
-        const int parent = character->nodes[node].parent;
+        // A bone is the segment from its joint to each child joint: the selected bone's own segments are the
+        // ones leaving it (the forearm runs from the elbow to the wrist), which is where its weights are.
+        const int parent = character.nodes[node].parent;
         if (parent >= 0 && isJoint[std::size_t(parent)])
             m_overlayLines.addLine(glm::vec3(world[std::size_t(parent)][3]), position,
-                                   selected ? kSelectedColor : kBoneColor);
+                                   parent == selectedNode ? kSelectedColor : kBoneColor);
     }
 }
 
@@ -423,17 +385,28 @@ void ViewportWidget::drawLines(const LineBatch& batch, unsigned mode, float poin
 
 void ViewportWidget::paintGL()
 {
+    QElapsedTimer clock;
+    clock.start();
+    ++m_paints;
+    // glFinish makes the measured time the real drawing time (the driver may otherwise defer it to the swap).
+    const auto measure = qScopeGuard([&] {
+        glFinish();
+        m_paintNs += clock.nsecsElapsed();
+    });
     glClearColor(kBackground.r, kBackground.g, kBackground.b, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     if (!m_glReady)
         return;
     if (m_meshesDirty)
         createMeshBuffers();
-    if (m_uploadedSerial != m_pose.serial())
-        uploadPose();
+    const EvaluatedFrame* frame = m_animation.frame();
+    if (!frame)
+        return; // the character's first frame is still being evaluated
+    if (m_uploadedFrame != frame || m_uploadedRequest != frame->request)
+        uploadPose(*frame);
     if (m_tintDirty)
         uploadTint();
-    rebuildOverlayLines();
+    rebuildOverlayLines(*frame);
 
     const glm::mat4 viewProjection = projectionMatrix() * m_camera.viewMatrix();
     const glm::vec3 eye = m_camera.eye();
@@ -449,11 +422,11 @@ void ViewportWidget::paintGL()
     // A key light from above, slightly behind the camera's left shoulder, so faces toward the viewer are lit.
     const glm::vec3 light = glm::normalize(glm::normalize(eye - m_camera.target()) + glm::vec3(-0.3f, 0.9f, 0.0f));
     m_meshProgram->setUniformValue("uLightDirection", light.x, light.y, light.z);
-    const auto& world = m_pose.worldMatrices();
+    const auto& world = frame->frame.world;
+    const std::vector<RigidMeshData>& rigid = frame->character->evaluation.rigidMeshes();
     for (const GpuMesh& mesh : m_gpuMeshes) {
-        const glm::mat4 model = mesh.rigidNode >= 0 && mesh.rigidNode < static_cast<int>(world.size())
-                                    ? world[std::size_t(mesh.rigidNode)]
-                                    : glm::mat4(1.0f);
+        const glm::mat4 model =
+            mesh.rigid >= 0 ? world[std::size_t(rigid[std::size_t(mesh.rigid)].node)] : glm::mat4(1.0f);
         const glm::mat3 normalMatrix = glm::transpose(glm::inverse(glm::mat3(model)));
         glUniformMatrix4fv(m_meshProgram->uniformLocation("uModel"), 1, GL_FALSE, glm::value_ptr(model));
         glUniformMatrix3fv(m_meshProgram->uniformLocation("uNormalMatrix"), 1, GL_FALSE, glm::value_ptr(normalMatrix));
@@ -514,10 +487,11 @@ void ViewportWidget::mouseReleaseEvent(QMouseEvent* event)
 int ViewportWidget::jointAt(const QPointF& position) const
 {
     const Skin* skin = m_document.mappedSkin();
-    if (!skin)
+    const EvaluatedFrame* frame = m_animation.frame();
+    if (!skin || !frame)
         return -1;
     const glm::mat4 viewProjection = projectionMatrix() * m_camera.viewMatrix();
-    return pickJoint(skin->joints, m_pose.worldMatrices(), viewProjection, glm::vec2(float(width()), float(height())),
+    return pickJoint(skin->joints, frame->frame.world, viewProjection, glm::vec2(float(width()), float(height())),
                      glm::vec2(float(position.x()), float(position.y())), kPickRadiusPx);
 }
 

@@ -1,8 +1,9 @@
 #pragma once
 // The 3D view: the posed, skinned character (shaded, the selected joint's skin influence tinted), a grid
 // floor, the skeleton drawn on top with the selected joint highlighted, and optional bounds overlays.
-// It only uploads and draws: the pose, skinning and bounds come from CharacterPose / core, which the
-// owner updates before calling update().
+// It only uploads and draws: the frames (pose, skinned vertices, bounds) are evaluated by core on the
+// AnimationController's worker thread; what to frame and the weight tint come from core/evaluation/viewing.h.
+// Per frame only the skinned positions and normals are uploaded; the tint only when the selection changes.
 //
 // Input: left drag orbits, middle drag or Shift + left drag pans, the wheel zooms, F frames the character.
 // GL resources are created in initializeGL and released when the context is about to be destroyed (the
@@ -23,8 +24,9 @@ class QOpenGLShaderProgram;
 
 namespace rigscope::ui {
 
+class AnimationController;
 class CharacterDocument;
-class CharacterPose;
+struct EvaluatedFrame;
 
 class ViewportWidget final : public QOpenGLWidget, protected QOpenGLExtraFunctions {
     Q_OBJECT
@@ -33,8 +35,10 @@ public:
     static constexpr glm::vec3 kLiveBoundsColor{0.25f, 0.95f, 0.45f};
     static constexpr glm::vec3 kBindBoundsColor{1.0f, 0.45f, 0.25f};
 
-    // `document` and `pose` must outlive the widget.
-    ViewportWidget(CharacterDocument& document, const CharacterPose& pose, QWidget* parent = nullptr);
+    static constexpr glm::vec3 kCharacterBoundsColor{0.35f, 0.75f, 1.0f};
+
+    // `document` and `animation` must outlive the widget.
+    ViewportWidget(CharacterDocument& document, const AnimationController& animation, QWidget* parent = nullptr);
     ~ViewportWidget() override;
 
     OrbitCamera& camera() { return m_camera; }
@@ -51,16 +55,21 @@ public:
     void setSkeletonVisible(bool visible);
     bool isSkeletonVisible() const { return m_skeletonVisible; }
 
+    // Total time spent in paintGL since the widget was made, in nanoseconds (for the stall measurements:
+    // software OpenGL's drawing is the machine's cost, reported apart from ours), and the paints counted.
+    qint64 paintNanoseconds() const { return m_paintNs; }
+    int paintCount() const { return m_paints; }
+
     // False until initializeGL ran; the reason when the GL context or a shader failed (shown in the view).
     bool isGlReady() const { return m_glReady; }
     QString glError() const { return m_glError; }
 
 public Q_SLOTS:
     void frameAll();
-    // The pose changed: redraw with the new vertices.
-    void poseChanged();
-    // The pose was rebuilt for a new character: recreate the mesh buffers and frame it.
-    void characterReplaced();
+    // A newer frame arrived: redraw with its vertices.
+    void showNewFrame();
+    // A new character: recreate the mesh buffers and frame it when its first frame arrives.
+    void replaceCharacter();
 
 Q_SIGNALS:
     void cameraChanged();
@@ -86,8 +95,8 @@ private:
         int indexCount = 0;
         int vertexCount = 0;
         bool hasNormals = false;
-        int rigidNode = -1; // -1: skinned (positions are world space, re-uploaded per pose); else the node
-                            // whose world matrix places this unskinned primitive (uploaded once)
+        int rigid = -1; // -1: skinned (positions are world space, re-uploaded per frame); else the index of
+                        // the CharacterEvaluation rigid mesh, placed by its node's world matrix (uploaded once)
     };
     GpuMesh createGpuMesh(const float* positions, const float* normals, std::size_t vertexCount,
                           const std::uint32_t* indices, std::size_t indexCount, bool dynamic);
@@ -95,13 +104,14 @@ private:
     void releaseGl();
     void createMeshBuffers();
     void releaseMeshBuffers();
-    void uploadPose();
+    void rebuildGrid();
+    void uploadPose(const EvaluatedFrame& frame);
     void uploadTint();
-    void rebuildOverlayLines();
+    void rebuildOverlayLines(const EvaluatedFrame& frame);
     void drawLines(const LineBatch& batch, unsigned mode, float pointSize, const glm::mat4& viewProjection);
 
     CharacterDocument& m_document;
-    const CharacterPose& m_pose;
+    const AnimationController& m_animation;
     OrbitCamera m_camera;
 
     bool m_glReady = false;
@@ -114,7 +124,9 @@ private:
 
     bool m_meshesDirty = true; // the character changed: buffers must be recreated
     bool m_tintDirty = true;
-    std::uint64_t m_uploadedSerial = ~std::uint64_t(0);
+    bool m_frameOnNextFrame = true;        // frame the camera (and place the grid) once the first frame arrives
+    const void* m_uploadedFrame = nullptr; // the frame (EvaluatedFrame) whose vertices are on the GPU
+    std::uint64_t m_uploadedRequest = ~std::uint64_t(0);
 
     bool m_boundsVisible = true;
     bool m_skeletonVisible = true;
@@ -123,8 +135,9 @@ private:
     LineBatch m_jointPoints;
     LineBatch m_selectedPoints;
     std::vector<float> m_tintScratch;
-    std::vector<char> m_isJoint; // per node: a joint of some skin (built with the mesh buffers)
 
+    qint64 m_paintNs = 0;
+    int m_paints = 0;
     QPoint m_lastMouse;
     QPoint m_pressPosition;
     static constexpr int kClickSlopPx = 4;        // a press and release this close is a click, not a drag

@@ -1,11 +1,15 @@
 // Per-frame cost of the exact minimal sphere (warm-started frame after frame, and cold) against skinning
 // the same frame and against the engine approximations, and how much tighter the exact sphere is
-// (counters: mean and worst approximation radius / exact radius over the frames). Also the whole clip
-// pipeline (pose, skin, box, sphere, bind-box test, clip bounds) for 600 frames.
+// (counters: mean and worst approximation radius / exact radius over the frames). Also one whole frame of
+// the frame evaluator on one core (pose, skin, box, sphere, fraction outside) and the clip bounds of 600
+// frames on 1 and 2 threads.
 //   rigscope_bench_bounds --benchmark_min_time=1
+// Extra characters (e.g. the 446k-vertex one of tests/benchmarks/tools/make_big_character):
+//   RIGSCOPE_BENCH_FILES=big.glb:other.glb rigscope_bench_bounds
 
 #include "core/animation/pose.h"
-#include "core/bounds/skinned_bounds.h"
+#include "core/animation/sample_times.h"
+#include "core/evaluation/clip_bounds.h"
 #include "core/io/character_import.h"
 #include "tests/core/skinning/random_rig.h"
 
@@ -25,7 +29,8 @@ constexpr int kFrames = 48;
 // Skinned positions of kFrames frames evenly spread over the first clip, all skinned meshes combined.
 struct Frames {
     Character character;
-    std::unique_ptr<SkinnedBoundsEvaluator> evaluator;
+    std::unique_ptr<CharacterEvaluation> evaluation;
+    std::unique_ptr<FrameEvaluator> evaluator;
     std::vector<std::vector<float>> positions;
     std::vector<Aabb> boxes;
     std::vector<float> exactRadius;
@@ -35,12 +40,14 @@ std::unique_ptr<Frames> prepare(Character character)
 {
     auto f = std::make_unique<Frames>();
     f->character = std::move(character);
-    f->evaluator = std::make_unique<SkinnedBoundsEvaluator>(f->character);
+    f->evaluation = std::make_unique<CharacterEvaluation>(f->character);
+    f->evaluator = std::make_unique<FrameEvaluator>(*f->evaluation);
+    PosedFrame frame = f->evaluator->makeFrame();
     const Clip* clip = f->character.clips.empty() ? nullptr : &f->character.clips[0];
     const float duration = clip ? clip->duration() : 0.0f;
     for (int i = 0; i < kFrames; ++i) {
-        const FrameBounds b = f->evaluator->evaluate(clip, duration * float(i) / kFrames);
-        f->positions.emplace_back(f->evaluator->positions().begin(), f->evaluator->positions().end());
+        const FrameBounds b = f->evaluator->evaluate(clip, duration * float(i) / kFrames, frame);
+        f->positions.emplace_back(frame.selectedPositions().begin(), frame.selectedPositions().end());
         f->boxes.push_back(b.box);
         f->exactRadius.push_back(b.sphere.radius);
     }
@@ -49,8 +56,8 @@ std::unique_ptr<Frames> prepare(Character character)
 
 void reportVertices(benchmark::State& state, const Frames& f)
 {
-    state.SetItemsProcessed(int64_t(state.iterations()) * int64_t(f.evaluator->vertexCount()));
-    state.counters["vertices"] = double(f.evaluator->vertexCount());
+    state.SetItemsProcessed(int64_t(state.iterations()) * int64_t(f.evaluator->selectedVertexCount()));
+    state.counters["vertices"] = double(f.evaluator->selectedVertexCount());
 }
 
 void sphereWarm(benchmark::State& state, Frames& f)
@@ -117,8 +124,8 @@ void skinFrame(benchmark::State& state, Frames& f)
     PoseEvaluator pose(c);
     std::vector<Transform> local(pose.nodeCount());
     std::vector<glm::mat4> world(pose.nodeCount());
-    const std::vector<SkinnedMeshData>& meshes = f.evaluator->meshes();
-    std::vector<JointMatrix4x3> joints(1024);
+    const std::vector<SkinnedMeshData>& meshes = f.evaluation->skinnedMeshes();
+    std::vector<JointMatrix4x3> joints(f.evaluation->maxJointCount());
     std::vector<float> out(f.positions[0].size());
     const Clip* clip = c.clips.empty() ? nullptr : &c.clips[0];
     std::size_t i = 0;
@@ -141,19 +148,36 @@ void skinFrame(benchmark::State& state, Frames& f)
     reportVertices(state, f);
 }
 
-void clip600(benchmark::State& state, Frames& f)
+// One whole frame on one core, as the GUI's worker and the CLI run it: pose, joint matrices, skinning with
+// the box, the exact sphere (warm) and the fraction outside the bind box.
+void evaluateFrame(benchmark::State& state, Frames& f)
+{
+    FrameEvaluator evaluator(*f.evaluation);
+    PosedFrame frame = evaluator.makeFrame();
+    const Clip* clip = f.character.clips.empty() ? nullptr : &f.character.clips[0];
+    std::size_t i = 0;
+    for (auto _ : state) {
+        benchmark::DoNotOptimize(evaluator.evaluate(clip, clip ? clip->duration() * float(i) / kFrames : 0.0f, frame));
+        i = (i + 1) % kFrames;
+    }
+    reportVertices(state, f);
+}
+
+template <int Threads> void clip600(benchmark::State& state, Frames& f)
 {
     const Clip* clip = f.character.clips.empty() ? nullptr : &f.character.clips[0];
     const std::vector<float> times = evenSampleTimes(clip ? clip->duration() : 0.0f, 600);
+    ClipBoundsOptions options;
+    options.threads = Threads;
     int reskinned = 0;
     for (auto _ : state) {
-        const ClipBounds b = computeClipBounds(*f.evaluator, clip, times);
+        const ClipBounds b = computeClipBounds(*f.evaluation, {}, clip, times, options);
         benchmark::DoNotOptimize(b.sphere);
         reskinned = b.reskinnedFrames;
     }
     state.SetItemsProcessed(int64_t(state.iterations()) * 600);
     state.counters["reskinned frames"] = reskinned;
-    state.counters["vertices"] = double(f.evaluator->vertexCount());
+    state.counters["vertices"] = double(f.evaluator->selectedVertexCount());
 }
 
 void registerAll(const std::string& label, std::unique_ptr<Frames> owned)
@@ -169,7 +193,9 @@ void registerAll(const std::string& label, std::unique_ptr<Frames> owned)
     add("BM_BoxCenterSphere", approximation<0>);
     add("BM_BoxHalfDiagonalSphere", approximation<1>);
     add("BM_IncrementalGrowSphere", approximation<2>);
-    add("BM_Clip600Frames", clip600);
+    add("BM_EvaluateFrame", evaluateFrame);
+    add("BM_Clip600Frames_1thread", clip600<1>);
+    add("BM_Clip600Frames_2threads", clip600<2>);
 }
 
 std::string assetsDir()
@@ -201,6 +227,16 @@ int main(int argc, char** argv)
     registerFile("sample", RIGSCOPE_SAMPLE);
     for (const char* file : {"Soldier.glb", "Xbot.glb", "RobotExpressive.glb", "Fox.glb"})
         registerFile(file, assetsDir() + "/" + file);
+    if (const char* extra = std::getenv("RIGSCOPE_BENCH_FILES")) {
+        std::string list = extra;
+        for (std::size_t begin = 0; begin <= list.size();) {
+            const std::size_t end = std::min(list.find(':', begin), list.size());
+            const std::string path = list.substr(begin, end - begin);
+            if (!path.empty())
+                registerFile(std::filesystem::path(path).filename().string(), path);
+            begin = end + 1;
+        }
+    }
     benchmark::Initialize(&argc, argv);
     benchmark::RunSpecifiedBenchmarks();
     benchmark::Shutdown();

@@ -38,20 +38,18 @@ void pose(Prepared& p, float time)
     buildJointMatrices(p.character.skins[mesh.skin], world, p.joints);
 }
 
-Prepared& randomRig()
+// A random rig of `vertices` vertices (65 joints, 1-4 influences): from cache-resident to memory-bound sizes.
+Prepared* randomRig(int vertices)
 {
-    static Prepared p = [] {
-        Prepared r;
-        test::RandomRigOptions options;
-        options.seed = 42;
-        options.vertexCount = 50000;
-        options.jointCount = 65;
-        r.character = test::makeRandomCharacter(options);
-        r.meshes = buildSkinnedMeshData(r.character);
-        pose(r, 0.4f);
-        return r;
-    }();
-    return p;
+    auto* r = new Prepared; // lives for the whole program, as benchmarks registered at run time do
+    test::RandomRigOptions options;
+    options.seed = 42;
+    options.vertexCount = vertices;
+    options.jointCount = 65;
+    r->character = test::makeRandomCharacter(options);
+    r->meshes = buildSkinnedMeshData(r->character);
+    pose(*r, 0.4f);
+    return r;
 }
 
 template <bool Portable> void skin(benchmark::State& state, Prepared& p, bool normals)
@@ -69,22 +67,18 @@ template <bool Portable> void skin(benchmark::State& state, Prepared& p, bool no
     state.counters["vertices"] = double(mesh.vertexCount());
 }
 
-void BM_SkinRandom50k(benchmark::State& state)
+void registerRandom(const std::string& label, int vertices)
 {
-    skin<false>(state, randomRig(), false);
-    state.SetLabel(skinningUsesAvx2() ? "avx2+fma" : "portable");
+    Prepared* p = randomRig(vertices);
+    benchmark::RegisterBenchmark(("BM_Skin/random" + label).c_str(), [p](benchmark::State& s) {
+        skin<false>(s, *p, false);
+        s.SetLabel(skinningUsesAvx2() ? "avx2+fma" : "portable");
+    });
+    benchmark::RegisterBenchmark(("BM_SkinPortable/random" + label).c_str(),
+                                 [p](benchmark::State& s) { skin<true>(s, *p, false); });
+    benchmark::RegisterBenchmark(("BM_SkinNormals/random" + label).c_str(),
+                                 [p](benchmark::State& s) { skin<false>(s, *p, true); });
 }
-void BM_SkinRandom50kPortable(benchmark::State& state)
-{
-    skin<true>(state, randomRig(), false);
-}
-void BM_SkinRandom50kNormals(benchmark::State& state)
-{
-    skin<false>(state, randomRig(), true);
-}
-BENCHMARK(BM_SkinRandom50k);
-BENCHMARK(BM_SkinRandom50kPortable);
-BENCHMARK(BM_SkinRandom50kNormals);
 
 std::string assetsDir()
 {
@@ -118,9 +112,20 @@ void registerFile(const std::string& label, const std::string& path)
 
 int main(int argc, char** argv)
 {
+    registerRandom("7k", 7000);
+    registerRandom("50k", 50000);
+    registerRandom("446k", 446040);
+    registerRandom("1M", 1000000);
     registerFile("sample", RIGSCOPE_SAMPLE);
     for (const char* file : {"Soldier.glb", "Xbot.glb", "RobotExpressive.glb", "Fox.glb"})
         registerFile(file, assetsDir() + "/" + file);
+    if (const char* extra = std::getenv("RIGSCOPE_BENCH_FILES")) // e.g. the 446k character of make_big_character
+        for (std::string list = extra; !list.empty();) {
+            const std::size_t end = std::min(list.find(':'), list.size());
+            const std::string path = list.substr(0, end);
+            registerFile(std::filesystem::path(path).filename().string(), path);
+            list = end < list.size() ? list.substr(end + 1) : std::string();
+        }
     benchmark::Initialize(&argc, argv);
     benchmark::RunSpecifiedBenchmarks();
     benchmark::Shutdown();

@@ -1,2 +1,3 @@
 rigscope_add_test(NAME test_animation_sampling SOURCES test_animation_sampling.cpp)
 rigscope_add_test(NAME test_animation_pose SOURCES test_animation_pose.cpp)
+rigscope_add_test(NAME test_animation_sample_times SOURCES test_sample_times.cpp)

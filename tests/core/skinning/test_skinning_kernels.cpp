@@ -37,7 +37,8 @@ Reference referenceSkinning(const Character& character, int node, std::span<cons
             }
             ref.positions.push_back(glm::vec3(m * glm::vec4(primitive.positions[v], 1.0f)));
             if (!primitive.normals.empty()) {
-                const glm::vec3 n = glm::mat3(m) * primitive.normals[v];
+                // The glTF spec: normals go through the inverse transpose of the blended matrix.
+                const glm::vec3 n = glm::transpose(glm::inverse(glm::mat3(m))) * primitive.normals[v];
                 ref.normals.push_back(glm::length(n) > 0.0f ? glm::normalize(n) : n);
             }
         }

@@ -1,0 +1,229 @@
+#include "core/evaluation/clip_bounds.h"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <limits>
+#include <thread>
+
+namespace rigscope {
+
+namespace {
+
+constexpr std::size_t kBlockFrames = 16;           // frames per deterministic block (warm start within a block)
+constexpr float kShellStart = 0.75f;               // points beyond this fraction of a frame's radius are shell
+constexpr std::size_t kShellPointBudget = 4000000; // shell points kept over all frames, per target
+constexpr std::size_t kMaxShellPerFrame = 2048;
+constexpr std::size_t kMinShellPerFrame = 16;
+// Float squared distances from a float centre carry a relative error below 4 * 2^-24; widening rho by a
+// millionth keeps "every unstored point is within rho" true in exact arithmetic.
+constexpr double kDistanceSlack = 1e-6;
+
+// The shells of one point set (the selected meshes, or the whole character) over every frame.
+struct ShellStore {
+    std::size_t perFrame = 0;
+    std::vector<float> points;        // frame f's shell at [3 * perFrame * f, ...)
+    std::vector<std::uint32_t> count; // per frame
+    std::vector<double> rho;          // per frame: every point not in the shell is within rho of the centre
+    std::vector<glm::vec3> center;    // per frame: the frame's own sphere centre
+
+    void resize(std::size_t frames, std::size_t shell)
+    {
+        perFrame = shell;
+        points.assign(3 * shell * frames, 0.0f);
+        count.assign(frames, 0);
+        rho.assign(frames, 0.0);
+        center.assign(frames, glm::vec3(0.0f));
+    }
+    std::span<const float> all() const { return points; }
+};
+
+using Scratch = std::vector<std::pair<float, std::uint32_t>>;
+
+// Stores the points of `xyz` farthest from `sphere`'s centre (at most store.perFrame) as frame f's shell.
+void collectShell(std::span<const float> xyz, const Sphere& sphere, std::size_t f, ShellStore& store, Scratch& scratch)
+{
+    if (sphere.isEmpty()) {
+        // No points: nothing to certify (rho = -infinity passes any test).
+        store.count[f] = 0;
+        store.rho[f] = -std::numeric_limits<double>::infinity();
+        store.center[f] = sphere.center;
+        return;
+    }
+    const float cx = sphere.center.x, cy = sphere.center.y, cz = sphere.center.z;
+    float threshold = kShellStart * sphere.radius;
+    threshold *= threshold;
+    scratch.clear();
+    const std::size_t n = xyz.size() / 3;
+    for (std::size_t i = 0; i < n; ++i) {
+        const float dx = xyz[3 * i] - cx, dy = xyz[3 * i + 1] - cy, dz = xyz[3 * i + 2] - cz;
+        const float d2 = dx * dx + dy * dy + dz * dz;
+        if (d2 > threshold)
+            scratch.emplace_back(d2, std::uint32_t(i));
+    }
+    const std::size_t keep = store.perFrame;
+    if (scratch.size() > keep) {
+        // The (keep + 1)-th farthest point sets the threshold; only points strictly beyond it are kept.
+        std::nth_element(scratch.begin(), scratch.begin() + std::ptrdiff_t(keep), scratch.end(),
+                         [](const auto& a, const auto& b) { return a.first > b.first; });
+        threshold = scratch[keep].first;
+        scratch.resize(keep);
+    }
+    float* out = store.points.data() + 3 * keep * f;
+    std::uint32_t stored = 0;
+    for (const auto& [d2, i] : scratch) {
+        if (!(d2 > threshold))
+            continue;
+        std::copy_n(xyz.data() + 3 * i, 3, out + 3 * stored);
+        ++stored;
+    }
+    store.count[f] = stored;
+    store.rho[f] = std::sqrt(double(threshold)) * (1.0 + kDistanceSlack);
+    store.center[f] = sphere.center;
+}
+
+bool certified(const ShellStore& store, std::size_t f, const Sphere& clip)
+{
+    if (store.rho[f] == -std::numeric_limits<double>::infinity())
+        return true;
+    const double d = glm::length(glm::dvec3(store.center[f]) - glm::dvec3(clip.center));
+    return d + store.rho[f] <= double(clip.radius);
+}
+
+// Appends to `points` every point of xyz outside `sphere` (in double, from its float centre). True if any.
+bool appendOutside(std::span<const float> xyz, const Sphere& sphere, std::vector<float>& points)
+{
+    const glm::dvec3 c(sphere.center);
+    const double r2 = double(sphere.radius) * double(sphere.radius);
+    bool any = false;
+    for (std::size_t i = 0; i + 2 < xyz.size(); i += 3) {
+        const glm::dvec3 d = glm::dvec3(xyz[i], xyz[i + 1], xyz[i + 2]) - c;
+        if (glm::dot(d, d) > r2) {
+            points.insert(points.end(), xyz.begin() + std::ptrdiff_t(i), xyz.begin() + std::ptrdiff_t(i) + 3);
+            any = true;
+        }
+    }
+    return any;
+}
+
+// The packed shells of every frame: the first working set of the clip sphere.
+std::vector<float> packShells(const ShellStore& store)
+{
+    std::vector<float> points;
+    for (std::size_t f = 0; f < store.count.size(); ++f) {
+        const float* begin = store.points.data() + 3 * store.perFrame * f;
+        points.insert(points.end(), begin, begin + 3 * store.count[f]);
+    }
+    return points;
+}
+
+} // namespace
+
+ClipBounds computeClipBounds(const CharacterEvaluation& evaluation, const FrameEvaluatorOptions& frameOptions,
+                             const Clip* clip, std::span<const float> times, const ClipBoundsOptions& options)
+{
+    ClipBounds result;
+    const std::size_t frames = times.size();
+    result.frames.resize(frames);
+    if (frames == 0)
+        return result;
+
+    FrameEvaluator probe(evaluation, frameOptions);
+    const PosedFrame layout = probe.makeFrame();
+    const bool separateCharacter = layout.characterPositions().size() != layout.selectedPositions().size();
+    const std::size_t shell = std::clamp(kShellPointBudget / frames, kMinShellPerFrame, kMaxShellPerFrame);
+    ShellStore selected, character;
+    selected.resize(frames, shell);
+    if (separateCharacter)
+        character.resize(frames, shell);
+
+    const std::size_t blocks = (frames + kBlockFrames - 1) / kBlockFrames;
+    const unsigned hardware = std::max(1u, std::thread::hardware_concurrency());
+    const std::size_t threads =
+        std::clamp<std::size_t>(options.threads > 0 ? std::size_t(options.threads) : hardware, 1, blocks);
+    result.threads = int(threads);
+    std::atomic<std::size_t> nextBlock{0};
+    const auto work = [&] {
+        FrameEvaluator evaluator(evaluation, frameOptions);
+        PosedFrame frame = evaluator.makeFrame();
+        Scratch scratch;
+        scratch.reserve(frame.positions.size() / 3);
+        for (std::size_t b; (b = nextBlock.fetch_add(1)) < blocks;) {
+            evaluator.resetWarmStart();
+            for (std::size_t f = b * kBlockFrames; f < std::min(frames, (b + 1) * kBlockFrames); ++f) {
+                const FrameBounds& bounds = evaluator.evaluate(clip, times[f], frame);
+                result.frames[f] = bounds;
+                if (!bounds.finite)
+                    continue;
+                collectShell(frame.selectedPositions(), bounds.sphere, f, selected, scratch);
+                if (separateCharacter)
+                    collectShell(frame.characterPositions(), bounds.character.sphere, f, character, scratch);
+            }
+        }
+    };
+    if (threads == 1) {
+        work();
+    } else {
+        std::vector<std::jthread> pool;
+        for (std::size_t t = 0; t < threads; ++t)
+            pool.emplace_back(work);
+    }
+
+    for (const FrameBounds& frame : result.frames) {
+        result.box.extend(frame.box);
+        result.character.box.extend(frame.character.box);
+        result.finite = result.finite && frame.finite;
+    }
+    if (!result.finite) {
+        result.sphere = result.character.sphere = unboundedSphere();
+        return result;
+    }
+
+    std::vector<float> selectedPoints = packShells(selected);
+    std::vector<float> characterPoints = separateCharacter ? packShells(character) : std::vector<float>{};
+    result.sphere = computeMinimalSphere(selectedPoints);
+    result.character.sphere = separateCharacter ? computeMinimalSphere(characterPoints) : result.sphere;
+
+    // Certify every frame against the clip spheres. A frame that its shell cannot certify is skinned again:
+    // its points outside the sphere are absorbed, and its shell is taken anew around the clip sphere's
+    // centre (so the next rounds certify it without skinning it again), the shell points joining the
+    // working set so that the certificate's "shell inside the sphere" stays true. A grown sphere may have
+    // moved off frames certified before, so the round repeats until nothing changes.
+    PosedFrame frame = probe.makeFrame();
+    Scratch scratch;
+    scratch.reserve(frame.positions.size() / 3);
+    const auto recertify = [&](std::span<const float> xyz, std::size_t f, ShellStore& store, Sphere& sphere,
+                               std::vector<float>& points) {
+        const std::size_t before = points.size();
+        appendOutside(xyz, sphere, points);
+        collectShell(xyz, sphere, f, store, scratch);
+        const float* stored = store.points.data() + 3 * store.perFrame * f;
+        points.insert(points.end(), stored, stored + 3 * store.count[f]);
+        const bool grew = points.size() - before > 3 * store.count[f];
+        if (grew)
+            sphere = computeMinimalSphere(points);
+        return grew;
+    };
+    for (bool changed = true; changed;) {
+        changed = false;
+        for (std::size_t f = 0; f < frames; ++f) {
+            const bool selectedOk = certified(selected, f, result.sphere);
+            const bool characterOk = !separateCharacter || certified(character, f, result.character.sphere);
+            if (selectedOk && characterOk)
+                continue;
+            probe.evaluate(clip, times[f], frame);
+            ++result.reskinnedFrames;
+            if (!selectedOk)
+                changed = recertify(frame.selectedPositions(), f, selected, result.sphere, selectedPoints) || changed;
+            if (!characterOk)
+                changed =
+                    recertify(frame.characterPositions(), f, character, result.character.sphere, characterPoints) ||
+                    changed;
+        }
+    }
+    if (!separateCharacter)
+        result.character.sphere = result.sphere;
+    return result;
+}
+
+} // namespace rigscope

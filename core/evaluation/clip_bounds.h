@@ -1,0 +1,43 @@
+#pragma once
+// Clip bounds: one box and one exact minimal sphere that hold every vertex at every sampled time of a
+// clip, for the selected skinned meshes and for the whole character, with each frame's own bounds.
+//
+// Exact without skinning frames twice in the common case. Each frame is skinned once (in parallel over
+// frames); besides its own bounds it keeps a small "shell": the points farther than rho_f from its own
+// sphere's centre c_f (at most a few hundred), every other point being provably within rho_f of c_f. The
+// clip sphere C = (c, R) is the exact minimal sphere of all shells. A frame is then certified without its
+// points: its shell is inside C by construction, and the rest of it is inside ball(c_f, rho_f), which is
+// inside C when |c - c_f| + rho_f <= R. Only a frame that fails this test is skinned again and its points
+// outside C absorbed (then every frame is checked again against the grown sphere), so the result is the
+// exact minimal sphere of the union of the sampled frames' vertices, as a brute force over all of them
+// would give (tests compare both).
+//
+// Deterministic for any thread count: frames are evaluated in fixed blocks of consecutive samples, each
+// block starting its spheres cold, so no result depends on which thread ran which block.
+
+#include "core/evaluation/frame_evaluator.h"
+
+#include <span>
+#include <vector>
+
+namespace rigscope {
+
+struct ClipBoundsOptions {
+    int threads = 0; // worker threads; 0: one per hardware thread
+};
+
+struct ClipBounds {
+    std::vector<FrameBounds> frames; // one per sample time, in the order given
+    Aabb box;                        // union of the frames' boxes (selected skinned meshes), world units
+    Sphere sphere;                   // minimal sphere of every selected vertex at every sampled time
+    BoundsPair character;            // the same for the whole character (skinned and attached rigid meshes)
+    bool finite = true;              // false when some frame was not finite (then the spheres are unbounded)
+    int reskinnedFrames = 0;         // frames skinned a second time to certify the spheres (statistics)
+    int threads = 1;                 // worker threads used
+};
+
+// Evaluates `times` of `clip` (null: the rest pose, one frame per time) and the clip bounds.
+ClipBounds computeClipBounds(const CharacterEvaluation& evaluation, const FrameEvaluatorOptions& frameOptions,
+                             const Clip* clip, std::span<const float> times, const ClipBoundsOptions& options = {});
+
+} // namespace rigscope

@@ -1,0 +1,5 @@
+if(RIGSCOPE_BUILD_GUI)
+  rigscope_add_benchmark(NAME bench_gui_stalls SOURCES bench_gui_stalls.cpp LIBS rigscope_ui)
+  target_include_directories(bench_gui_stalls PRIVATE ${CMAKE_SOURCE_DIR})
+  set_target_properties(bench_gui_stalls PROPERTIES AUTOMOC ON)
+endif()
