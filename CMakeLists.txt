@@ -31,6 +31,14 @@ set(CMAKE_AUTOMOC ON)
 
 set(RIGSCOPE_SAMPLE_CHARACTER "${CMAKE_SOURCE_DIR}/resources/sample/rigscope_sample.glb")
 
+# ---- Install layout (see "Install and package" at the end) -------------------------------------------
+# The executables find installed data relative to their own folder, so an installation works from any
+# prefix: only the relative path from bin/ to share/rigscope is compiled in.
+include(GNUInstallDirs)
+set(RIGSCOPE_INSTALL_DATADIR "${CMAKE_INSTALL_DATADIR}/rigscope")
+file(RELATIVE_PATH RIGSCOPE_DATA_DIR_FROM_BIN "${CMAKE_INSTALL_FULL_BINDIR}"
+     "${CMAKE_INSTALL_FULL_DATADIR}/rigscope")
+
 add_subdirectory(core)
 if(EXISTS ${CMAKE_SOURCE_DIR}/resources/CMakeLists.txt)
   add_subdirectory(resources) # the sample generator (off by default: the .glb is committed)

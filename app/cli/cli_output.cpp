@@ -1,6 +1,7 @@
 #include "app/cli/cli_output.h"
 
 #include "app/cli/cli_command.h"
+#include "app/cli/command_streams.h"
 
 #include <QCoreApplication>
 
@@ -13,7 +14,7 @@ void printError(const QString& message)
     // One line: newlines inside a message would break scripts that read the first line.
     QString line = message;
     line.replace(QLatin1Char('\n'), QLatin1Char(' '));
-    std::fprintf(stderr, "rigscope-cli: %s\n", line.toUtf8().constData());
+    std::fprintf(commandErr(), "rigscope-cli: %s\n", line.toUtf8().constData());
 }
 
 void printError(const Error& error)
@@ -24,13 +25,13 @@ void printError(const Error& error)
 void printOut(const QString& text)
 {
     const QByteArray utf8 = text.toUtf8();
-    std::fwrite(utf8.constData(), 1, static_cast<std::size_t>(utf8.size()), stdout);
+    std::fwrite(utf8.constData(), 1, static_cast<std::size_t>(utf8.size()), commandOut());
 }
 
 void printJson(const QJsonObject& object)
 {
     const QByteArray json = QJsonDocument(object).toJson(QJsonDocument::Indented);
-    std::fwrite(json.constData(), 1, static_cast<std::size_t>(json.size()), stdout);
+    std::fwrite(json.constData(), 1, static_cast<std::size_t>(json.size()), commandOut());
 }
 
 int parseArguments(QCommandLineParser& parser, const QString& commandName, const QStringList& arguments)

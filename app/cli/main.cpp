@@ -1,5 +1,7 @@
-// rigscope-cli: the headless companion of RigScope. Dispatches to one subcommand per file.
+// rigscope-cli: the headless companion of RigScope. Dispatches to one subcommand, run over one file or,
+// through the batch layer, over many files in parallel.
 
+#include "app/cli/batch.h"
 #include "app/cli/cli_command.h"
 #include "app/cli/cli_output.h"
 
@@ -10,7 +12,7 @@
 namespace {
 
 const char* const kUsage =
-    "Usage: rigscope-cli <command> [options] FILE\n"
+    "Usage: rigscope-cli <command> [options] FILE|FOLDER...\n"
     "\n"
     "Commands:\n"
     "  info      summary of a character: nodes, skins, meshes, clips, warnings\n"
@@ -18,8 +20,11 @@ const char* const kUsage =
     "  bounds    live bounding volumes of the skinned mesh per frame and per clip\n"
     "  optimize  keyframe reduction statistics, and an optimized copy of the file\n"
     "\n"
+    "Every command takes several files and folders (searched for .gltf and .glb) and runs them in\n"
+    "parallel (--jobs N, --output-dir DIR, --json for JSON Lines); --sample adds the installed sample.\n"
     "Run 'rigscope-cli <command> --help' for the options of a command.\n"
-    "Exit codes: 0 success, 1 failure while writing, 2 bad usage, 3 unreadable or invalid input.\n";
+    "Exit codes: 0 success, 1 failure while writing, 2 bad usage, 3 unreadable or invalid input;\n"
+    "for several files, the highest of them.\n";
 
 } // namespace
 
@@ -44,14 +49,22 @@ int main(int argc, char** argv)
         std::printf("rigscope-cli %s\n", RIGSCOPE_VERSION);
         return rigscope::cli::ExitOk;
     }
-    if (command == QLatin1String("info"))
-        return rigscope::cli::runInfo(args);
-    if (command == QLatin1String("map"))
-        return rigscope::cli::runMap(args);
-    if (command == QLatin1String("bounds"))
-        return rigscope::cli::runBounds(args);
-    if (command == QLatin1String("optimize"))
-        return rigscope::cli::runOptimize(args);
+
+    using rigscope::cli::BatchCommand;
+    const QStringList optimizeOutput{QStringLiteral("o"), QStringLiteral("output")};
+    const BatchCommand commands[] = {
+        {QStringLiteral("info"), rigscope::cli::runInfo, {}, false},
+        {QStringLiteral("map"),
+         rigscope::cli::runMap,
+         {{QStringLiteral("export-profile")}, {QStringLiteral("write-extras")}},
+         false},
+        {QStringLiteral("bounds"), rigscope::cli::runBounds, {}, false},
+        {QStringLiteral("optimize"), rigscope::cli::runOptimize, {optimizeOutput}, true},
+    };
+    for (const BatchCommand& candidate : commands)
+        if (candidate.name == command)
+            return rigscope::cli::runBatchable(candidate, args, QCoreApplication::applicationDirPath(),
+                                               QStringLiteral(RIGSCOPE_DATA_DIR_FROM_BIN));
 
     rigscope::cli::printError(QStringLiteral("unknown command '%1' (try 'rigscope-cli --help')").arg(command));
     return rigscope::cli::ExitUsage;
