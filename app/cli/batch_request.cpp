@@ -169,7 +169,7 @@ int planBatch(const BatchCommand& command, const BatchRequest& request, QList<Ba
         return ExitUsage;
     }
     QList<OutputOption> outputs = request.outputs;
-    if (command.firstOutputImplied && outputs.isEmpty())
+    if (command.firstOutputImplied && outputs.isEmpty() && !request.outputDir.isEmpty())
         outputs.append({command.outputOptions.front().front(), QString()});
 
     const QDir outputDir(request.outputDir);
