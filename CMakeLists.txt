@@ -61,3 +61,10 @@ if(RIGSCOPE_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
   add_subdirectory(tests/benchmarks)
 endif()
+
+# ---- Install and package ---------------------------------------------------------------------------
+# Data files, man pages and desktop integration (packaging/install.cmake; the executables' own install()
+# rules are in app/*/CMakeLists.txt), then the Debian packages (packaging/cpack.cmake).
+include(packaging/install.cmake)
+include(packaging/cpack.cmake)
+# ---- end of install and package --------------------------------------------------------------------

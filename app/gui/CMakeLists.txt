@@ -1,10 +1,11 @@
 # rigscope: the GUI executable. Everything but argument parsing lives in rigscope_ui.
 add_executable(rigscope main.cpp)
 target_link_libraries(rigscope PRIVATE rigscope_ui rigscope_warnings)
-# The sample in the source tree is the last fallback; an installed copy next to the executable or in
-# ../share/rigscope is preferred (see ui/sample_character.h).
+# The sample is found at run time relative to the executable (core/common/bundled_sample.h): installed in
+# ../share/rigscope, or in the build tree beside the executable, where it is copied.
 target_compile_definitions(rigscope PRIVATE
   RIGSCOPE_VERSION="${PROJECT_VERSION}"
-  RIGSCOPE_SAMPLE_CHARACTER="${RIGSCOPE_SAMPLE_CHARACTER}")
+  RIGSCOPE_DATA_DIR_FROM_BIN="${RIGSCOPE_DATA_DIR_FROM_BIN}")
 set_target_properties(rigscope PROPERTIES AUTOMOC ON)
-install(TARGETS rigscope RUNTIME DESTINATION bin)
+configure_file(${RIGSCOPE_SAMPLE_CHARACTER} ${CMAKE_CURRENT_BINARY_DIR}/rigscope_sample.glb COPYONLY)
+install(TARGETS rigscope RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT gui)

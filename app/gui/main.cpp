@@ -1,7 +1,7 @@
 // rigscope [FILE]: opens FILE, or the bundled sample character when no file is given.
 
+#include "core/common/bundled_sample.h"
 #include "ui/main_window.h"
-#include "ui/sample_character.h"
 
 #include <QApplication>
 #include <QCommandLineParser>
@@ -72,8 +72,8 @@ int main(int argc, char* argv[])
     rigscope::ui::MainWindow window;
     window.show();
     const QString file = parser.positionalArguments().isEmpty()
-                             ? rigscope::ui::findSampleCharacter(QApplication::applicationDirPath(),
-                                                                 QStringLiteral(RIGSCOPE_SAMPLE_CHARACTER))
+                             ? rigscope::findBundledSample(QApplication::applicationDirPath(),
+                                                           QStringLiteral(RIGSCOPE_DATA_DIR_FROM_BIN))
                              : parser.positionalArguments().constFirst();
     if (!file.isEmpty())
         window.openFile(file); // a failure is shown in a message box naming the file; the window stays open
