@@ -27,20 +27,22 @@ set(CPACK_DEBIAN_COMPRESSION_TYPE xz)
 set(CPACK_DEBIAN_CLI_PACKAGE_NAME rigscope-cli)
 set(CPACK_COMPONENT_CLI_DESCRIPTION
     "inspect rigged glTF characters from the command line
-rigscope-cli reads rigged glTF 2.0 characters (.gltf, .glb) and reports what they
-contain (info), maps their bones onto a humanoid taxonomy and writes mapping profiles
-(map), computes the bounding volumes of the skinned mesh per frame (bounds) and
-reduces keyframes (optimize). It runs over many files and folders in parallel and
-prints JSON Lines for continuous integration. Includes a sample character.")
+rigscope-cli reads rigged glTF 2.0 characters (.gltf, .glb) and reports
+what they contain (info), maps their bones onto a humanoid taxonomy and
+writes mapping profiles (map), computes the bounding volumes of the
+skinned mesh per frame (bounds) and reduces keyframes (optimize). It runs
+over many files and folders in parallel and prints JSON Lines for
+continuous integration. Includes a sample character.")
 
 set(CPACK_DEBIAN_GUI_PACKAGE_NAME rigscope)
 set(CPACK_DEBIAN_GUI_PACKAGE_DEPENDS "rigscope-cli (= ${PROJECT_VERSION})")
 set(CPACK_COMPONENT_GUI_DESCRIPTION
     "inspect rigged glTF characters: bone mapping, live bounds, keyframes
-RigScope is a desktop tool for character artists and technical artists who inspect
-rigged glTF 2.0 characters: a viewport with the skinned mesh and skeleton, a bone
-mapping onto 21 humanoid types editable with undo, mapping profiles, the live
-bounds of the skinned vertices while a clip plays, and keyframe reduction
-statistics with an optimized copy of the file.")
+RigScope is a desktop tool for character artists and technical artists
+who inspect rigged glTF 2.0 characters: a viewport with the skinned mesh
+and skeleton, a bone mapping onto 21 humanoid types editable with undo,
+mapping profiles, the live bounds of the skinned vertices while a clip
+plays, and keyframe reduction statistics with an optimized copy of the
+file.")
 
 include(CPack)

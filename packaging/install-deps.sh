@@ -11,7 +11,8 @@ $SUDO apt-get install -y -qq --no-install-recommends \
   qt6-base-dev qt6-base-dev-tools libqt6opengl6-dev libgl-dev libglx-mesa0 libgl1-mesa-dri \
   libtinygltf-dev libglm-dev nlohmann-json3-dev libstb-dev \
   libbenchmark-dev \
-  xvfb xauth
+  xvfb xauth \
+  dpkg-dev file lintian appstream desktop-file-utils
 # Node.js runs the Khronos glTF-Validator in the tests. Only install Debian's when no node is present,
 # so a machine with its own Node.js (and bundled npm) keeps it.
 if ! command -v node >/dev/null 2>&1 || ! command -v npm >/dev/null 2>&1; then
