@@ -11,6 +11,7 @@
 #include <QFileInfo>
 #include <QJsonDocument>
 #include <QJsonObject>
+#include <QSet>
 #include <QThread>
 
 #include <algorithm>
@@ -133,7 +134,17 @@ int runFiles(const BatchCommand& command, const QList<BatchFile>& files, int job
     std::vector<FileResult> results(std::size_t(files.size()));
     std::mutex mutex;
     std::condition_variable finished;
-    std::size_t next = 0; // next file to start, under `mutex`
+    // Largest files first: with few files per core the batch ends when its longest file does, so
+    // starting the long ones early keeps every core busy to the end. Reports stay in input order.
+    std::vector<std::size_t> schedule(results.size());
+    for (std::size_t i = 0; i < schedule.size(); ++i)
+        schedule[i] = i;
+    std::vector<qint64> sizes(results.size());
+    for (std::size_t i = 0; i < sizes.size(); ++i)
+        sizes[i] = QFileInfo(files[qsizetype(i)].path).size();
+    std::stable_sort(schedule.begin(), schedule.end(),
+                     [&](std::size_t a, std::size_t b) { return sizes[a] > sizes[b]; });
+    std::size_t next = 0; // next entry of `schedule` to start, under `mutex`
     qsizetype doneCount = 0;
 
     auto work = [&] {
@@ -143,7 +154,7 @@ int runFiles(const BatchCommand& command, const QList<BatchFile>& files, int job
                 const std::lock_guard lock(mutex);
                 if (next >= results.size())
                     return;
-                index = next++;
+                index = schedule[next++];
             }
             FileResult result = runOne(command, files[qsizetype(index)]);
             result.done = true;
@@ -161,6 +172,7 @@ int runFiles(const BatchCommand& command, const QList<BatchFile>& files, int job
         workers.emplace_back(work);
 
     ProgressBar bar(files.size());
+    QSet<QByteArray> usageErrors;
     int worst = ExitOk;
     std::size_t reported = 0;
     qsizetype shown = 0; // completions the bar shows
@@ -180,7 +192,12 @@ int runFiles(const BatchCommand& command, const QList<BatchFile>& files, int job
             const QByteArray out = json ? jsonLine(file, result) : result.out;
             std::fwrite(out.constData(), 1, std::size_t(out.size()), stdout);
             std::fflush(stdout);
-            std::fwrite(result.err.constData(), 1, std::size_t(result.err.size()), stderr);
+            // A usage error is usually the same for every file (an option the command refuses): once is enough.
+            const bool repeated = result.exitCode == ExitUsage && usageErrors.contains(result.err);
+            if (result.exitCode == ExitUsage)
+                usageErrors.insert(result.err);
+            if (!repeated)
+                std::fwrite(result.err.constData(), 1, std::size_t(result.err.size()), stderr);
             worst = std::max(worst, result.exitCode);
             ++reported;
         }

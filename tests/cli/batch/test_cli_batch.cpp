@@ -273,6 +273,19 @@ private Q_SLOTS:
         QVERIFY(!QFileInfo::exists(out)); // nothing created before the plan is known to be valid
     }
 
+    void usageErrorOfTheCommandIsReportedOnce()
+    {
+        // Refused by the command itself for every file: one stderr line, but a JSON line per file.
+        const CliRun run = runCli({QStringLiteral("bounds"), QStringLiteral("--json"), QStringLiteral("--samples"),
+                                   QStringLiteral("3"), m_good});
+        QCOMPARE(run.exitCode, 2);
+        QCOMPARE(lineCount(run.err), 1);
+        QVERIFY2(run.err.contains("need --clip"), run.err.constData());
+        const QList<QJsonObject> lines = parseLines(run.out);
+        QCOMPARE(lines.size(), 2);
+        QCOMPARE(lines[1][QStringLiteral("exitCode")].toInt(), 2);
+    }
+
     void helpListsTheBatchOptions()
     {
         const CliRun run = runCli({QStringLiteral("optimize"), QStringLiteral("--help")});
