@@ -303,6 +303,39 @@ private Q_SLOTS:
         QVERIFY(!object[QStringLiteral("skins")].toArray().isEmpty());
     }
 
+    void installedCliFindsItsSampleFromAnyPrefix()
+    {
+        // Install the CLI component, then move the whole prefix: the sample must still be found, because
+        // the lookup is relative to the executable, not a path compiled in.
+        const QString prefix = path(QStringLiteral("any prefix"));
+        QProcess install;
+        install.start(QStringLiteral(RIGSCOPE_CMAKE_COMMAND),
+                      {QStringLiteral("--install"), QStringLiteral(RIGSCOPE_BINARY_DIR), QStringLiteral("--prefix"),
+                       prefix, QStringLiteral("--component"), QStringLiteral("cli")});
+        QVERIFY(install.waitForFinished(120000));
+        QVERIFY2(install.exitCode() == 0, install.readAllStandardError().constData());
+        const QString moved = path(QStringLiteral("moved prefix"));
+        QVERIFY(QDir().rename(prefix, moved));
+        for (const char* page : {"share/man/man1/rigscope-cli.1.gz", "share/doc/rigscope-cli/copyright"})
+            QVERIFY2(QFileInfo(moved + QLatin1Char('/') + QLatin1String(page)).isFile(), page);
+
+        QProcess cli;
+        cli.start(moved + QStringLiteral("/bin/rigscope-cli"), {QStringLiteral("info"), QStringLiteral("--sample")});
+        QVERIFY(cli.waitForFinished(60000));
+        QCOMPARE(cli.exitCode(), 0);
+        const QString firstLine = QString::fromUtf8(cli.readAllStandardOutput()).section(QLatin1Char('\n'), 0, 0);
+        QCOMPARE(firstLine, moved + QStringLiteral("/share/rigscope/rigscope_sample.glb"));
+
+        // Without the installed sample it says so in one line (exit 3), instead of finding another copy.
+        QVERIFY(QFile::remove(moved + QStringLiteral("/share/rigscope/rigscope_sample.glb")));
+        cli.start(moved + QStringLiteral("/bin/rigscope-cli"), {QStringLiteral("info"), QStringLiteral("--sample")});
+        QVERIFY(cli.waitForFinished(60000));
+        QCOMPARE(cli.exitCode(), 3);
+        const QByteArray err = cli.readAllStandardError();
+        QVERIFY2(err.startsWith("rigscope-cli: info: no sample character installed") && err.count('\n') == 1,
+                 err.constData());
+    }
+
     void progressBarOnlyOnATerminal()
     {
         // util-linux's script(1) gives the program a terminal; without it this case cannot be set up.
