@@ -3,12 +3,12 @@
 // everything is drawn and exits: 0 written, 1 the picture could not be written, 2 bad usage (also an
 // unknown clip or a time past its end), 3 the file could not be opened. Each error is one line on stderr.
 
+#include "core/common/bundled_sample.h"
 #include "core/rig/clip_lookup.h"
 #include "ui/animation/animation_controller.h"
 #include "ui/document/character_document.h"
 #include "ui/document/user_interaction.h"
 #include "ui/main_window.h"
-#include "ui/sample_character.h"
 #include "ui/window_screenshot.h"
 
 #include <QApplication>
@@ -157,8 +157,8 @@ int main(int argc, char* argv[])
     }
 
     const QString file = parser.positionalArguments().isEmpty()
-                             ? rigscope::ui::findSampleCharacter(QApplication::applicationDirPath(),
-                                                                 QStringLiteral(RIGSCOPE_SAMPLE_CHARACTER))
+                             ? rigscope::findBundledSample(QApplication::applicationDirPath(),
+                                                           QStringLiteral(RIGSCOPE_DATA_DIR_FROM_BIN))
                              : parser.positionalArguments().constFirst();
     if (!screenshot.isEmpty()) {
         rigscope::ui::MainWindow window(std::make_unique<ConsoleUserInteraction>());

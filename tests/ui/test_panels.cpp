@@ -12,7 +12,6 @@
 #include "ui/panels/animation_panel.h"
 #include "ui/panels/bone_mapping_panel.h"
 #include "ui/panels/optimize_panel.h"
-#include "ui/sample_character.h"
 
 #include <QAbstractItemModelTester>
 #include <QComboBox>
@@ -34,7 +33,6 @@ private Q_SLOTS:
     void scrubbingCoalesces();
     void controllerRefusesBadInput();
     void animationPanelScrubs();
-    void sampleLocatorPrefersAnInstalledCopy();
     void optimizePanelOnTheSample();
 };
 
@@ -184,26 +182,6 @@ void TestPanels::animationPanelScrubs()
     QCOMPARE(controller.time(), 0.5f);
     controller.setTime(1.0f);
     QCOMPARE(panel.timeSlider()->value(), panel.timeSlider()->maximum());
-}
-
-void TestPanels::sampleLocatorPrefersAnInstalledCopy()
-{
-    QTemporaryDir root;
-    QVERIFY(root.isValid());
-    const QString bin = root.filePath(QStringLiteral("bin"));
-    QVERIFY(QDir().mkpath(bin));
-    const QString fallback = root.filePath(QStringLiteral("source/rigscope_sample.glb"));
-    QVERIFY(test::writeFile(fallback, "x"));
-    QCOMPARE(findSampleCharacter(bin, fallback), QFileInfo(fallback).absoluteFilePath());
-    const QString shared = root.filePath(QStringLiteral("share/rigscope/rigscope_sample.glb"));
-    QVERIFY(test::writeFile(shared, "x"));
-    QCOMPARE(findSampleCharacter(bin, fallback), QFileInfo(shared).absoluteFilePath());
-    const QString beside = QDir(bin).filePath(QStringLiteral("rigscope_sample.glb"));
-    QVERIFY(test::writeFile(beside, "x"));
-    QCOMPARE(findSampleCharacter(bin, fallback), QFileInfo(beside).absoluteFilePath());
-    QCOMPARE(findSampleCharacter(root.filePath(QStringLiteral("nowhere")), root.filePath(QStringLiteral("no.glb"))),
-             QString());
-    QCOMPARE(findSampleCharacter(root.filePath(QStringLiteral("nowhere")), QString()), QString());
 }
 
 void TestPanels::optimizePanelOnTheSample()
