@@ -53,6 +53,7 @@ Error namingFile(Error error, const std::string& path)
 struct MapRun {
     Character character;
     BoneMapping mapping;
+    bool seedOnly = false; // --types seed: second-tier bones are shown (and exported) as untyped
     std::optional<ProfileApplyReport> profileReport;
     std::vector<std::string> findings; // the mapper's, then the profile's, then the export's
 };
@@ -66,12 +67,14 @@ QJsonObject toJson(const MapRun& run, const QString& file, const QString& profil
     for (std::size_t i = 0; i < run.mapping.bones.size(); ++i) {
         const BoneAssignment& bone = run.mapping.bones[i];
         const int node = joints[i];
+        const std::optional<HumanBone> human = bone.human();
         QJsonObject entry;
         entry.insert(QStringLiteral("index"), int(i));
         entry.insert(QStringLiteral("node"), node);
         entry.insert(QStringLiteral("name"), qs(run.character.nodes[std::size_t(node)].name));
-        entry.insert(QStringLiteral("type"), bone.type ? QJsonValue(qs(toString(*bone.type))) : QJsonValue());
-        entry.insert(QStringLiteral("confidence"), roundedConfidence(bone.confidence));
+        entry.insert(QStringLiteral("type"), human ? QJsonValue(qs(toString(*human))) : QJsonValue());
+        entry.insert(QStringLiteral("tier"), human ? QJsonValue(tierOf(*human)) : QJsonValue());
+        entry.insert(QStringLiteral("confidence"), roundedConfidence(human ? bone.confidence : 0.0f));
         entry.insert(QStringLiteral("setByHand"), bone.setByHand);
         bones.append(entry);
     }
@@ -88,6 +91,12 @@ QJsonObject toJson(const MapRun& run, const QString& file, const QString& profil
     root.insert(QStringLiteral("skin"), run.character.skins.empty() ? QJsonValue() : QJsonValue(run.mapping.skin));
     root.insert(QStringLiteral("bones"), bones);
     root.insert(QStringLiteral("missing"), missing);
+    if (!run.seedOnly) {
+        QJsonArray missingSecondTier;
+        for (HumanBone bone : run.mapping.missingSecondTier())
+            missingSecondTier.append(qs(toString(bone)));
+        root.insert(QStringLiteral("missingSecondTier"), missingSecondTier);
+    }
     root.insert(QStringLiteral("findings"), findings);
     if (run.profileReport) {
         const ProfileApplyReport& report = *run.profileReport;
@@ -129,18 +138,19 @@ QString toTable(const MapRun& run, const QString& file)
         out += QStringLiteral("%1  %2  %3  %4\n")
                    .arg(QStringLiteral("#"), 4)
                    .arg(QStringLiteral("bone"), -nameWidth)
-                   .arg(QStringLiteral("type"), -14)
+                   .arg(QStringLiteral("type"), -24)
                    .arg(QStringLiteral("confidence"));
     for (std::size_t i = 0; i < run.mapping.bones.size(); ++i) {
         const BoneAssignment& bone = run.mapping.bones[i];
-        const QString type = bone.type ? qs(toString(*bone.type)) : QStringLiteral("-");
-        const QString confidence = bone.type ? QString::number(roundedConfidence(bone.confidence), 'f', 3) +
-                                                   (bone.setByHand ? QStringLiteral(" (by hand)") : QString())
-                                             : QString();
+        const std::optional<HumanBone> human = bone.human();
+        const QString type = human ? qs(toString(*human)) : QStringLiteral("-");
+        const QString confidence = human ? QString::number(roundedConfidence(bone.confidence), 'f', 3) +
+                                               (bone.setByHand ? QStringLiteral(" (by hand)") : QString())
+                                         : QString();
         QString line = QStringLiteral("%1  %2  %3  %4")
                            .arg(int(i), 4)
                            .arg(qs(run.character.nodes[std::size_t(joints[i])].name), -nameWidth)
-                           .arg(type, -14)
+                           .arg(type, -24)
                            .arg(confidence);
         while (line.endsWith(QLatin1Char(' '))) // unassigned rows end in padding
             line.chop(1);
@@ -162,7 +172,8 @@ int runMap(const QStringList& arguments)
 {
     QCommandLineParser parser;
     parser.setApplicationDescription(
-        QStringLiteral("Map the bones of FILE's first skin onto the 21 humanoid bone types.\n"
+        QStringLiteral("Map the bones of FILE's first skin onto the humanoid bone types: the 21 of the first tier and "
+                       "the 34 of the second (fingers, eyes, jaw, upper chest).\n"
                        "Exit codes: 0 success, 1 an output could not be written, 2 bad usage, 3 unreadable or "
                        "invalid model or profile."));
     parser.addPositionalArgument(QStringLiteral("FILE"), QStringLiteral("The glTF 2.0 model (.gltf or .glb)."));
@@ -180,7 +191,17 @@ int runMap(const QStringList& arguments)
         QStringLiteral("Write a copy of FILE with node extras {\"boneType\": ...} on the mapped joints."),
         QStringLiteral("OUT.glb"));
     const QCommandLineOption jsonOption(QStringLiteral("json"), QStringLiteral("Print JSON instead of a table."));
-    parser.addOptions({algorithmOption, profileOption, exportOption, extrasOption, jsonOption});
+    const QCommandLineOption typesOption(
+        QStringLiteral("types"),
+        QStringLiteral("Which bones to map: all (default: the 21 and the second tier, fingers, eyes, jaw, upper "
+                       "chest) or seed (the 21 only)."),
+        QStringLiteral("all|seed"), QStringLiteral("all"));
+    const QCommandLineOption ignoreExtrasOption(
+        QStringLiteral("ignore-extras"),
+        QStringLiteral(
+            "Map from scratch even when FILE's joints carry \"boneType\" extras (by default they are used)."));
+    parser.addOptions(
+        {algorithmOption, profileOption, exportOption, extrasOption, jsonOption, typesOption, ignoreExtrasOption});
     if (const int code = parseArguments(parser, QStringLiteral("map"), arguments); code >= 0)
         return code;
 
@@ -195,6 +216,11 @@ int runMap(const QStringList& arguments)
     const std::optional<MappingAlgorithm> algorithm = parseMappingAlgorithm(algorithmName.toStdString());
     if (!algorithm) {
         printError(QStringLiteral("map: unknown algorithm '%1' (expected smart or meep)").arg(algorithmName));
+        return ExitUsage;
+    }
+    const QString types = parser.value(typesOption);
+    if (types != QLatin1String("all") && types != QLatin1String("seed")) {
+        printError(QStringLiteral("map: unknown --types '%1' (expected all or seed)").arg(types));
         return ExitUsage;
     }
     const QString profilePath = parser.value(profileOption);
@@ -242,6 +268,25 @@ int runMap(const QStringList& arguments)
     run.character = std::move(*character);
     run.mapping = mapBones(run.character, *algorithm, 0);
     run.findings = run.mapping.findings;
+    if (!run.character.skins.empty() && !parser.isSet(ignoreExtrasOption)) {
+        Result<std::vector<std::optional<HumanBone>>> extras = readHumanBoneExtras(*document, 0);
+        if (!extras) {
+            printError(namingFile(extras.error(), path));
+            return ExitInvalidInput;
+        }
+        if (std::any_of(extras->begin(), extras->end(), [](const auto& bone) { return bone.has_value(); })) {
+            const ExtrasApplyReport used = applyBoneTypeExtras(*extras, run.mapping);
+            run.findings.push_back("the file's own \"boneType\" extras were used for " + std::to_string(used.applied) +
+                                   " joints (--ignore-extras maps from scratch)");
+        }
+    }
+    run.seedOnly = types == QLatin1String("seed");
+    if (run.seedOnly) {
+        for (BoneAssignment& bone : run.mapping.bones) {
+            if (bone.secondTier)
+                bone = BoneAssignment{};
+        }
+    }
     if (profile) {
         run.profileReport = applyMappingProfile(*profile, run.character, run.mapping);
         for (std::string& line : run.profileReport->findings())

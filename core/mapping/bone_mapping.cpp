@@ -50,6 +50,30 @@ std::vector<HumanoidBoneType> BoneMapping::missingTypes() const
     return missing;
 }
 
+int BoneMapping::jointOf(HumanBone bone) const
+{
+    for (std::size_t i = 0; i < bones.size(); ++i) {
+        if (bones[i].human() == bone)
+            return static_cast<int>(i);
+    }
+    return -1;
+}
+
+std::vector<HumanBone> BoneMapping::missingSecondTier() const
+{
+    std::vector<bool> present(kHumanBoneCount, false);
+    for (const BoneAssignment& bone : bones) {
+        if (bone.secondTier)
+            present[static_cast<std::size_t>(toIndex(*bone.secondTier))] = true;
+    }
+    std::vector<HumanBone> missing;
+    for (int i = kHumanoidBoneTypeCount; i < kHumanBoneCount; ++i) {
+        if (!present[static_cast<std::size_t>(i)])
+            missing.push_back(static_cast<HumanBone>(i));
+    }
+    return missing;
+}
+
 BoneMapping mapBones(const Character& character, MappingAlgorithm algorithm, int skin)
 {
     BoneMapping mapping;

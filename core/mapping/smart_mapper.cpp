@@ -1,6 +1,7 @@
 #include "core/mapping/smart_mapper.h"
 
 #include "core/mapping/limb_fitting.h"
+#include "core/mapping/second_tier_mapper.h"
 #include "core/mapping/skeleton_structure.h"
 
 #include <algorithm>
@@ -498,6 +499,7 @@ SmartMappingResult mapSkeletonSmart(const SkeletonView& view)
             text += " " + m;
         result.findings.push_back(std::move(text));
     }
+    mapSecondTier(s, chosen.joint, result.bones, result.findings);
     return result;
 }
 

@@ -39,6 +39,7 @@
 //  6. Skeletons with two limb pairs that are not upright (quadrupeds) get the centre chain only (hips,
 //     spine, chest, neck, head). Skeletons without limb pairs are mapped from names alone. Finally every type
 //     whose bone is not below its nearest mapped taxonomy ancestor's bone is dropped, with a finding.
+//  7. The second tier (fingers, eyes, jaw) is found below the chosen hands and head: second_tier_mapper.h.
 // Confidence: 0.75 for a structural choice, raised towards 1 by agreeing names and lowered by names that
 // say otherwise, by side conflicts and by close alternatives.
 

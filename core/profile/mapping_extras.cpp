@@ -63,13 +63,13 @@ Result<void> addMappingExtras(GltfDocument& document, const BoneMapping& mapping
     // Check every joint before changing any, so that a failure leaves the model as it was.
     for (std::size_t i = 0; i < joints->size(); ++i) {
         const tinygltf::Value& extras = nodes[std::size_t((*joints)[i])].extras;
-        if (mapping.bones[i].type && !extras.IsObject() && extras.Type() != tinygltf::NULL_TYPE)
+        if (mapping.bones[i].human() && !extras.IsObject() && extras.Type() != tinygltf::NULL_TYPE)
             return Error{document.path, nodePlace((*joints)[i]),
                          std::string("is ") + describe(extras) + ", not an object; cannot add \"boneType\" to it"};
     }
     for (std::size_t i = 0; i < joints->size(); ++i) {
         tinygltf::Value& extras = nodes[std::size_t((*joints)[i])].extras;
-        const std::optional<HumanoidBoneType> type = mapping.bones[i].type;
+        const std::optional<HumanBone> type = mapping.bones[i].human();
         if (type) {
             if (!extras.IsObject())
                 extras = tinygltf::Value(tinygltf::Value::Object{});
@@ -103,11 +103,22 @@ Result<void> writeMappingExtras(const GltfDocument& document, const BoneMapping&
 
 Result<std::vector<std::optional<HumanoidBoneType>>> readMappingExtras(const GltfDocument& document, int skin)
 {
+    Result<std::vector<std::optional<HumanBone>>> bones = readHumanBoneExtras(document, skin);
+    if (!bones)
+        return bones.error();
+    std::vector<std::optional<HumanoidBoneType>> types;
+    for (const std::optional<HumanBone>& bone : *bones)
+        types.push_back(bone ? seedType(*bone) : std::nullopt);
+    return types;
+}
+
+Result<std::vector<std::optional<HumanBone>>> readHumanBoneExtras(const GltfDocument& document, int skin)
+{
     assert(document.model);
     Result<std::vector<int>> joints = jointsOf(document, skin, std::nullopt);
     if (!joints)
         return joints.error();
-    std::vector<std::optional<HumanoidBoneType>> types;
+    std::vector<std::optional<HumanBone>> types;
     for (int joint : *joints) {
         const tinygltf::Value& extras = document.model->nodes[std::size_t(joint)].extras;
         if (!extras.Has(kBoneTypeKey)) {
@@ -118,12 +129,42 @@ Result<std::vector<std::optional<HumanoidBoneType>>> readMappingExtras(const Glt
         const std::string place = nodePlace(joint) + "." + kBoneTypeKey;
         if (!value.IsString())
             return Error{document.path, place, std::string("expected a string, found ") + describe(value)};
-        const std::optional<HumanoidBoneType> type = parseHumanoidBoneType(value.Get<std::string>());
+        const std::optional<HumanBone> type = parseHumanBone(value.Get<std::string>());
         if (!type)
             return Error{document.path, place, "unknown bone type '" + value.Get<std::string>() + "'"};
+        for (std::size_t k = 0; k < types.size(); ++k) {
+            if (types[k] == type && (*joints)[k] != joint)
+                return Error{document.path, place,
+                             "bone type '" + value.Get<std::string>() + "' also on node " +
+                                 std::to_string((*joints)[k])};
+        }
         types.push_back(type);
     }
     return types;
+}
+
+ExtrasApplyReport applyBoneTypeExtras(const std::vector<std::optional<HumanBone>>& extras, BoneMapping& mapping)
+{
+    assert(extras.size() == mapping.bones.size());
+    ExtrasApplyReport report;
+    std::vector<bool> claimed(kHumanBoneCount, false);
+    for (const std::optional<HumanBone>& bone : extras) {
+        if (bone)
+            claimed[std::size_t(toIndex(*bone))] = true;
+    }
+    for (std::size_t j = 0; j < extras.size(); ++j) {
+        BoneAssignment& bone = mapping.bones[j];
+        if (extras[j]) {
+            bone.setHuman(extras[j]);
+            bone.confidence = 1.0f;
+            bone.setByHand = false;
+            ++report.applied;
+        } else if (const std::optional<HumanBone> had = bone.human(); had && claimed[std::size_t(toIndex(*had))]) {
+            bone = BoneAssignment{};
+            report.clearedJoints.push_back(int(j));
+        }
+    }
+    return report;
 }
 
 } // namespace rigscope

@@ -13,7 +13,7 @@
 
 namespace rigscope {
 
-// Sets "boneType" on every joint of document.model->skins[mapping.skin] that has a type, and removes a
+// Sets "boneType" on every joint of document.model->skins[mapping.skin] that has a type (either tier), and removes a
 // stale "boneType" from joints that have none (an extras object left empty by that is dropped). Fails,
 // leaving the model unchanged, when the skin does not exist in the document or its joint count differs
 // from mapping.bones, or when a joint that needs the key has extras that are not a JSON object (they
@@ -29,7 +29,19 @@ Result<GltfDocument> withMappingExtras(const GltfDocument& document, const BoneM
 Result<void> writeMappingExtras(const GltfDocument& document, const BoneMapping& mapping, const std::string& path);
 
 // The "boneType" extras of the joints of `skin`, parallel to its joints (nullopt where a joint has none).
-// An unknown type string, or a "boneType" that is not a string, is an Error at "nodes[N].extras.boneType".
+// An unknown type string, a "boneType" that is not a string, or one that another joint of the skin also has, is an
+// Error at "nodes[N].extras.boneType". Both tiers are read; readMappingExtras reports second-tier types as nullopt (not
+// one of the 21).
+Result<std::vector<std::optional<HumanBone>>> readHumanBoneExtras(const GltfDocument& document, int skin = 0);
 Result<std::vector<std::optional<HumanoidBoneType>>> readMappingExtras(const GltfDocument& document, int skin = 0);
+
+struct ExtrasApplyReport {
+    int applied = 0;                // joints that took their "boneType"
+    std::vector<int> clearedJoints; // joints that lost a mapper-given type claimed by another joint's extras
+};
+// Gives every joint with a "boneType" (`extras`, parallel to mapping.bones, as read by readHumanBoneExtras)
+// that bone, with confidence 1 (setByHand false); a joint the mapper had given a bone some extras claim loses it.
+// Joints without extras keep the mapper's choice.
+ExtrasApplyReport applyBoneTypeExtras(const std::vector<std::optional<HumanBone>>& extras, BoneMapping& mapping);
 
 } // namespace rigscope

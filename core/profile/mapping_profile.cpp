@@ -40,6 +40,7 @@ MappingProfile makeMappingProfile(const Character& character, const BoneMapping&
                                   std::vector<int>* skipped)
 {
     MappingProfile profile;
+    profile.version = 1;
     const std::size_t slash = rigFile.find_last_of("/\\");
     profile.rig.file = slash == std::string::npos ? rigFile : rigFile.substr(slash + 1);
     profile.algorithm = mapping.algorithm;
@@ -60,7 +61,9 @@ MappingProfile makeMappingProfile(const Character& character, const BoneMapping&
             continue;
         }
         const BoneAssignment& bone = mapping.bones[i];
-        profile.bones.push_back({names[i], bone.type, bone.setByHand});
+        profile.bones.push_back({names[i], bone.type, bone.setByHand, bone.secondTier});
+        if (bone.secondTier)
+            profile.version = 2;
     }
     return profile;
 }
@@ -77,7 +80,7 @@ Result<void> validateMappingProfile(const MappingProfile& profile)
         return makeError("rig.jointNamesHash", "expected 16 lower-case hex digits, found '" + hash + "'");
 
     std::unordered_map<std::string, std::size_t> names;
-    std::array<int, kHumanoidBoneTypeCount> typeOwner;
+    std::array<int, kHumanBoneCount> typeOwner;
     typeOwner.fill(-1);
     for (std::size_t i = 0; i < profile.bones.size(); ++i) {
         const ProfileBone& bone = profile.bones[i];
@@ -88,11 +91,18 @@ Result<void> validateMappingProfile(const MappingProfile& profile)
         if (!inserted)
             return makeError(place + ".name", "duplicate bone name '" + bone.name + "' (also bones[" +
                                                   std::to_string(it->second) + "])");
-        if (!bone.type)
+        if (bone.type && bone.secondTier)
+            return makeError(place + ".type", "has both a seed and a second-tier type");
+        const std::optional<HumanBone> human = bone.human();
+        if (!human)
             continue;
-        int& owner = typeOwner[std::size_t(toIndex(*bone.type))];
+        if (tierOf(*human) == 2 && profile.version < 2)
+            return makeError(place + ".type", "second-tier type '" + std::string(toString(*human)) +
+                                                  "' needs version 2 (the profile says " +
+                                                  std::to_string(profile.version) + ")");
+        int& owner = typeOwner[std::size_t(toIndex(*human))];
         if (owner >= 0)
-            return makeError(place + ".type", "duplicate type '" + std::string(toString(*bone.type)) +
+            return makeError(place + ".type", "duplicate type '" + std::string(toString(*human)) +
                                                   "' (already given to bones[" + std::to_string(owner) + "] '" +
                                                   profile.bones[std::size_t(owner)].name + "')");
         owner = int(i);

@@ -16,7 +16,9 @@
 namespace rigscope {
 
 inline constexpr const char* kMappingProfileFormat = "rigscope-mapping-profile";
-inline constexpr int kMappingProfileVersion = 1; // the newest version this build reads and the one it writes
+// The newest version this build reads. Version 2 adds the second-tier types; a profile without any is written as
+// version 1, which older builds still read (see PROFILE_FORMAT.md, "Versions").
+inline constexpr int kMappingProfileVersion = 2;
 
 // What rig the profile was made on; informational (applying never requires the same rig).
 struct ProfileRig {
@@ -27,8 +29,11 @@ struct ProfileRig {
 
 struct ProfileBone {
     std::string name;                     // the joint's node name; non-empty, unique within a profile
-    std::optional<HumanoidBoneType> type; // nullopt: explicitly "not one of the 21"
+    std::optional<HumanoidBoneType> type; // nullopt: not one of the 21 (then secondTier, or explicitly no type)
     bool setByHand = false;
+    std::optional<HumanBone> secondTier = std::nullopt; // second-tier type (version 2); only when `type` is not
+
+    std::optional<HumanBone> human() const { return type ? std::optional<HumanBone>(toHumanBone(*type)) : secondTier; }
 };
 
 struct MappingProfile {
@@ -49,12 +54,13 @@ std::vector<std::string> jointNames(const Character& character, int skin);
 // `rigFile` is stored without its folders. Joints without a name, and every joint after the first with a
 // given name, cannot be addressed by name and get no entry (they still count in rig.jointCount and the hash);
 // `skipped`, when given, receives their joint indices.
+// The profile's version is the lowest that holds its entries: 1 without second-tier types, else 2.
 MappingProfile makeMappingProfile(const Character& character, const BoneMapping& mapping, const std::string& rigFile,
                                   std::vector<int>* skipped = nullptr);
 
 // The rules every profile obeys, checked on import and before export: supported version, non-empty unique
-// names, at most one entry per type, jointCount >= 0, jointNamesHash of 16 lower-case hex digits.
-// Errors have an empty file and a JSON path as place ("bones[3].type").
+// names, at most one entry per type (of the 55), second-tier types only from version 2 on, jointCount >= 0,
+// jointNamesHash of 16 lower-case hex digits. Errors have an empty file and a JSON path as place ("bones[3].type").
 Result<void> validateMappingProfile(const MappingProfile& profile);
 
 } // namespace rigscope

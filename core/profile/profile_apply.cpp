@@ -194,7 +194,7 @@ ProfileApplyReport applyMappingProfile(const MappingProfile& profile, const Char
     }
 
     // Types the profile hands out, so that a mapper-given copy on an unmatched bone can be cleared.
-    std::array<int, kHumanoidBoneTypeCount> typeJoint;
+    std::array<int, kHumanBoneCount> typeJoint;
     typeJoint.fill(-1);
     for (std::size_t e = 0; e < profile.bones.size(); ++e) {
         const int j = entryJoint[e];
@@ -205,11 +205,12 @@ ProfileApplyReport applyMappingProfile(const MappingProfile& profile, const Char
         }
         const ProfileBone& entry = profile.bones[e];
         BoneAssignment& bone = mapping.bones[std::size_t(j)];
-        bone.type = entry.type;
-        bone.confidence = entry.type ? 1.0f : 0.0f;
+        const std::optional<HumanBone> human = entry.human();
+        bone.setHuman(human);
+        bone.confidence = human ? 1.0f : 0.0f;
         bone.setByHand = entry.setByHand;
-        if (entry.type)
-            typeJoint[std::size_t(toIndex(*entry.type))] = j;
+        if (human)
+            typeJoint[std::size_t(toIndex(*human))] = j;
         report.applied.push_back({int(e), j, entryKind[e]});
     }
     std::vector<char> appliedJoint(jointNameList.size(), 0);
@@ -217,12 +218,13 @@ ProfileApplyReport applyMappingProfile(const MappingProfile& profile, const Char
         appliedJoint[std::size_t(match.joint)] = 1;
     for (std::size_t j = 0; j < mapping.bones.size(); ++j) {
         BoneAssignment& bone = mapping.bones[j];
-        if (appliedJoint[j] || !bone.type)
+        const std::optional<HumanBone> human = bone.human();
+        if (appliedJoint[j] || !human)
             continue;
-        const int owner = typeJoint[std::size_t(toIndex(*bone.type))];
+        const int owner = typeJoint[std::size_t(toIndex(*human))];
         if (owner < 0)
             continue;
-        report.conflicts.push_back("type '" + std::string(toString(*bone.type)) + "' is given by the profile to " +
+        report.conflicts.push_back("type '" + std::string(toString(*human)) + "' is given by the profile to " +
                                    quoted(jointNameList[std::size_t(owner)]) + "; cleared it from " +
                                    quoted(jointNameList[j]));
         bone = BoneAssignment{};

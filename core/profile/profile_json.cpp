@@ -132,7 +132,8 @@ private:
     std::optional<Error>& m_error;
 };
 
-std::optional<ProfileBone> readBone(const QJsonValue& value, std::size_t index, std::optional<Error>& error)
+std::optional<ProfileBone> readBone(const QJsonValue& value, std::size_t index, int version,
+                                    std::optional<Error>& error)
 {
     const std::string path = "bones[" + std::to_string(index) + "]";
     if (!value.isObject()) {
@@ -147,9 +148,15 @@ std::optional<ProfileBone> readBone(const QJsonValue& value, std::size_t index, 
     if (const std::optional<QJsonValue> type = fields.required("type")) {
         if (type->isString()) {
             const std::string text = type->toString().toStdString();
-            bone.type = parseHumanoidBoneType(text);
-            if (!bone.type)
-                fields.fail("type", "unknown bone type '" + text + "'");
+            // Version 1 knows the 21 seed strings only: a second-tier string there is as unknown as a typo.
+            const std::optional<HumanBone> human = parseHumanBone(text);
+            if (!human || (version < 2 && tierOf(*human) == 2))
+                fields.fail("type", "unknown bone type '" + text + "'" +
+                                        (human ? " in version " + std::to_string(version) : std::string()));
+            else if (tierOf(*human) == 1)
+                bone.type = seedType(*human);
+            else
+                bone.secondTier = human;
         } else if (!type->isNull()) {
             fields.mistyped("type", "a string or null", *type);
         }
@@ -197,7 +204,7 @@ QByteArray serializeMappingProfile(const MappingProfile& profile)
         const ProfileBone& bone = profile.bones[i];
         out += i == 0 ? "\n" : ",\n";
         out += "        { \"name\": " + jsonString(bone.name) +
-               ", \"type\": " + (bone.type ? jsonString(toString(*bone.type)) : QByteArray("null")) +
+               ", \"type\": " + (bone.human() ? jsonString(toString(*bone.human())) : QByteArray("null")) +
                ", \"setByHand\": " + (bone.setByHand ? "true" : "false") + " }";
     }
     out += profile.bones.empty() ? "]\n" : "\n    ]\n";
@@ -249,7 +256,7 @@ Result<MappingProfile> parseMappingProfile(const QByteArray& json, const std::st
     }
     if (const std::optional<QJsonArray> bones = fields.array("bones")) {
         for (qsizetype i = 0; i < bones->size() && !error; ++i) {
-            if (std::optional<ProfileBone> bone = readBone(bones->at(i), std::size_t(i), error))
+            if (std::optional<ProfileBone> bone = readBone(bones->at(i), std::size_t(i), profile.version, error))
                 profile.bones.push_back(std::move(*bone));
         }
     }

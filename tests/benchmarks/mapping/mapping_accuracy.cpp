@@ -29,8 +29,9 @@ int main(int argc, char** argv)
             return 2;
         }
     }
-    MappingScore smartNamed, smartAnon, meepNamed, meepAnon;
-    std::printf("%-34s %6s %9s %9s %9s %9s\n", "rig", "bones", "smart P", "smart R", "meep P", "meep R");
+    MappingScore smartNamed, smartAnon, meepNamed, meepAnon, tier2Named, tier2Anon;
+    std::printf("%-34s %6s %9s %9s %9s %9s %9s %9s\n", "rig", "bones", "smart P", "smart R", "meep P", "meep R",
+                "tier2 P", "tier2 R");
     int failures = 0;
     for (const std::string& path : rigPaths()) {
         Result<BenchmarkRig> loaded = loadBenchmarkRig(path);
@@ -47,15 +48,19 @@ int main(int argc, char** argv)
             const BoneMapping meep = mapBones(rig.character, MappingAlgorithm::Meep);
             const MappingScore s = scoreMapping(smart, rig);
             const MappingScore m = scoreMapping(meep, rig);
+            const MappingScore t = scoreSecondTier(smart, rig);
+            (rig.anonymous ? tier2Anon : tier2Named) += t;
             (rig.anonymous ? smartAnon : smartNamed) += s;
             (rig.anonymous ? meepAnon : meepNamed) += m;
             if (rig.anonymous && variantCount > 2 && !showErrors)
                 continue; // many variants: totals only
-            std::printf("%-34s %6zu %9.3f %9.3f %9.3f %9.3f\n", rig.key.c_str(), rig.truth.size(), s.precision(),
-                        s.recall(), m.precision(), m.recall());
+            std::printf("%-34s %6zu %9.3f %9.3f %9.3f %9.3f %9.3f %9.3f\n", rig.key.c_str(), rig.truth.size(),
+                        s.precision(), s.recall(), m.precision(), m.recall(), t.precision(), t.recall());
             if (showErrors) {
                 for (const std::string& error : mappingErrors(smart, rig))
                     std::printf("    %s\n", error.c_str());
+                for (const std::string& error : secondTierErrors(smart, rig))
+                    std::printf("    tier 2: %s\n", error.c_str());
                 if (!rig.anonymous) {
                     for (const std::string& finding : smart.findings)
                         std::printf("    finding: %s\n", finding.c_str());
@@ -63,10 +68,12 @@ int main(int argc, char** argv)
             }
         }
     }
-    std::printf("\n%-34s %9s %9s %9s %9s\n", "overall", "smart P", "smart R", "meep P", "meep R");
-    std::printf("%-34s %9.3f %9.3f %9.3f %9.3f\n", "named rigs", smartNamed.precision(), smartNamed.recall(),
-                meepNamed.precision(), meepNamed.recall());
-    std::printf("%-34s %9.3f %9.3f %9.3f %9.3f\n", "anonymous rigs", smartAnon.precision(), smartAnon.recall(),
-                meepAnon.precision(), meepAnon.recall());
+    std::printf("\n%-34s %9s %9s %9s %9s %9s %9s\n", "overall", "smart P", "smart R", "meep P", "meep R", "tier2 P",
+                "tier2 R");
+    std::printf("%-34s %9.3f %9.3f %9.3f %9.3f %9.3f %9.3f\n", "named rigs", smartNamed.precision(),
+                smartNamed.recall(), meepNamed.precision(), meepNamed.recall(), tier2Named.precision(),
+                tier2Named.recall());
+    std::printf("%-34s %9.3f %9.3f %9.3f %9.3f %9.3f %9.3f\n", "anonymous rigs", smartAnon.precision(),
+                smartAnon.recall(), meepAnon.precision(), meepAnon.recall(), tier2Anon.precision(), tier2Anon.recall());
     return failures == 0 ? 0 : 3;
 }

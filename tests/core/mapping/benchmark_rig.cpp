@@ -81,10 +81,14 @@ Result<BenchmarkRig> loadBenchmarkRig(const std::string& path)
         if (!okX || !okY || !okZ)
             return fail("bad coordinates '" + fields[3].toStdString() + "'");
         std::optional<HumanoidBoneType> type;
+        std::optional<HumanBone> secondTier;
         if (fields[4] != QLatin1String("-")) {
-            type = parseHumanoidBoneType(fields[4].toStdString());
-            if (!type)
+            const std::optional<HumanBone> bone = parseHumanBone(fields[4].toStdString());
+            if (!bone)
                 return fail("unknown type '" + fields[4].toStdString() + "'");
+            type = seedType(*bone);
+            if (!type)
+                secondTier = bone;
         }
         const QString flag = fields[5].trimmed();
         if (flag != QLatin1String("w") && flag != QLatin1String("u"))
@@ -101,6 +105,7 @@ Result<BenchmarkRig> loadBenchmarkRig(const std::string& path)
         skin.joints.push_back(index);
         skin.inverseBindMatrices.emplace_back(1.0f);
         rig.truth.push_back(type);
+        rig.secondTierTruth.push_back(secondTier);
         rig.originalNames.push_back(name);
         if (weights && flag == QLatin1String("w")) {
             // Mark the joint weighted through a one-vertex influence; positions are filled in below.
@@ -189,6 +194,7 @@ BenchmarkRig anonymised(const BenchmarkRig& rig, unsigned seed)
         anon.joints.push_back(newIndex[static_cast<std::size_t>(skin.joints[old])]);
         anon.inverseBindMatrices.push_back(skin.inverseBindMatrices[old]);
         out.truth.push_back(rig.truth[old]);
+        out.secondTierTruth.push_back(rig.secondTierTruth[old]);
         out.originalNames.push_back(rig.originalNames[old]);
         char name[32];
         if (seed % 2)
@@ -225,6 +231,35 @@ MappingScore scoreMapping(const BoneMapping& mapping, const BenchmarkRig& rig)
         score.correct += got && got == rig.truth[j] ? 1 : 0;
     }
     return score;
+}
+
+MappingScore scoreSecondTier(const BoneMapping& mapping, const BenchmarkRig& rig)
+{
+    MappingScore score;
+    for (std::size_t j = 0; j < rig.secondTierTruth.size() && j < mapping.bones.size(); ++j) {
+        const auto& got = mapping.bones[j].secondTier;
+        score.assigned += got ? 1 : 0;
+        score.expected += rig.secondTierTruth[j] ? 1 : 0;
+        score.correct += got && got == rig.secondTierTruth[j] ? 1 : 0;
+    }
+    return score;
+}
+
+std::vector<std::string> secondTierErrors(const BoneMapping& mapping, const BenchmarkRig& rig)
+{
+    std::vector<std::string> errors;
+    const Skin& skin = rig.character.skins[0];
+    for (std::size_t j = 0; j < rig.secondTierTruth.size() && j < mapping.bones.size(); ++j) {
+        const auto& got = mapping.bones[j].secondTier;
+        if (got == rig.secondTierTruth[j])
+            continue;
+        std::string name = rig.character.nodes[static_cast<std::size_t>(skin.joints[j])].name;
+        if (rig.anonymous)
+            name += " (" + rig.originalNames[j] + ")";
+        errors.push_back(name + ": got " + (got ? std::string(toString(*got)) : "none") + ", expected " +
+                         (rig.secondTierTruth[j] ? std::string(toString(*rig.secondTierTruth[j])) : "none"));
+    }
+    return errors;
 }
 
 std::vector<std::string> mappingErrors(const BoneMapping& mapping, const BenchmarkRig& rig)

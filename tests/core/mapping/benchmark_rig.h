@@ -18,8 +18,9 @@ struct BenchmarkRig {
     std::string convention; // what the rig reproduces
     bool anonymous = false;
     Character character; // one skin (skins[0]); one skinned mesh with a vertex per weighted joint
-    std::vector<std::optional<HumanoidBoneType>> truth; // per skin joint
-    std::vector<std::string> originalNames;             // per skin joint: the name before anonymising
+    std::vector<std::optional<HumanoidBoneType>> truth;    // per skin joint
+    std::vector<std::optional<HumanBone>> secondTierTruth; // per skin joint: fingers, eyes, jaw (tier 2 only)
+    std::vector<std::string> originalNames;                // per skin joint: the name before anonymising
 };
 
 // The folder of the committed rigs (from RIGSCOPE_SOURCE_DIR).
@@ -45,8 +46,11 @@ struct MappingScore {
 };
 
 MappingScore scoreMapping(const BoneMapping& mapping, const BenchmarkRig& rig);
+// The same over the second tier only (BoneAssignment::secondTier against secondTierTruth).
+MappingScore scoreSecondTier(const BoneMapping& mapping, const BenchmarkRig& rig);
 
 // "name: got X, expected Y" for every wrong or missing bone (for test failure messages).
 std::vector<std::string> mappingErrors(const BoneMapping& mapping, const BenchmarkRig& rig);
+std::vector<std::string> secondTierErrors(const BoneMapping& mapping, const BenchmarkRig& rig);
 
 } // namespace rigscope::bench

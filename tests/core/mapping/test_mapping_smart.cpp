@@ -37,30 +37,33 @@ bool isAncestorNode(const Character& c, int ancestor, int node)
     return false;
 }
 
-// Every mapped type's bone lies below the bone of its nearest mapped taxonomy ancestor; confidences are
-// in (0, 1] for mapped bones and 0 otherwise; no type is used twice.
+// Every mapped bone (either tier) lies below the bone of its nearest mapped ancestor in the humanoid tree;
+// confidences are in (0, 1] for mapped bones and 0 otherwise; no bone of the 55 is used twice.
 QString treeViolation(const Character& c, const BoneMapping& mapping)
 {
     const Skin& skin = c.skins[std::size_t(mapping.skin)];
-    std::vector<int> used(kHumanoidBoneTypeCount, 0);
+    std::vector<int> used(kHumanBoneCount, 0);
     for (std::size_t j = 0; j < mapping.bones.size(); ++j) {
         const BoneAssignment& bone = mapping.bones[j];
-        if (!bone.type) {
+        const std::optional<HumanBone> human = bone.human();
+        if (bone.type && bone.secondTier)
+            return QStringLiteral("bone %1 has both tiers").arg(j);
+        if (!human) {
             if (bone.confidence != 0.0f)
                 return QStringLiteral("unassigned bone %1 has confidence").arg(j);
             continue;
         }
         if (!(bone.confidence > 0.0f && bone.confidence <= 1.0f))
             return QStringLiteral("confidence %1 out of range").arg(bone.confidence);
-        if (++used[std::size_t(toIndex(*bone.type))] > 1)
+        if (++used[std::size_t(toIndex(*human))] > 1)
             return QStringLiteral("type used twice");
-        for (auto up = parentType(*bone.type); up; up = parentType(*up)) {
+        for (auto up = info(*human).parent; up; up = info(*up).parent) {
             const int above = mapping.jointOf(*up);
             if (above < 0)
                 continue;
             if (!isAncestorNode(c, skin.joints[std::size_t(above)], skin.joints[j]))
                 return QStringLiteral("%1 is not below %2")
-                    .arg(QString::fromUtf8(toString(*bone.type).data()), QString::fromUtf8(toString(*up).data()));
+                    .arg(QString::fromUtf8(toString(*human).data()), QString::fromUtf8(toString(*up).data()));
             break;
         }
     }

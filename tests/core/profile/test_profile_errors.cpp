@@ -84,8 +84,16 @@ private Q_SLOTS:
         // The version.
         QTest::newRow("version missing") << validWith("\"version\": 1,", "") << "version"
                                          << "missing";
-        QTest::newRow("version newer") << validWith("\"version\": 1", "\"version\": 2") << "version"
-                                       << "version 2 is newer than this build reads (up to 1); update RigScope";
+        QTest::newRow("version newer") << validWith("\"version\": 1", "\"version\": 3") << "version"
+                                       << "version 3 is newer than this build reads (up to 2); update RigScope";
+        QTest::newRow("second-tier type in version 1")
+            << validWith("\"type\": null", "\"type\": \"index-proximal-left\"") << "bones[2].type"
+            << "unknown bone type 'index-proximal-left' in version 1";
+        QTest::newRow("duplicate second-tier type") << validWith("\"version\": 1", "\"version\": 2")
+                                                           .replace("\"type\": null", "\"type\": \"jaw\"")
+                                                           .replace("\"type\": \"hips\"", "\"type\": \"jaw\"")
+                                                    << "bones[2].type"
+                                                    << "duplicate type 'jaw' (already given to bones[0] 'Hips')";
         QTest::newRow("newer version with another layout")
             << QByteArray(R"({"format": "rigscope-mapping-profile", "version": 7, "entries": {}})") << "version"
             << "version 7 is newer";

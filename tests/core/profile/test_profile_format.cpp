@@ -23,7 +23,7 @@ bool sameProfile(const MappingProfile& a, const MappingProfile& b)
         return false;
     for (std::size_t i = 0; i < a.bones.size(); ++i) {
         if (a.bones[i].name != b.bones[i].name || a.bones[i].type != b.bones[i].type ||
-            a.bones[i].setByHand != b.bones[i].setByHand)
+            a.bones[i].secondTier != b.bones[i].secondTier || a.bones[i].setByHand != b.bones[i].setByHand)
             return false;
     }
     return true;
@@ -33,6 +33,7 @@ bool sameProfile(const MappingProfile& a, const MappingProfile& b)
 MappingProfile goldenProfile()
 {
     MappingProfile profile;
+    profile.version = 1;
     profile.rig.file = "Soldier.glb";
     profile.rig.jointCount = 5;
     profile.rig.jointNamesHash = jointNamesHash(
@@ -96,7 +97,7 @@ private Q_SLOTS:
         mapping.bones[4].setByHand = true;
         std::vector<int> skipped;
         const MappingProfile profile = makeMappingProfile(character, mapping, "some/folder\\rig.glb", &skipped);
-        QCOMPARE(profile.version, kMappingProfileVersion);
+        QCOMPARE(profile.version, 1); // no second-tier types: the lowest version that holds it
         QCOMPARE(profile.rig.file, std::string("rig.glb"));
         QCOMPARE(profile.rig.jointCount, 5);
         QCOMPARE(profile.rig.jointNamesHash, jointNamesHash({"rig:Hips", "rig:Spine", "", "rig:Spine", "rig:Head"}));
@@ -131,6 +132,41 @@ private Q_SLOTS:
             rigscope::test::writeFile(dataPath(QStringLiteral("golden_v1.json.actual")), actual);
             QFAIL("serialized profile differs from data/golden_v1.json (see golden_v1.json.actual)");
         }
+    }
+
+    // Version 2: the golden profile plus two second-tier entries.
+    void serializedMatchesGoldenFileV2()
+    {
+        MappingProfile profile = goldenProfile();
+        profile.version = 2;
+        profile.bones[3].secondTier = HumanBone::ThumbMetacarpalLeft;
+        profile.bones.push_back({"mixamorig:LeftEye", std::nullopt, false, HumanBone::EyeLeft});
+        const QByteArray actual = serializeMappingProfile(profile);
+        QFile golden(dataPath(QStringLiteral("golden_v2.json")));
+        const QByteArray expected = golden.open(QIODevice::ReadOnly) ? golden.readAll() : QByteArray();
+        if (actual != expected) {
+            rigscope::test::writeFile(dataPath(QStringLiteral("golden_v2.json.actual")), actual);
+            QFAIL("serialized profile differs from data/golden_v2.json (see golden_v2.json.actual)");
+        }
+        const Result<MappingProfile> parsed =
+            importMappingProfile(dataPath(QStringLiteral("golden_v2.json")).toStdString());
+        QVERIFY2(parsed.ok(), parsed.ok() ? "" : parsed.error().toString().c_str());
+        QVERIFY(sameProfile(*parsed, profile));
+    }
+
+    void makeProfileWithSecondTierIsV2()
+    {
+        const Character character = characterWithJoints({"Hips", "Thumb"});
+        BoneMapping mapping = mappingWithTypes({HumanoidBoneType::Hips, std::nullopt}, MappingAlgorithm::Smart);
+        mapping.bones[1].setHuman(HumanBone::ThumbDistalRight);
+        const MappingProfile profile = makeMappingProfile(character, mapping, "rig.glb");
+        QCOMPARE(profile.version, 2);
+        QVERIFY(profile.bones[1].secondTier == HumanBone::ThumbDistalRight);
+        QVERIFY(!profile.bones[1].type);
+        QVERIFY(validateMappingProfile(profile).ok());
+        MappingProfile downgraded = profile;
+        downgraded.version = 1;
+        QVERIFY(!validateMappingProfile(downgraded).ok());
     }
 
     void goldenFileParses()

@@ -144,6 +144,14 @@ def arkit_body():
     return r
 
 
+def openxr_finger_truth(finger, k, side):
+    """OpenXR's thumb is Metacarpal Proximal Distal Tip (the tip a nub); the other fingers have a metacarpal first."""
+    if finger == "thumb":
+        return "-" if k > 3 else "thumb-%s-%s" % (("metacarpal", "proximal", "distal")[k - 1], side)
+    name = "little" if finger == "pinky" else finger
+    return "-" if k < 2 else "%s-%s-%s" % (name, ("proximal", "intermediate", "distal")[k - 2], side)
+
+
 def openxr_meta_body():
     r = Rig("openxr_meta_body", "OpenXR XR_FB/META body tracking full body (SpineLower..Chest, Scapula, ArmUpper/"
             "ArmLower, HandWrist(Twist), FootAnkle(Twist), Subtalar, Transverse, FootBall; no mesh)", 1.75, "A",
@@ -169,7 +177,8 @@ def openxr_meta_body():
         seg = {"thumb": {1: "Metacarpal", 2: "Proximal", 3: "Distal", 4: "Tip"},
                "other": {1: "Metacarpal", 2: "Proximal", 3: "Intermediate", 4: "Distal", 5: "Tip"}}
         r.fingers(s, S + "HandWrist", lambda f, k: "%sHand%s%s" % (S, fn[f], seg["thumb" if f == "thumb" else "other"]
-                                                                   .get(k, "Tip%d" % k)), count=4, w=False)
+                                                                   .get(k, "Tip%d" % k)), count=4, w=False,
+                  truth=lambda f, k: openxr_finger_truth(f, k, side))
         r.add(S + "UpperLeg", "Hips", r.leg_point(s, "socket"), "thigh-" + side)
         r.add(S + "LowerLeg", S + "UpperLeg", r.leg_point(s, "knee"), "shin-" + side)
         r.add(S + "FootAnkleTwist", S + "LowerLeg", r.lerp(r.leg_point(s, "knee"), r.leg_point(s, "ankle"), 0.9))
