@@ -8,6 +8,7 @@
 #include "core/io/gltf_document.h"
 #include "core/mapping/bone_mapping.h"
 #include "core/profile/mapping_extras.h"
+#include "core/profile/mapping_formats.h"
 #include "core/profile/mapping_profile.h"
 #include "core/profile/profile_apply.h"
 #include "core/profile/profile_json.h"
@@ -180,9 +181,12 @@ int runMap(const QStringList& arguments)
     const QCommandLineOption algorithmOption(QStringLiteral("algorithm"),
                                              QStringLiteral("Mapper: smart (default) or meep (the seed engine's)."),
                                              QStringLiteral("name"), QStringLiteral("smart"));
-    const QCommandLineOption profileOption(QStringLiteral("profile"),
-                                           QStringLiteral("Apply this mapping profile after mapping."),
-                                           QStringLiteral("IN.json"));
+    const QCommandLineOption profileOption(
+        QStringLiteral("profile"),
+        QStringLiteral("Apply this mapping after mapping: a RigScope profile, a Unity .ht, a "
+                       "Godot BoneMap .tres, or a glTF/VRM file's VRM humanoid "
+                       "(told apart by content), matched by joint name."),
+        QStringLiteral("IN"));
     const QCommandLineOption exportOption(QStringLiteral("export-profile"),
                                           QStringLiteral("Write the resulting mapping as a profile."),
                                           QStringLiteral("OUT.json"));
@@ -199,9 +203,32 @@ int runMap(const QStringList& arguments)
     const QCommandLineOption ignoreExtrasOption(
         QStringLiteral("ignore-extras"),
         QStringLiteral(
-            "Map from scratch even when FILE's joints carry \"boneType\" extras (by default they are used)."));
-    parser.addOptions(
-        {algorithmOption, profileOption, exportOption, extrasOption, jsonOption, typesOption, ignoreExtrasOption});
+            "Map from scratch even when FILE carries its own mapping (\"boneType\" extras or a VRM humanoid; by "
+            "default that is used)."));
+    const QCommandLineOption vrmOption(
+        QStringLiteral("write-vrm"),
+        QStringLiteral("Write a copy of FILE with the VRM humanoid extension (a .vrm is a binary glTF)."),
+        QStringLiteral("OUT.vrm"));
+    const QCommandLineOption vrmVersionOption(QStringLiteral("vrm-version"),
+                                              QStringLiteral("VRM version for --write-vrm: 1 (default, VRMC_vrm) or 0 "
+                                                             "(the VRM 0.x extension)."),
+                                              QStringLiteral("1|0"), QStringLiteral("1"));
+    const QCommandLineOption vrmNameOption(
+        QStringLiteral("vrm-name"), QStringLiteral("VRM meta name (default: FILE's name)."), QStringLiteral("N"));
+    const QCommandLineOption vrmAuthorOption(
+        QStringLiteral("vrm-author"), QStringLiteral("VRM meta author (default: unknown)."), QStringLiteral("A"));
+    const QCommandLineOption vrmLicenseOption(
+        QStringLiteral("vrm-license-url"),
+        QStringLiteral("VRM meta licence URL (default: https://vrm.dev/licenses/1.0/)."), QStringLiteral("U"));
+    const QCommandLineOption unityOption(QStringLiteral("export-unity"),
+                                         QStringLiteral("Write the mapping as a Unity HumanTemplate asset."),
+                                         QStringLiteral("OUT.ht"));
+    const QCommandLineOption godotOption(QStringLiteral("export-godot"),
+                                         QStringLiteral("Write the mapping as a Godot 4 BoneMap resource."),
+                                         QStringLiteral("OUT.tres"));
+    parser.addOptions({algorithmOption, profileOption, exportOption, extrasOption, jsonOption, typesOption,
+                       ignoreExtrasOption, vrmOption, vrmVersionOption, vrmNameOption, vrmAuthorOption,
+                       vrmLicenseOption, unityOption, godotOption});
     if (const int code = parseArguments(parser, QStringLiteral("map"), arguments); code >= 0)
         return code;
 
@@ -223,10 +250,16 @@ int runMap(const QStringList& arguments)
         printError(QStringLiteral("map: unknown --types '%1' (expected all or seed)").arg(types));
         return ExitUsage;
     }
+    const QString vrmVersion = parser.value(vrmVersionOption);
+    if (vrmVersion != QLatin1String("1") && vrmVersion != QLatin1String("0")) {
+        printError(QStringLiteral("map: unknown --vrm-version '%1' (expected 1 or 0)").arg(vrmVersion));
+        return ExitUsage;
+    }
     const QString profilePath = parser.value(profileOption);
     const QString exportPath = parser.value(exportOption);
     const QString extrasPath = parser.value(extrasOption);
-    for (const QCommandLineOption* option : {&profileOption, &exportOption, &extrasOption}) {
+    for (const QCommandLineOption* option :
+         {&profileOption, &exportOption, &extrasOption, &vrmOption, &unityOption, &godotOption}) {
         const QString name = option->names().front();
         if (parser.isSet(*option) && parser.value(*option).isEmpty()) {
             printError(QStringLiteral("map: --%1 needs a file name").arg(name));
@@ -242,6 +275,16 @@ int runMap(const QStringList& arguments)
         printError(QStringLiteral("map: --export-profile and --write-extras name the same file '%1'").arg(exportPath));
         return ExitUsage;
     }
+    const QStringList outputs = {exportPath, extrasPath, parser.value(vrmOption), parser.value(unityOption),
+                                 parser.value(godotOption)};
+    for (qsizetype a = 0; a < outputs.size(); ++a) {
+        for (qsizetype b = a + 1; b < outputs.size(); ++b) {
+            if (!outputs[a].isEmpty() && !outputs[b].isEmpty() && samePath(outputs[a], outputs[b])) {
+                printError(QStringLiteral("map: two outputs name the same file '%1'").arg(outputs[a]));
+                return ExitUsage;
+            }
+        }
+    }
 
     const std::string path = file.toStdString();
     Result<GltfDocument> document = readGltfDocument(path);
@@ -256,12 +299,17 @@ int runMap(const QStringList& arguments)
     }
     std::optional<MappingProfile> profile;
     if (!profilePath.isEmpty()) {
-        Result<MappingProfile> imported = importMappingProfile(profilePath.toStdString());
+        Result<ImportedMapping> imported = importMappingFile(profilePath.toStdString());
         if (!imported) {
             printError(namingFile(imported.error(), profilePath.toStdString()));
             return ExitInvalidInput;
         }
-        profile = std::move(*imported);
+        profile = std::move(imported->profile);
+    }
+    Result<std::optional<VrmHumanoid>> ownHumanoid = readVrmHumanoid(*document);
+    if (!ownHumanoid) {
+        printError(namingFile(ownHumanoid.error(), path));
+        return ExitInvalidInput;
     }
 
     MapRun run;
@@ -279,6 +327,28 @@ int runMap(const QStringList& arguments)
             run.findings.push_back("the file's own \"boneType\" extras were used for " + std::to_string(used.applied) +
                                    " joints (--ignore-extras maps from scratch)");
         }
+    }
+    if (*ownHumanoid && !run.character.skins.empty() && !parser.isSet(ignoreExtrasOption)) {
+        // The file declares its own humanoid: that is the mapping; where the mapper reads it otherwise is a finding.
+        std::vector<std::string> notes;
+        BoneMapping declared = mappingFromVrm(**ownHumanoid, run.character, 0, notes);
+        const std::vector<int>& joints = run.character.skins[0].joints;
+        int disagreements = 0;
+        for (std::size_t j = 0; j < declared.bones.size(); ++j) {
+            const std::optional<HumanBone> vrm = declared.bones[j].human(), mapped = run.mapping.bones[j].human();
+            if (vrm == mapped || (!vrm && !mapped))
+                continue;
+            ++disagreements;
+            const std::string name = run.character.nodes[std::size_t(joints[j])].name;
+            notes.push_back("VRM humanoid: '" + name + "' is " + (vrm ? std::string(toString(*vrm)) : "none") +
+                            ", the " + toString(*algorithm) + " mapper says " +
+                            (mapped ? std::string(toString(*mapped)) : "none"));
+        }
+        declared.algorithm = run.mapping.algorithm;
+        run.mapping = std::move(declared);
+        run.findings.push_back("the file's own VRM humanoid is the mapping (" + std::to_string(disagreements) +
+                               " disagreements with the mapper; --ignore-extras maps from scratch)");
+        run.findings.insert(run.findings.end(), notes.begin(), notes.end());
     }
     run.seedOnly = types == QLatin1String("seed");
     if (run.seedOnly) {
@@ -309,6 +379,44 @@ int runMap(const QStringList& arguments)
             printError(namingFile(written.error(), extrasPath.toStdString()));
             return ExitFailure;
         }
+    }
+    const MappingExportOptions exportOptions{{parser.value(vrmNameOption).toStdString(),
+                                              parser.value(vrmAuthorOption).toStdString(),
+                                              parser.value(vrmLicenseOption).toStdString()},
+                                             {}};
+    if (parser.isSet(vrmOption)) {
+        const VrmVersion version = vrmVersion == QLatin1String("1") ? VrmVersion::V1 : VrmVersion::V0;
+        // Checked in memory first: unmapped required bones are invalid input (3), not a write failure (1).
+        if (Result<VrmDocument> checked =
+                withVrmHumanoid(*document, run.character, run.mapping, version, exportOptions.vrm);
+            !checked) {
+            printError(namingFile(checked.error(), path));
+            return ExitInvalidInput;
+        }
+        Result<std::vector<std::string>> written =
+            exportMapping(version == VrmVersion::V1 ? MappingFormat::Vrm1 : MappingFormat::Vrm0, *document,
+                          run.character, run.mapping, parser.value(vrmOption).toStdString(), exportOptions);
+        if (!written) {
+            printError(namingFile(written.error(), parser.value(vrmOption).toStdString()));
+            return ExitFailure;
+        }
+        run.findings.insert(run.findings.end(), written->begin(), written->end());
+    }
+    for (const auto& [option, format] : {std::pair{&unityOption, MappingFormat::UnityHumanTemplate},
+                                         std::pair{&godotOption, MappingFormat::GodotBoneMap}}) {
+        if (!parser.isSet(*option))
+            continue;
+        if (run.character.skins.empty()) {
+            printError(QStringLiteral("%1: no skin, no mapping to export").arg(file));
+            return ExitInvalidInput;
+        }
+        Result<std::vector<std::string>> written = exportMapping(format, *document, run.character, run.mapping,
+                                                                 parser.value(*option).toStdString(), exportOptions);
+        if (!written) {
+            printError(namingFile(written.error(), parser.value(*option).toStdString()));
+            return ExitFailure;
+        }
+        run.findings.insert(run.findings.end(), written->begin(), written->end());
     }
     if (!exportPath.isEmpty()) {
         std::vector<int> skipped;

@@ -6,6 +6,7 @@
 
 #include "core/io/gltf_document.h"
 #include "core/profile/mapping_extras.h"
+#include "core/profile/vrm_humanoid.h"
 #include "core/profile/profile_json.h"
 #include "tests/core/profile/skinned_fixture.h"
 #include "tests/support/test_support.h"
@@ -505,6 +506,238 @@ private Q_SLOTS:
             QCOMPARE(boneNamed(xbotMap, name).value(QStringLiteral("type")),
                      bone.toObject().value(QStringLiteral("type")));
         }
+    }
+
+    void writeVrm_data()
+    {
+        QTest::addColumn<QString>("version");
+        QTest::addColumn<int>("expected"); // VrmVersion
+        QTest::newRow("1.0") << "1" << int(VrmVersion::V1);
+        QTest::newRow("0.x") << "0" << int(VrmVersion::V0);
+    }
+    void writeVrm()
+    {
+        QFETCH(QString, version);
+        QFETCH(int, expected);
+        const QString out = QDir(m_dir.path()).filePath(QStringLiteral("rig%1.vrm").arg(version));
+        const CliRun run =
+            runCli({QStringLiteral("map"), m_rig, QStringLiteral("--write-vrm"), out, QStringLiteral("--vrm-version"),
+                    version, QStringLiteral("--vrm-name"), QStringLiteral("Fixture"), QStringLiteral("--json")});
+        QCOMPARE(run.exitCode, 0);
+        const QJsonObject mapped = parseJson(run);
+        // Only the licence URL took its default: the finding says so.
+        const QJsonArray findings = mapped.value(QStringLiteral("findings")).toArray();
+        QVERIFY(findings.contains(QStringLiteral("VRM meta: no author given; used 'unknown' (--vrm-author)")));
+        QVERIFY(!findings.contains(QStringLiteral("VRM meta: no name given; used 'rig' (--vrm-name)")));
+        QFile file(out);
+        QVERIFY(file.open(QIODevice::ReadOnly));
+        QVERIFY(file.read(4) == "glTF"); // a .vrm is a binary glTF
+        const Result<GltfDocument> document = readGltfDocument(out.toStdString());
+        QVERIFY2(document.ok(), document.ok() ? "" : document.error().toString().c_str());
+        const Result<std::optional<VrmHumanoid>> humanoid = readVrmHumanoid(*document);
+        QVERIFY(humanoid.ok() && humanoid->has_value());
+        QCOMPARE(int((*humanoid)->version), expected);
+        // Every mapped bone is on the node of the joint we chose.
+        int mappedBones = 0;
+        for (const QJsonValue& value : mapped.value(QStringLiteral("bones")).toArray()) {
+            const QJsonObject bone = value.toObject();
+            if (bone.value(QStringLiteral("type")).isNull())
+                continue;
+            ++mappedBones;
+            const std::optional<HumanBone> type =
+                parseHumanBone(bone.value(QStringLiteral("type")).toString().toStdString());
+            QVERIFY(type);
+            const auto it = std::find_if((*humanoid)->bones.begin(), (*humanoid)->bones.end(),
+                                         [&](const VrmHumanBoneEntry& e) { return e.bone == *type; });
+            QVERIFY(it != (*humanoid)->bones.end());
+            QCOMPARE(it->node, bone.value(QStringLiteral("node")).toInt());
+        }
+        QCOMPARE(qsizetype((*humanoid)->bones.size()), qsizetype(mappedBones));
+        // Opened directly, the .vrm's humanoid is the mapping; as --profile it maps the rig by name.
+        const CliRun reopened = runCli({QStringLiteral("map"), out, QStringLiteral("--json")});
+        QCOMPARE(reopened.exitCode, 0);
+        QVERIFY(QString::fromUtf8(reopened.out)
+                    .contains(QStringLiteral("own VRM humanoid is the mapping (0 disagreements")));
+        const CliRun applied =
+            runCli({QStringLiteral("map"), m_rig, QStringLiteral("--profile"), out, QStringLiteral("--json")});
+        QCOMPARE(applied.exitCode, 0);
+        QCOMPARE(
+            parseJson(applied).value(QStringLiteral("profile")).toObject().value(QStringLiteral("applied")).toInt(),
+            mappedBones);
+        QCOMPARE(typesOf(parseJson(applied)), typesOf(mapped));
+    }
+
+    void vrmRefusesMissingRequiredBones()
+    {
+        // A profile saying the left foot is no humanoid bone: VRM requires one.
+        const QString profile = QDir(m_dir.path()).filePath(QStringLiteral("nofoot.json"));
+        writeFile(profile, handProfile(QStringLiteral("{ \"name\": \"mixamorig:LeftFoot\", \"type\": null, "
+                                                      "\"setByHand\": true }")));
+        for (const QString& version : {QStringLiteral("1"), QStringLiteral("0")}) {
+            const QString out = QDir(m_dir.path()).filePath(QStringLiteral("nofoot.vrm"));
+            const CliRun run = runCli({QStringLiteral("map"), m_rig, QStringLiteral("--profile"), profile,
+                                       QStringLiteral("--write-vrm"), out, QStringLiteral("--vrm-version"), version});
+            QCOMPARE(run.exitCode, 3);
+            verifyOneErrorLine(run, QStringLiteral("requires bones that are not mapped: foot-left"));
+            QVERIFY(!QFile::exists(out));
+        }
+    }
+
+    void engineFormatsMatchGoldenFiles_data()
+    {
+        QTest::addColumn<QString>("option");
+        QTest::addColumn<QString>("golden");
+        QTest::newRow("unity") << "--export-unity"
+                               << "golden_rig.ht";
+        QTest::newRow("godot") << "--export-godot"
+                               << "golden_rig.tres";
+    }
+    void engineFormatsMatchGoldenFiles()
+    {
+        QFETCH(QString, option);
+        QFETCH(QString, golden);
+        // The types come from a profile of every joint, so that the golden file does not depend on the mapper.
+        const QString profile = QDir(m_dir.path()).filePath(QStringLiteral("all.json"));
+        const CliRun exported = runCli({QStringLiteral("map"), m_rig, QStringLiteral("--export-profile"), profile});
+        QCOMPARE(exported.exitCode, 0);
+        const QString out = QDir(m_dir.path()).filePath(golden);
+        const CliRun run = runCli({QStringLiteral("map"), m_rig, QStringLiteral("--profile"), profile, option, out});
+        QCOMPARE(run.exitCode, 0);
+        QFile actual(out), expected(QStringLiteral(RIGSCOPE_SOURCE_DIR "/tests/cli/map/") + golden);
+        QVERIFY(actual.open(QIODevice::ReadOnly));
+        const QByteArray bytes = actual.readAll();
+        const QByteArray want = expected.open(QIODevice::ReadOnly) ? expected.readAll() : QByteArray();
+        if (bytes != want) {
+            writeFile(expected.fileName() + QStringLiteral(".actual"), bytes);
+            QFAIL(qPrintable(QStringLiteral("%1 differs from the golden file (see %1.actual)").arg(golden)));
+        }
+        // Read back by content: every type lands on the same joint.
+        const CliRun applied = runCli({QStringLiteral("map"), m_rig, QStringLiteral("--ignore-extras"),
+                                       QStringLiteral("--profile"), out, QStringLiteral("--json")});
+        QCOMPARE(applied.exitCode, 0);
+        const QJsonObject report = parseJson(applied).value(QStringLiteral("profile")).toObject();
+        QVERIFY(report.value(QStringLiteral("unmatched")).toArray().isEmpty());
+        QVERIFY(report.value(QStringLiteral("conflicts")).toArray().isEmpty());
+        const CliRun reference =
+            runCli({QStringLiteral("map"), m_rig, QStringLiteral("--profile"), profile, QStringLiteral("--json")});
+        QCOMPARE(typesOf(parseJson(applied)), typesOf(parseJson(reference)));
+    }
+
+    void malformedMappingFiles_data()
+    {
+        QTest::addColumn<QByteArray>("content");
+        QTest::addColumn<QString>("message");
+        QTest::newRow("not a mapping") << QByteArray("hello\n") << "not a mapping file";
+        QTest::newRow("unity unknown bone")
+            << QByteArray("%YAML 1.1\n--- !u!1105 &110500000\nHumanTemplate:\n  m_Name: x\n  m_BoneTemplate:\n"
+                          "    Hips: a\n    Left Tail: b\n")
+            << "line 7: unknown Unity bone 'Left Tail'";
+        QTest::newRow("unity bone twice")
+            << QByteArray("%YAML 1.1\nHumanTemplate:\n  m_BoneTemplate:\n    Hips: a\n    Hips: b\n")
+            << "line 5: bone 'hips' given twice";
+        QTest::newRow("unity joint twice")
+            << QByteArray("%YAML 1.1\nHumanTemplate:\n  m_BoneTemplate:\n    Hips: a\n    Spine: a\n")
+            << "line 5: joint 'a' is both hips and spine";
+        QTest::newRow("unity unterminated quote")
+            << QByteArray("%YAML 1.1\nHumanTemplate:\n  m_BoneTemplate:\n    Hips: 'a\n") << "line 4: unterminated";
+        QTest::newRow("unity without template")
+            << QByteArray("%YAML 1.1\nHumanTemplate:\n  m_Name: x\n") << "without 'm_BoneTemplate:'";
+        QTest::newRow("unity other asset")
+            << QByteArray("%YAML 1.1\nAvatarMask:\n  m_Name: x\n") << "not a Unity HumanTemplate";
+        QTest::newRow("godot other resource")
+            << QByteArray("[gd_resource type=\"Animation\" format=3]\n") << "line 1: not a Godot BoneMap";
+        QTest::newRow("godot unknown bone")
+            << QByteArray("[gd_resource type=\"BoneMap\" format=3]\n\n[resource]\nbone_map/Tail = &\"t\"\n")
+            << "line 4: unknown SkeletonProfileHumanoid bone 'Tail'";
+        QTest::newRow("godot unquoted")
+            << QByteArray("[gd_resource type=\"BoneMap\" format=3]\n[resource]\nbone_map/Hips = hips\n")
+            << "line 3: expected a quoted bone name";
+        QTest::newRow("gltf without vrm")
+            << QByteArray("{\"asset\": {\"version\": \"2.0\"}}") << "without a VRM humanoid";
+        QTest::newRow("vrm unknown bone")
+            << QByteArray("{\"asset\": {\"version\": \"2.0\"}, \"nodes\": [{}], \"extensionsUsed\": [\"VRMC_vrm\"], "
+                          "\"extensions\": {\"VRMC_vrm\": {\"specVersion\": \"1.0\", \"humanoid\": {\"humanBones\": "
+                          "{\"tail\": {\"node\": 0}}}}}}")
+            << "extensions.VRMC_vrm.humanoid.humanBones.tail: unknown VRM 1.0 bone 'tail'";
+        QTest::newRow("vrm node out of range")
+            << QByteArray("{\"asset\": {\"version\": \"2.0\"}, \"nodes\": [{}], \"extensions\": {\"VRMC_vrm\": "
+                          "{\"humanoid\": {\"humanBones\": {\"hips\": {\"node\": 4}}}}}}")
+            << "humanBones.hips.node: node 4 is not in the file (1 nodes)";
+        QTest::newRow("vrm0 node twice")
+            << QByteArray("{\"asset\": {\"version\": \"2.0\"}, \"nodes\": [{}], \"extensions\": {\"VRM\": "
+                          "{\"humanoid\": {\"humanBones\": [{\"bone\": \"hips\", \"node\": 0}, "
+                          "{\"bone\": \"spine\", \"node\": 0}]}}}}")
+            << "humanBones[1].node: node 0 is also hips";
+        QTest::newRow("vrm0 not an array")
+            << QByteArray("{\"asset\": {\"version\": \"2.0\"}, \"extensions\": {\"VRM\": {\"humanoid\": "
+                          "{\"humanBones\": 5}}}}")
+            << "expected an array of bones";
+    }
+    void malformedMappingFiles()
+    {
+        QFETCH(QByteArray, content);
+        QFETCH(QString, message);
+        const QString path = QDir(m_dir.path()).filePath(QStringLiteral("bad.mapping"));
+        writeFile(path, content);
+        const CliRun run = runCli({QStringLiteral("map"), m_rig, QStringLiteral("--profile"), path});
+        QCOMPARE(run.exitCode, 3);
+        verifyOneErrorLine(run, message);
+    }
+
+    void typesSeedAndTiers()
+    {
+        RIGSCOPE_REQUIRE_ASSET(xbot, "Xbot.glb");
+        const CliRun all = runCli({QStringLiteral("map"), xbot, QStringLiteral("--json")});
+        QCOMPARE(all.exitCode, 0);
+        int tier2 = 0;
+        for (const QJsonValue& value : parseJson(all).value(QStringLiteral("bones")).toArray()) {
+            const QJsonObject bone = value.toObject();
+            if (bone.value(QStringLiteral("type")).isNull()) {
+                QVERIFY(bone.value(QStringLiteral("tier")).isNull());
+                continue;
+            }
+            const std::optional<HumanBone> type =
+                parseHumanBone(bone.value(QStringLiteral("type")).toString().toStdString());
+            QVERIFY(type);
+            QCOMPARE(bone.value(QStringLiteral("tier")).toInt(), tierOf(*type));
+            tier2 += tierOf(*type) == 2 ? 1 : 0;
+        }
+        QCOMPARE(tier2, 30); // the X Bot's fingers
+        const CliRun seed = runCli(
+            {QStringLiteral("map"), xbot, QStringLiteral("--types"), QStringLiteral("seed"), QStringLiteral("--json")});
+        QCOMPARE(seed.exitCode, 0);
+        for (const QJsonValue& value : parseJson(seed).value(QStringLiteral("bones")).toArray())
+            QVERIFY(value.toObject().value(QStringLiteral("tier")).toInt(1) == 1);
+        QVERIFY(!parseJson(seed).contains(QStringLiteral("missingSecondTier")));
+        const CliRun bad = runCli({QStringLiteral("map"), xbot, QStringLiteral("--types"), QStringLiteral("fingers")});
+        QCOMPARE(bad.exitCode, 2);
+    }
+
+    void ownExtrasAreUsedUnlessIgnored()
+    {
+        // Extras written from a profile that types the index finger (which the mapper leaves alone on this rig):
+        // read back, the file's own extras win.
+        const QString profile = QDir(m_dir.path()).filePath(QStringLiteral("finger.json"));
+        writeFile(profile, handProfile(QStringLiteral("{ \"name\": \"mixamorig:LeftHandIndex1\", \"type\": "
+                                                      "\"index-proximal-left\", \"setByHand\": true }"))
+                               .replace("\"version\": 1", "\"version\": 2"));
+        const QString out = QDir(m_dir.path()).filePath(QStringLiteral("extras.glb"));
+        const CliRun written = runCli({QStringLiteral("map"), m_rig, QStringLiteral("--profile"), profile,
+                                       QStringLiteral("--write-extras"), out});
+        QCOMPARE(written.exitCode, 0);
+        const CliRun used = runCli({QStringLiteral("map"), out, QStringLiteral("--json")});
+        QCOMPARE(used.exitCode, 0);
+        QCOMPARE(boneNamed(parseJson(used), kPrefix + QStringLiteral("LeftHandIndex1"))
+                     .value(QStringLiteral("type"))
+                     .toString(),
+                 QStringLiteral("index-proximal-left"));
+        QVERIFY(QString::fromUtf8(used.out).contains(QStringLiteral("own \\\"boneType\\\" extras were used")));
+        const CliRun ignored =
+            runCli({QStringLiteral("map"), out, QStringLiteral("--ignore-extras"), QStringLiteral("--json")});
+        QCOMPARE(ignored.exitCode, 0);
+        QVERIFY(boneNamed(parseJson(ignored), kPrefix + QStringLiteral("LeftHandIndex1"))
+                    .value(QStringLiteral("type"))
+                    .isNull());
     }
 };
 

@@ -1,0 +1,141 @@
+#include "core/profile/mapping_formats.h"
+
+#include "core/io/character_import.h"
+#include "core/profile/engine_mappings.h"
+#include "core/profile/profile_json.h"
+
+#include <QFile>
+#include <QFileInfo>
+#include <QSaveFile>
+
+namespace rigscope {
+
+namespace {
+
+Result<void> writeText(const QByteArray& bytes, const std::string& path)
+{
+    QSaveFile output(QString::fromStdString(path));
+    if (!output.open(QIODevice::WriteOnly) || output.write(bytes) != bytes.size() || !output.commit())
+        return Error{path, {}, "cannot write: " + output.errorString().toLower().toStdString()};
+    return {};
+}
+
+Result<ImportedMapping> fromGltf(const std::string& path)
+{
+    Result<GltfDocument> document = readGltfDocument(path);
+    if (!document)
+        return document.error();
+    Result<Character> character = importCharacter(*document);
+    if (!character) {
+        Error error = character.error();
+        if (error.file.empty())
+            error.file = path;
+        return error;
+    }
+    Result<std::optional<VrmHumanoid>> humanoid = readVrmHumanoid(*document);
+    if (!humanoid)
+        return humanoid.error();
+    if (!*humanoid)
+        return Error{path, "extensions", "a glTF file without a VRM humanoid (VRMC_vrm or VRM): no mapping to read"};
+    ImportedMapping out;
+    out.format = (*humanoid)->version == VrmVersion::V1 ? MappingFormat::Vrm1 : MappingFormat::Vrm0;
+    out.profile = profileFromVrm(**humanoid, *character, path);
+    return out;
+}
+
+} // namespace
+
+const char* toString(MappingFormat format)
+{
+    switch (format) {
+    case MappingFormat::Profile: return "RigScope profile";
+    case MappingFormat::Vrm1: return "VRM 1.0";
+    case MappingFormat::Vrm0: return "VRM 0.x";
+    case MappingFormat::UnityHumanTemplate: return "Unity HumanTemplate";
+    case MappingFormat::GodotBoneMap: return "Godot BoneMap";
+    }
+    return "?";
+}
+
+Result<std::vector<std::string>> exportMapping(MappingFormat format, const GltfDocument& document,
+                                               const Character& character, const BoneMapping& mapping,
+                                               const std::string& path, const MappingExportOptions& options)
+{
+    std::vector<std::string> findings;
+    switch (format) {
+    case MappingFormat::Vrm1:
+    case MappingFormat::Vrm0:
+        return writeVrm(document, character, mapping, format == MappingFormat::Vrm1 ? VrmVersion::V1 : VrmVersion::V0,
+                        options.vrm, path);
+    case MappingFormat::Profile: {
+        std::vector<int> skipped;
+        const MappingProfile profile = makeMappingProfile(
+            character, mapping, QFileInfo(QString::fromStdString(document.path)).fileName().toStdString(), &skipped);
+        if (!skipped.empty())
+            findings.push_back("exported profile: " + std::to_string(skipped.size()) +
+                               " joints without a unique name were left out");
+        if (Result<void> written = exportMappingProfile(profile, path); !written)
+            return written.error();
+        return findings;
+    }
+    case MappingFormat::UnityHumanTemplate: {
+        const std::string name = options.assetName.empty()
+                                     ? QFileInfo(QString::fromStdString(document.path)).completeBaseName().toStdString()
+                                     : options.assetName;
+        if (Result<void> written = writeText(serializeUnityHumanTemplate(character, mapping, name), path); !written)
+            return written.error();
+        return findings;
+    }
+    case MappingFormat::GodotBoneMap:
+        if (Result<void> written = writeText(serializeGodotBoneMap(character, mapping), path); !written)
+            return written.error();
+        findings.push_back("Godot BoneMap: joint names written as Godot names imported nodes ('.', ':', '@', '/', "
+                           "'\"', '%' become '_')");
+        return findings;
+    }
+    return findings;
+}
+
+Result<ImportedMapping> importMappingFile(const std::string& path)
+{
+    QFile input(QString::fromStdString(path));
+    if (QFileInfo(input).isDir())
+        return Error{path, {}, "cannot read: is a folder, not a file"};
+    if (!input.open(QIODevice::ReadOnly))
+        return Error{path, {}, "cannot read: " + input.errorString().toLower().toStdString()};
+    const QByteArray head = input.peek(4096);
+    if (head.startsWith("glTF"))
+        return fromGltf(path);
+    const QByteArray start = head.trimmed();
+    if (start.startsWith("[gd_resource")) {
+        if (input.size() > kMaxMappingProfileBytes)
+            return Error{path, {}, "too large for a mapping (" + std::to_string(input.size()) + " bytes)"};
+        Result<MappingProfile> profile = parseGodotBoneMap(input.readAll(), path);
+        if (!profile)
+            return profile.error();
+        return ImportedMapping{std::move(*profile), MappingFormat::GodotBoneMap};
+    }
+    if (start.startsWith("%YAML") || start.startsWith("HumanTemplate:") || head.contains("\nHumanTemplate:")) {
+        if (input.size() > kMaxMappingProfileBytes)
+            return Error{path, {}, "too large for a mapping (" + std::to_string(input.size()) + " bytes)"};
+        Result<MappingProfile> profile = parseUnityHumanTemplate(input.readAll(), path);
+        if (!profile)
+            return profile.error();
+        return ImportedMapping{std::move(*profile), MappingFormat::UnityHumanTemplate};
+    }
+    if (start.startsWith('{')) {
+        // Our profile names its format first; a glTF JSON file has an "asset" object and no "format".
+        if (head.contains("\"asset\"") && !head.contains("\"rigscope-mapping-profile\""))
+            return fromGltf(path);
+        Result<MappingProfile> profile = importMappingProfile(path);
+        if (!profile)
+            return profile.error();
+        return ImportedMapping{std::move(*profile), MappingFormat::Profile};
+    }
+    return Error{path,
+                 {},
+                 "not a mapping file: expected a RigScope profile, a VRM/glTF file, a Unity HumanTemplate or a "
+                 "Godot BoneMap"};
+}
+
+} // namespace rigscope
