@@ -25,6 +25,8 @@ rigscope_add_crosscheck(crosscheck_optimize_lossless_assets lossless_three.mjs -
 rigscope_add_crosscheck(crosscheck_bounds_sample bounds_three.mjs --cli ${_cli} --sample ${RIGSCOPE_SAMPLE_CHARACTER})
 rigscope_add_crosscheck(crosscheck_bounds_synthetic bounds_three.mjs --cli ${_cli} --synthetic)
 rigscope_add_crosscheck(crosscheck_bounds_assets bounds_three.mjs --cli ${_cli} --assets ${RIGSCOPE_TEST_ASSETS})
+# map --write-vrm against @pixiv/three-vrm: every mapped bone is three-vrm's humanoid bone on the same node.
+rigscope_add_crosscheck(crosscheck_vrm_three_assets vrm_three.mjs --cli ${_cli} --assets ${RIGSCOPE_TEST_ASSETS})
 
 # The three.js-made golden cases for the core meep pass (same-time keys the CLI cannot be given): the node
 # check keeps the committed file equal to what the pinned three.js gives; the Qt test needs no node.
