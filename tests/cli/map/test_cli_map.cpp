@@ -15,6 +15,7 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
+#include <QProcess>
 #include <QSet>
 #include <QTemporaryDir>
 
@@ -553,6 +554,13 @@ private Q_SLOTS:
             QCOMPARE(it->node, bone.value(QStringLiteral("node")).toInt());
         }
         QCOMPARE(qsizetype((*humanoid)->bones.size()), qsizetype(mappedBones));
+        // The Khronos validator finds no error in it (when packaging/test.sh names the validator).
+        if (const QString validator = qEnvironmentVariable("RIGSCOPE_GLTF_VALIDATOR"); !validator.isEmpty()) {
+            QProcess node;
+            node.start(QStringLiteral("node"), {validator, out});
+            QVERIFY(node.waitForFinished(120000));
+            QVERIFY2(node.exitCode() == 0, node.readAllStandardOutput().constData());
+        }
         // Opened directly, the .vrm's humanoid is the mapping; as --profile it maps the rig by name.
         const CliRun reopened = runCli({QStringLiteral("map"), out, QStringLiteral("--json")});
         QCOMPARE(reopened.exitCode, 0);
