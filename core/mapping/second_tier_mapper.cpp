@@ -224,6 +224,21 @@ bool saysJaw(const NormalizedName& name)
     return false;
 }
 
+// The head's descendants down to three levels, breadth first (nearest first).
+std::vector<int> belowHead(const SkeletonStructure& s, int head)
+{
+    std::vector<int> out;
+    std::vector<int> level{head};
+    for (int depth = 0; depth < 3 && !level.empty(); ++depth) {
+        std::vector<int> next;
+        for (int j : level)
+            next.insert(next.end(), s.children[std::size_t(j)].begin(), s.children[std::size_t(j)].end());
+        out.insert(out.end(), next.begin(), next.end());
+        level = std::move(next);
+    }
+    return out;
+}
+
 // Nameless face bones (no body word, no face word): the eyes are the pair of small mirrored bones in front of the
 // head, level with each other; the jaw a centred bone in front of the head below them.
 void structuralFace(const SkeletonStructure& s, int head, const glm::vec3& left, const glm::vec3& up,
@@ -231,19 +246,11 @@ void structuralFace(const SkeletonStructure& s, int head, const glm::vec3& left,
 {
     const glm::vec3 forward = glm::cross(left, up);
     std::vector<int> candidates;
-    std::vector<int> level{head};
-    for (int depth = 0; depth < 3 && !level.empty(); ++depth) {
-        std::vector<int> next;
-        for (int j : level) {
-            for (int child : s.children[std::size_t(j)]) {
-                next.push_back(child);
-                const NormalizedName& name = s.names[std::size_t(child)];
-                if (deforms(s, child) && !s.evidence[std::size_t(child)].known && !saysEye(name) && !saysJaw(name) &&
-                    s.children[std::size_t(child)].size() <= 1)
-                    candidates.push_back(child);
-            }
-        }
-        level = std::move(next);
+    for (int child : belowHead(s, head)) {
+        const NormalizedName& name = s.names[std::size_t(child)];
+        if (deforms(s, child) && !s.evidence[std::size_t(child)].known && !saysEye(name) && !saysJaw(name) &&
+            s.children[std::size_t(child)].size() <= 1)
+            candidates.push_back(child);
     }
     float bestForward = 0.0f;
     glm::vec3 eyeMid(0.0f);
@@ -285,25 +292,17 @@ void structuralFace(const SkeletonStructure& s, int head, const glm::vec3& left,
 void mapFace(const SkeletonStructure& s, int head, const glm::vec3& left, const glm::vec3& up,
              std::vector<BoneAssignment>& bones)
 {
-    // Breadth first, three levels: the first match of each kind is the closest to the head.
+    // The first match of each kind is the closest to the head.
     int jaw = -1;
     std::vector<int> eyes;
-    std::vector<int> level{head};
-    for (int depth = 0; depth < 3 && !level.empty(); ++depth) {
-        std::vector<int> next;
-        for (int j : level) {
-            for (int child : s.children[std::size_t(j)]) {
-                next.push_back(child);
-                if (!deforms(s, child) || bones[std::size_t(child)].type)
-                    continue;
-                const NormalizedName& name = s.names[std::size_t(child)];
-                if (jaw < 0 && saysJaw(name))
-                    jaw = child;
-                else if (saysEye(name) && eyes.size() < 3)
-                    eyes.push_back(child);
-            }
-        }
-        level = std::move(next);
+    for (int child : belowHead(s, head)) {
+        if (!deforms(s, child) || bones[std::size_t(child)].type)
+            continue;
+        const NormalizedName& name = s.names[std::size_t(child)];
+        if (jaw < 0 && saysJaw(name))
+            jaw = child;
+        else if (saysEye(name) && eyes.size() < 3)
+            eyes.push_back(child);
     }
     if (eyes.empty() && jaw < 0)
         structuralFace(s, head, left, up, eyes, jaw);

@@ -213,6 +213,20 @@ BenchmarkRig anonymised(const BenchmarkRig& rig, unsigned seed)
     return out;
 }
 
+BenchmarkRig loadCommittedRig(const std::string& key)
+{
+    Result<BenchmarkRig> rig = loadBenchmarkRig(rigFolder() + "/" + key + ".rig");
+    if (!rig)
+        qFatal("%s", rig.error().toString().c_str());
+    return std::move(rig.value());
+}
+
+int jointNamed(const BenchmarkRig& rig, const std::string& name)
+{
+    const auto it = std::find(rig.originalNames.begin(), rig.originalNames.end(), name);
+    return it == rig.originalNames.end() ? -1 : int(it - rig.originalNames.begin());
+}
+
 MappingScore& MappingScore::operator+=(const MappingScore& other)
 {
     correct += other.correct;
@@ -221,62 +235,62 @@ MappingScore& MappingScore::operator+=(const MappingScore& other)
     return *this;
 }
 
+namespace {
+
+// The same count for either tier: `got` reads a bone's assignment, `truth` the rig's truth of that tier.
+template <typename Get, typename Truth> MappingScore score(const BoneMapping& mapping, const Truth& truth, Get got)
+{
+    MappingScore result;
+    for (std::size_t j = 0; j < truth.size() && j < mapping.bones.size(); ++j) {
+        const auto value = got(mapping.bones[j]);
+        result.assigned += value ? 1 : 0;
+        result.expected += truth[j] ? 1 : 0;
+        result.correct += value && value == truth[j] ? 1 : 0;
+    }
+    return result;
+}
+
+template <typename Get, typename Truth>
+std::vector<std::string> errors(const BoneMapping& mapping, const BenchmarkRig& rig, const Truth& truth, Get got)
+{
+    std::vector<std::string> out;
+    const Skin& skin = rig.character.skins[0];
+    for (std::size_t j = 0; j < truth.size() && j < mapping.bones.size(); ++j) {
+        const auto value = got(mapping.bones[j]);
+        if (value == truth[j])
+            continue;
+        std::string name = rig.character.nodes[static_cast<std::size_t>(skin.joints[j])].name;
+        if (rig.anonymous)
+            name += " (" + rig.originalNames[j] + ")";
+        out.push_back(name + ": got " + (value ? std::string(toString(*value)) : "none") + ", expected " +
+                      (truth[j] ? std::string(toString(*truth[j])) : "none"));
+    }
+    return out;
+}
+
+const auto seedOf = [](const BoneAssignment& bone) { return bone.type; };
+const auto secondTierOf = [](const BoneAssignment& bone) { return bone.secondTier; };
+
+} // namespace
+
 MappingScore scoreMapping(const BoneMapping& mapping, const BenchmarkRig& rig)
 {
-    MappingScore score;
-    for (std::size_t j = 0; j < rig.truth.size() && j < mapping.bones.size(); ++j) {
-        const auto& got = mapping.bones[j].type;
-        score.assigned += got ? 1 : 0;
-        score.expected += rig.truth[j] ? 1 : 0;
-        score.correct += got && got == rig.truth[j] ? 1 : 0;
-    }
-    return score;
+    return score(mapping, rig.truth, seedOf);
 }
 
 MappingScore scoreSecondTier(const BoneMapping& mapping, const BenchmarkRig& rig)
 {
-    MappingScore score;
-    for (std::size_t j = 0; j < rig.secondTierTruth.size() && j < mapping.bones.size(); ++j) {
-        const auto& got = mapping.bones[j].secondTier;
-        score.assigned += got ? 1 : 0;
-        score.expected += rig.secondTierTruth[j] ? 1 : 0;
-        score.correct += got && got == rig.secondTierTruth[j] ? 1 : 0;
-    }
-    return score;
-}
-
-std::vector<std::string> secondTierErrors(const BoneMapping& mapping, const BenchmarkRig& rig)
-{
-    std::vector<std::string> errors;
-    const Skin& skin = rig.character.skins[0];
-    for (std::size_t j = 0; j < rig.secondTierTruth.size() && j < mapping.bones.size(); ++j) {
-        const auto& got = mapping.bones[j].secondTier;
-        if (got == rig.secondTierTruth[j])
-            continue;
-        std::string name = rig.character.nodes[static_cast<std::size_t>(skin.joints[j])].name;
-        if (rig.anonymous)
-            name += " (" + rig.originalNames[j] + ")";
-        errors.push_back(name + ": got " + (got ? std::string(toString(*got)) : "none") + ", expected " +
-                         (rig.secondTierTruth[j] ? std::string(toString(*rig.secondTierTruth[j])) : "none"));
-    }
-    return errors;
+    return score(mapping, rig.secondTierTruth, secondTierOf);
 }
 
 std::vector<std::string> mappingErrors(const BoneMapping& mapping, const BenchmarkRig& rig)
 {
-    std::vector<std::string> errors;
-    const Skin& skin = rig.character.skins[0];
-    for (std::size_t j = 0; j < rig.truth.size() && j < mapping.bones.size(); ++j) {
-        const auto& got = mapping.bones[j].type;
-        if (got == rig.truth[j])
-            continue;
-        std::string name = rig.character.nodes[static_cast<std::size_t>(skin.joints[j])].name;
-        if (rig.anonymous)
-            name += " (" + rig.originalNames[j] + ")";
-        errors.push_back(name + ": got " + (got ? std::string(toString(*got)) : "none") + ", expected " +
-                         (rig.truth[j] ? std::string(toString(*rig.truth[j])) : "none"));
-    }
-    return errors;
+    return errors(mapping, rig, rig.truth, seedOf);
+}
+
+std::vector<std::string> secondTierErrors(const BoneMapping& mapping, const BenchmarkRig& rig)
+{
+    return errors(mapping, rig, rig.secondTierTruth, secondTierOf);
 }
 
 } // namespace rigscope::bench

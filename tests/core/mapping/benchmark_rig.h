@@ -30,6 +30,10 @@ std::vector<std::string> rigPaths();
 
 // Errors name the file and line ("rigs/x.rig: line 12: unknown parent 'Hips'").
 Result<BenchmarkRig> loadBenchmarkRig(const std::string& path);
+// rigs/<key>.rig; a committed rig that does not load is a broken test tree (qFatal).
+BenchmarkRig loadCommittedRig(const std::string& key);
+// The joint whose original (pre-anonymising) name is `name`, or -1.
+int jointNamed(const BenchmarkRig& rig, const std::string& name);
 
 // The same rig with every name replaced (`Bone.001`... or `joint12`... depending on the seed), the joints,
 // nodes and children orders shuffled, and the whole rig turned about a random axis and scaled by 0.01..100

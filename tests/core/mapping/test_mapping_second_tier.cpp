@@ -15,16 +15,7 @@ namespace {
 
 BenchmarkRig loadRig(const QString& key)
 {
-    Result<BenchmarkRig> rig = loadBenchmarkRig(rigFolder() + "/" + key.toStdString() + ".rig");
-    if (!rig)
-        qFatal("%s", rig.error().toString().c_str());
-    return std::move(rig.value());
-}
-
-int jointNamed(const BenchmarkRig& rig, const std::string& name)
-{
-    const auto it = std::find(rig.originalNames.begin(), rig.originalNames.end(), name);
-    return it == rig.originalNames.end() ? -1 : int(it - rig.originalNames.begin());
+    return loadCommittedRig(key.toStdString());
 }
 
 QString humanName(const BoneAssignment& bone)
