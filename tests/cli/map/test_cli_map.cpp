@@ -692,6 +692,56 @@ private Q_SLOTS:
         verifyOneErrorLine(run, message);
     }
 
+    void handWrittenMappingFiles_data()
+    {
+        QTest::addColumn<QByteArray>("content");
+        QTest::addColumn<QString>("type"); // what mixamorig:LeftHandIndex1 becomes
+        QTest::addColumn<QString>("format");
+        QTest::newRow("unity, quoted and plain")
+            << QByteArray("%YAML 1.1\n--- !u!1105 &1\nHumanTemplate:\n  m_Name: hand\n  m_BoneTemplate:\n"
+                          "    Hips: \"mixamorig:Hips\"\n    Left Thumb Proximal: mixamorig:LeftHandIndex1\n"
+                          "    Jaw: \n  m_Other: 1\n")
+            << "thumb-metacarpal-left"
+            << "Unity HumanTemplate";
+        QTest::newRow("godot, Godot's spelling")
+            << QByteArray("[gd_resource type=\"BoneMap\" load_steps=2 format=3]\n\n[sub_resource type=\"X\" id=\"1\"]\n"
+                          "bone_map/Hips = &\"ignored outside [resource]\"\n\n[resource]\n"
+                          "profile = SubResource(\"1\")\nbone_map/Root = &\"\"\n"
+                          "bone_map/Hips = &\"mixamorig_Hips\"\n"
+                          "bone_map/LeftIndexIntermediate = &\"mixamorig_LeftHandIndex1\"\n")
+            << "index-intermediate-left"
+            << "Godot BoneMap";
+        QTest::newRow("vrm 1.0 glTF JSON")
+            << QByteArray("{\"asset\": {\"version\": \"2.0\"}, \"nodes\": [{\"name\": \"mixamorig:LeftHandIndex1\"}], "
+                          "\"extensions\": {\"VRMC_vrm\": {\"specVersion\": \"1.0\", \"humanoid\": {\"humanBones\": "
+                          "{\"leftIndexDistal\": {\"node\": 0}}}}}}")
+            << "index-distal-left"
+            << "VRM 1.0";
+        QTest::newRow("vrm 0.x glTF JSON: 0.x thumb names")
+            << QByteArray("{\"asset\": {\"version\": \"2.0\"}, \"nodes\": [{\"name\": \"mixamorig:LeftHandIndex1\"}], "
+                          "\"extensions\": {\"VRM\": {\"humanoid\": {\"humanBones\": [{\"bone\": "
+                          "\"leftThumbIntermediate\", \"node\": 0}]}}}}")
+            << "thumb-proximal-left"
+            << "VRM 0.x";
+    }
+    void handWrittenMappingFiles()
+    {
+        QFETCH(QByteArray, content);
+        QFETCH(QString, type);
+        QFETCH(QString, format);
+        Q_UNUSED(format);
+        const QString path = QDir(m_dir.path()).filePath(QStringLiteral("hand.written"));
+        writeFile(path, content);
+        const CliRun run =
+            runCli({QStringLiteral("map"), m_rig, QStringLiteral("--profile"), path, QStringLiteral("--json")});
+        QCOMPARE(run.exitCode, 0);
+        const QJsonObject root = parseJson(run);
+        QCOMPARE(boneNamed(root, kPrefix + QStringLiteral("LeftHandIndex1")).value(QStringLiteral("type")).toString(),
+                 type);
+        QVERIFY(
+            root.value(QStringLiteral("profile")).toObject().value(QStringLiteral("unmatched")).toArray().isEmpty());
+    }
+
     void typesSeedAndTiers()
     {
         RIGSCOPE_REQUIRE_ASSET(xbot, "Xbot.glb");
