@@ -8,6 +8,7 @@
 #include "core/io/gltf_document.h"
 #include "core/mapping/bone_mapping.h"
 #include "core/profile/mapping_extras.h"
+#include "core/profile/mapping_formats.h"
 #include "core/profile/mapping_profile.h"
 #include "core/profile/profile_apply.h"
 #include "core/profile/profile_json.h"
@@ -53,6 +54,7 @@ Error namingFile(Error error, const std::string& path)
 struct MapRun {
     Character character;
     BoneMapping mapping;
+    bool seedOnly = false; // --types seed: second-tier bones are shown (and exported) as untyped
     std::optional<ProfileApplyReport> profileReport;
     std::vector<std::string> findings; // the mapper's, then the profile's, then the export's
 };
@@ -66,12 +68,14 @@ QJsonObject toJson(const MapRun& run, const QString& file, const QString& profil
     for (std::size_t i = 0; i < run.mapping.bones.size(); ++i) {
         const BoneAssignment& bone = run.mapping.bones[i];
         const int node = joints[i];
+        const std::optional<HumanBone> human = bone.human();
         QJsonObject entry;
         entry.insert(QStringLiteral("index"), int(i));
         entry.insert(QStringLiteral("node"), node);
         entry.insert(QStringLiteral("name"), qs(run.character.nodes[std::size_t(node)].name));
-        entry.insert(QStringLiteral("type"), bone.type ? QJsonValue(qs(toString(*bone.type))) : QJsonValue());
-        entry.insert(QStringLiteral("confidence"), roundedConfidence(bone.confidence));
+        entry.insert(QStringLiteral("type"), human ? QJsonValue(qs(toString(*human))) : QJsonValue());
+        entry.insert(QStringLiteral("tier"), human ? QJsonValue(tierOf(*human)) : QJsonValue());
+        entry.insert(QStringLiteral("confidence"), roundedConfidence(human ? bone.confidence : 0.0f));
         entry.insert(QStringLiteral("setByHand"), bone.setByHand);
         bones.append(entry);
     }
@@ -88,6 +92,12 @@ QJsonObject toJson(const MapRun& run, const QString& file, const QString& profil
     root.insert(QStringLiteral("skin"), run.character.skins.empty() ? QJsonValue() : QJsonValue(run.mapping.skin));
     root.insert(QStringLiteral("bones"), bones);
     root.insert(QStringLiteral("missing"), missing);
+    if (!run.seedOnly) {
+        QJsonArray missingSecondTier;
+        for (HumanBone bone : run.mapping.missingSecondTier())
+            missingSecondTier.append(qs(toString(bone)));
+        root.insert(QStringLiteral("missingSecondTier"), missingSecondTier);
+    }
     root.insert(QStringLiteral("findings"), findings);
     if (run.profileReport) {
         const ProfileApplyReport& report = *run.profileReport;
@@ -129,18 +139,19 @@ QString toTable(const MapRun& run, const QString& file)
         out += QStringLiteral("%1  %2  %3  %4\n")
                    .arg(QStringLiteral("#"), 4)
                    .arg(QStringLiteral("bone"), -nameWidth)
-                   .arg(QStringLiteral("type"), -14)
+                   .arg(QStringLiteral("type"), -24)
                    .arg(QStringLiteral("confidence"));
     for (std::size_t i = 0; i < run.mapping.bones.size(); ++i) {
         const BoneAssignment& bone = run.mapping.bones[i];
-        const QString type = bone.type ? qs(toString(*bone.type)) : QStringLiteral("-");
-        const QString confidence = bone.type ? QString::number(roundedConfidence(bone.confidence), 'f', 3) +
-                                                   (bone.setByHand ? QStringLiteral(" (by hand)") : QString())
-                                             : QString();
+        const std::optional<HumanBone> human = bone.human();
+        const QString type = human ? qs(toString(*human)) : QStringLiteral("-");
+        const QString confidence = human ? QString::number(roundedConfidence(bone.confidence), 'f', 3) +
+                                               (bone.setByHand ? QStringLiteral(" (by hand)") : QString())
+                                         : QString();
         QString line = QStringLiteral("%1  %2  %3  %4")
                            .arg(int(i), 4)
                            .arg(qs(run.character.nodes[std::size_t(joints[i])].name), -nameWidth)
-                           .arg(type, -14)
+                           .arg(type, -24)
                            .arg(confidence);
         while (line.endsWith(QLatin1Char(' '))) // unassigned rows end in padding
             line.chop(1);
@@ -162,16 +173,20 @@ int runMap(const QStringList& arguments)
 {
     QCommandLineParser parser;
     parser.setApplicationDescription(
-        QStringLiteral("Map the bones of FILE's first skin onto the 21 humanoid bone types.\n"
+        QStringLiteral("Map the bones of FILE's first skin onto the humanoid bone types: the 21 of the first tier and "
+                       "the 34 of the second (fingers, eyes, jaw, upper chest).\n"
                        "Exit codes: 0 success, 1 an output could not be written, 2 bad usage, 3 unreadable or "
                        "invalid model or profile."));
     parser.addPositionalArgument(QStringLiteral("FILE"), QStringLiteral("The glTF 2.0 model (.gltf or .glb)."));
     const QCommandLineOption algorithmOption(QStringLiteral("algorithm"),
                                              QStringLiteral("Mapper: smart (default) or meep (the seed engine's)."),
                                              QStringLiteral("name"), QStringLiteral("smart"));
-    const QCommandLineOption profileOption(QStringLiteral("profile"),
-                                           QStringLiteral("Apply this mapping profile after mapping."),
-                                           QStringLiteral("IN.json"));
+    const QCommandLineOption profileOption(
+        QStringLiteral("profile"),
+        QStringLiteral("Apply this mapping after mapping: a RigScope profile, a Unity .ht, a "
+                       "Godot BoneMap .tres, or a glTF/VRM file's VRM humanoid "
+                       "(told apart by content), matched by joint name."),
+        QStringLiteral("IN"));
     const QCommandLineOption exportOption(QStringLiteral("export-profile"),
                                           QStringLiteral("Write the resulting mapping as a profile."),
                                           QStringLiteral("OUT.json"));
@@ -180,7 +195,40 @@ int runMap(const QStringList& arguments)
         QStringLiteral("Write a copy of FILE with node extras {\"boneType\": ...} on the mapped joints."),
         QStringLiteral("OUT.glb"));
     const QCommandLineOption jsonOption(QStringLiteral("json"), QStringLiteral("Print JSON instead of a table."));
-    parser.addOptions({algorithmOption, profileOption, exportOption, extrasOption, jsonOption});
+    const QCommandLineOption typesOption(
+        QStringLiteral("types"),
+        QStringLiteral("Which bones to map: all (default: the 21 and the second tier, fingers, eyes, jaw, upper "
+                       "chest) or seed (the 21 only)."),
+        QStringLiteral("all|seed"), QStringLiteral("all"));
+    const QCommandLineOption ignoreExtrasOption(
+        QStringLiteral("ignore-extras"),
+        QStringLiteral(
+            "Map from scratch even when FILE carries its own mapping (\"boneType\" extras or a VRM humanoid; by "
+            "default that is used)."));
+    const QCommandLineOption vrmOption(
+        QStringLiteral("write-vrm"),
+        QStringLiteral("Write a copy of FILE with the VRM humanoid extension (a .vrm is a binary glTF)."),
+        QStringLiteral("OUT.vrm"));
+    const QCommandLineOption vrmVersionOption(QStringLiteral("vrm-version"),
+                                              QStringLiteral("VRM version for --write-vrm: 1 (default, VRMC_vrm) or 0 "
+                                                             "(the VRM 0.x extension)."),
+                                              QStringLiteral("1|0"), QStringLiteral("1"));
+    const QCommandLineOption vrmNameOption(
+        QStringLiteral("vrm-name"), QStringLiteral("VRM meta name (default: FILE's name)."), QStringLiteral("N"));
+    const QCommandLineOption vrmAuthorOption(
+        QStringLiteral("vrm-author"), QStringLiteral("VRM meta author (default: unknown)."), QStringLiteral("A"));
+    const QCommandLineOption vrmLicenseOption(
+        QStringLiteral("vrm-license-url"),
+        QStringLiteral("VRM meta licence URL (default: https://vrm.dev/licenses/1.0/)."), QStringLiteral("U"));
+    const QCommandLineOption unityOption(QStringLiteral("export-unity"),
+                                         QStringLiteral("Write the mapping as a Unity HumanTemplate asset."),
+                                         QStringLiteral("OUT.ht"));
+    const QCommandLineOption godotOption(QStringLiteral("export-godot"),
+                                         QStringLiteral("Write the mapping as a Godot 4 BoneMap resource."),
+                                         QStringLiteral("OUT.tres"));
+    parser.addOptions({algorithmOption, profileOption, exportOption, extrasOption, jsonOption, typesOption,
+                       ignoreExtrasOption, vrmOption, vrmVersionOption, vrmNameOption, vrmAuthorOption,
+                       vrmLicenseOption, unityOption, godotOption});
     if (const int code = parseArguments(parser, QStringLiteral("map"), arguments); code >= 0)
         return code;
 
@@ -197,10 +245,21 @@ int runMap(const QStringList& arguments)
         printError(QStringLiteral("map: unknown algorithm '%1' (expected smart or meep)").arg(algorithmName));
         return ExitUsage;
     }
+    const QString types = parser.value(typesOption);
+    if (types != QLatin1String("all") && types != QLatin1String("seed")) {
+        printError(QStringLiteral("map: unknown --types '%1' (expected all or seed)").arg(types));
+        return ExitUsage;
+    }
+    const QString vrmVersion = parser.value(vrmVersionOption);
+    if (vrmVersion != QLatin1String("1") && vrmVersion != QLatin1String("0")) {
+        printError(QStringLiteral("map: unknown --vrm-version '%1' (expected 1 or 0)").arg(vrmVersion));
+        return ExitUsage;
+    }
     const QString profilePath = parser.value(profileOption);
     const QString exportPath = parser.value(exportOption);
     const QString extrasPath = parser.value(extrasOption);
-    for (const QCommandLineOption* option : {&profileOption, &exportOption, &extrasOption}) {
+    for (const QCommandLineOption* option :
+         {&profileOption, &exportOption, &extrasOption, &vrmOption, &unityOption, &godotOption}) {
         const QString name = option->names().front();
         if (parser.isSet(*option) && parser.value(*option).isEmpty()) {
             printError(QStringLiteral("map: --%1 needs a file name").arg(name));
@@ -216,6 +275,16 @@ int runMap(const QStringList& arguments)
         printError(QStringLiteral("map: --export-profile and --write-extras name the same file '%1'").arg(exportPath));
         return ExitUsage;
     }
+    const QStringList outputs = {exportPath, extrasPath, parser.value(vrmOption), parser.value(unityOption),
+                                 parser.value(godotOption)};
+    for (qsizetype a = 0; a < outputs.size(); ++a) {
+        for (qsizetype b = a + 1; b < outputs.size(); ++b) {
+            if (!outputs[a].isEmpty() && !outputs[b].isEmpty() && samePath(outputs[a], outputs[b])) {
+                printError(QStringLiteral("map: two outputs name the same file '%1'").arg(outputs[a]));
+                return ExitUsage;
+            }
+        }
+    }
 
     const std::string path = file.toStdString();
     Result<GltfDocument> document = readGltfDocument(path);
@@ -230,18 +299,64 @@ int runMap(const QStringList& arguments)
     }
     std::optional<MappingProfile> profile;
     if (!profilePath.isEmpty()) {
-        Result<MappingProfile> imported = importMappingProfile(profilePath.toStdString());
+        Result<ImportedMapping> imported = importMappingFile(profilePath.toStdString());
         if (!imported) {
             printError(namingFile(imported.error(), profilePath.toStdString()));
             return ExitInvalidInput;
         }
-        profile = std::move(*imported);
+        profile = std::move(imported->profile);
+    }
+    Result<std::optional<VrmHumanoid>> ownHumanoid = readVrmHumanoid(*document);
+    if (!ownHumanoid) {
+        printError(namingFile(ownHumanoid.error(), path));
+        return ExitInvalidInput;
     }
 
     MapRun run;
     run.character = std::move(*character);
     run.mapping = mapBones(run.character, *algorithm, 0);
     run.findings = run.mapping.findings;
+    if (!run.character.skins.empty() && !parser.isSet(ignoreExtrasOption)) {
+        Result<std::vector<std::optional<HumanBone>>> extras = readHumanBoneExtras(*document, 0);
+        if (!extras) {
+            printError(namingFile(extras.error(), path));
+            return ExitInvalidInput;
+        }
+        if (std::any_of(extras->begin(), extras->end(), [](const auto& bone) { return bone.has_value(); })) {
+            const ExtrasApplyReport used = applyBoneTypeExtras(*extras, run.mapping);
+            run.findings.push_back("the file's own \"boneType\" extras were used for " + std::to_string(used.applied) +
+                                   " joints (--ignore-extras maps from scratch)");
+        }
+    }
+    if (*ownHumanoid && !run.character.skins.empty() && !parser.isSet(ignoreExtrasOption)) {
+        // The file declares its own humanoid: that is the mapping; where the mapper reads it otherwise is a finding.
+        std::vector<std::string> notes;
+        BoneMapping declared = mappingFromVrm(**ownHumanoid, run.character, 0, notes);
+        const std::vector<int>& joints = run.character.skins[0].joints;
+        int disagreements = 0;
+        for (std::size_t j = 0; j < declared.bones.size(); ++j) {
+            const std::optional<HumanBone> vrm = declared.bones[j].human(), mapped = run.mapping.bones[j].human();
+            if (vrm == mapped || (!vrm && !mapped))
+                continue;
+            ++disagreements;
+            const std::string name = run.character.nodes[std::size_t(joints[j])].name;
+            notes.push_back("VRM humanoid: '" + name + "' is " + (vrm ? std::string(toString(*vrm)) : "none") +
+                            ", the " + toString(*algorithm) + " mapper says " +
+                            (mapped ? std::string(toString(*mapped)) : "none"));
+        }
+        declared.algorithm = run.mapping.algorithm;
+        run.mapping = std::move(declared);
+        run.findings.push_back("the file's own VRM humanoid is the mapping (" + std::to_string(disagreements) +
+                               " disagreements with the mapper; --ignore-extras maps from scratch)");
+        run.findings.insert(run.findings.end(), notes.begin(), notes.end());
+    }
+    run.seedOnly = types == QLatin1String("seed");
+    if (run.seedOnly) {
+        for (BoneAssignment& bone : run.mapping.bones) {
+            if (bone.secondTier)
+                bone = BoneAssignment{};
+        }
+    }
     if (profile) {
         run.profileReport = applyMappingProfile(*profile, run.character, run.mapping);
         for (std::string& line : run.profileReport->findings())
@@ -264,6 +379,44 @@ int runMap(const QStringList& arguments)
             printError(namingFile(written.error(), extrasPath.toStdString()));
             return ExitFailure;
         }
+    }
+    const MappingExportOptions exportOptions{{parser.value(vrmNameOption).toStdString(),
+                                              parser.value(vrmAuthorOption).toStdString(),
+                                              parser.value(vrmLicenseOption).toStdString()},
+                                             {}};
+    if (parser.isSet(vrmOption)) {
+        const VrmVersion version = vrmVersion == QLatin1String("1") ? VrmVersion::V1 : VrmVersion::V0;
+        // Checked in memory first: unmapped required bones are invalid input (3), not a write failure (1).
+        if (Result<VrmDocument> checked =
+                withVrmHumanoid(*document, run.character, run.mapping, version, exportOptions.vrm);
+            !checked) {
+            printError(namingFile(checked.error(), path));
+            return ExitInvalidInput;
+        }
+        Result<std::vector<std::string>> written =
+            exportMapping(version == VrmVersion::V1 ? MappingFormat::Vrm1 : MappingFormat::Vrm0, *document,
+                          run.character, run.mapping, parser.value(vrmOption).toStdString(), exportOptions);
+        if (!written) {
+            printError(namingFile(written.error(), parser.value(vrmOption).toStdString()));
+            return ExitFailure;
+        }
+        run.findings.insert(run.findings.end(), written->begin(), written->end());
+    }
+    for (const auto& [option, format] : {std::pair{&unityOption, MappingFormat::UnityHumanTemplate},
+                                         std::pair{&godotOption, MappingFormat::GodotBoneMap}}) {
+        if (!parser.isSet(*option))
+            continue;
+        if (run.character.skins.empty()) {
+            printError(QStringLiteral("%1: no skin, no mapping to export").arg(file));
+            return ExitInvalidInput;
+        }
+        Result<std::vector<std::string>> written = exportMapping(format, *document, run.character, run.mapping,
+                                                                 parser.value(*option).toStdString(), exportOptions);
+        if (!written) {
+            printError(namingFile(written.error(), parser.value(*option).toStdString()));
+            return ExitFailure;
+        }
+        run.findings.insert(run.findings.end(), written->begin(), written->end());
     }
     if (!exportPath.isEmpty()) {
         std::vector<int> skipped;

@@ -18,8 +18,9 @@ struct BenchmarkRig {
     std::string convention; // what the rig reproduces
     bool anonymous = false;
     Character character; // one skin (skins[0]); one skinned mesh with a vertex per weighted joint
-    std::vector<std::optional<HumanoidBoneType>> truth; // per skin joint
-    std::vector<std::string> originalNames;             // per skin joint: the name before anonymising
+    std::vector<std::optional<HumanoidBoneType>> truth;    // per skin joint
+    std::vector<std::optional<HumanBone>> secondTierTruth; // per skin joint: fingers, eyes, jaw (tier 2 only)
+    std::vector<std::string> originalNames;                // per skin joint: the name before anonymising
 };
 
 // The folder of the committed rigs (from RIGSCOPE_SOURCE_DIR).
@@ -29,6 +30,10 @@ std::vector<std::string> rigPaths();
 
 // Errors name the file and line ("rigs/x.rig: line 12: unknown parent 'Hips'").
 Result<BenchmarkRig> loadBenchmarkRig(const std::string& path);
+// rigs/<key>.rig; a committed rig that does not load is a broken test tree (qFatal).
+BenchmarkRig loadCommittedRig(const std::string& key);
+// The joint whose original (pre-anonymising) name is `name`, or -1.
+int jointNamed(const BenchmarkRig& rig, const std::string& name);
 
 // The same rig with every name replaced (`Bone.001`... or `joint12`... depending on the seed), the joints,
 // nodes and children orders shuffled, and the whole rig turned about a random axis and scaled by 0.01..100
@@ -45,8 +50,11 @@ struct MappingScore {
 };
 
 MappingScore scoreMapping(const BoneMapping& mapping, const BenchmarkRig& rig);
+// The same over the second tier only (BoneAssignment::secondTier against secondTierTruth).
+MappingScore scoreSecondTier(const BoneMapping& mapping, const BenchmarkRig& rig);
 
 // "name: got X, expected Y" for every wrong or missing bone (for test failure messages).
 std::vector<std::string> mappingErrors(const BoneMapping& mapping, const BenchmarkRig& rig);
+std::vector<std::string> secondTierErrors(const BoneMapping& mapping, const BenchmarkRig& rig);
 
 } // namespace rigscope::bench
