@@ -5,6 +5,7 @@
 // again or copies the character. (The editable bone mapping lives beside it, in the GUI's document.)
 
 #include "core/common/result.h"
+#include "core/evaluation/bind_pose_check.h"
 #include "core/evaluation/character_evaluation.h"
 #include "core/io/gltf_document.h"
 #include "core/mapping/bone_mapping.h"
@@ -18,7 +19,8 @@
 namespace rigscope {
 
 struct OpenedCharacter {
-    // Builds the evaluation data of `character`. `file` may be empty (a character made in memory).
+    // Builds the evaluation data of `character` and checks its bind pose. `file` may be empty (a character
+    // made in memory).
     OpenedCharacter(GltfDocument file, Character character);
     OpenedCharacter(const OpenedCharacter&) = delete; // the evaluation points into `character`
     OpenedCharacter& operator=(const OpenedCharacter&) = delete;
@@ -28,6 +30,7 @@ struct OpenedCharacter {
     GltfDocument file;
     Character character;
     CharacterEvaluation evaluation;
+    BindPoseCheck bindPoseCheck; // does the bind box engines cull with hold the rest-pose mesh, and if not, why
 };
 
 using OpenedCharacterPtr = std::shared_ptr<const OpenedCharacter>;

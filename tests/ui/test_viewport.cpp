@@ -83,6 +83,7 @@ private Q_SLOTS:
     void rendersTheTestRig();
     void rendersTheSample();
     void showsTheNumbersOfTheCli();
+    void explainsAWrongBindBox();
     void survivesReparenting();
     void screenSizeAndLodFollowTheCamera();
     void clickSelectsTheJointUnderTheCursor();
@@ -190,10 +191,25 @@ void TestViewport::showsTheNumbersOfTheCli()
     const float radius = float(sample[QStringLiteral("sphere")][QStringLiteral("radius")].toDouble());
     QVERIFY(std::abs(shown.sphere.radius - radius) <= 1e-6f * radius);
     QCOMPARE(shown.outsideBindPose, float(sample[QStringLiteral("outsideBindPose")].toDouble()));
+    // The sample's bind box holds its rest pose: no finding.
+    QVERIFY2(window.boundsPanel()->bindFinding().isEmpty(), qPrintable(window.boundsPanel()->bindFinding()));
     // And the panel prints that radius.
     window.boundsPanel()->refresh();
     QVERIFY2(window.boundsPanel()->summary().contains(QString::number(double(radius), 'f', 3)),
              qPrintable(window.boundsPanel()->summary()));
+}
+
+void TestViewport::explainsAWrongBindBox()
+{
+    RIGSCOPE_REQUIRE_ASSET(soldier, "Soldier.glb");
+    MainWindow window(std::make_unique<test::FakeUserInteraction>());
+    QVERIFY(window.openFileAndWait(soldier));
+    QVERIFY(!renderFrame(window).isNull());
+    window.boundsPanel()->refresh();
+    // Mixamo's armature scale: the bind box is 100 times too small, and the panel says so in words.
+    const QString finding = window.boundsPanel()->bindFinding();
+    QVERIFY2(finding.contains(QStringLiteral("too small")) && finding.contains(QStringLiteral("scale")),
+             qPrintable(finding));
 }
 
 void TestViewport::survivesReparenting()

@@ -2,6 +2,7 @@
 
 #include "ui/animation/animation_controller.h"
 #include "core/evaluation/frame_evaluator.h"
+#include "core/session/opened_character.h"
 #include "ui/viewport/viewport_widget.h"
 
 #include <QCheckBox>
@@ -42,6 +43,10 @@ BoundsPanel::BoundsPanel(AnimationController& controller, ViewportWidget& viewpo
     m_bind = new QLabel(this);
     m_outside = new QLabel(this);
     m_character = new QLabel(this);
+    m_bindFinding = new QLabel(this);
+    m_bindFinding->setWordWrap(true);
+    m_bindFinding->setStyleSheet(QStringLiteral("color: #e08040"));
+    m_bindFinding->setVisible(false);
     m_character->setToolTip(tr("Every skinned mesh and the rigid meshes the skeleton carries: what an engine culls "
                                "as one object"));
     m_screen = new QLabel(this);
@@ -50,6 +55,7 @@ BoundsPanel::BoundsPanel(AnimationController& controller, ViewportWidget& viewpo
     layout->addRow(m_show);
     layout->addRow(new QLabel(swatch(ViewportWidget::kLiveBoundsColor, tr("Live (this frame)")), this), m_live);
     layout->addRow(new QLabel(swatch(ViewportWidget::kBindBoundsColor, tr("Bind pose")), this), m_bind);
+    layout->addRow(m_bindFinding);
     layout->addRow(new QLabel(swatch(ViewportWidget::kCharacterBoundsColor, tr("Whole character")), this), m_character);
     layout->addRow(tr("Outside bind box:"), m_outside);
     layout->addRow(tr("Screen size:"), m_screen);
@@ -79,8 +85,18 @@ void BoundsPanel::refresh()
         m_live->setText(describe(bounds.box, bounds.sphere));
         m_character->setText(describe(bounds.character.box, bounds.character.sphere));
     }
+    const BindPoseCheck& check = frame->character->bindPoseCheck;
     m_bind->setText(describe(bind.box, bind.sphere));
-    m_outside->setText(tr("%1 % of the vertices").arg(double(bounds.outsideBindPose) * 100.0, 0, 'f', 1));
+    m_bindFinding->setText(check.agrees ? QString() : QString::fromStdString(check.explanation));
+    m_bindFinding->setVisible(!check.agrees);
+    // Vertices a millionth of the mesh's size outside are float rounding, not a culling problem: said apart.
+    const double outside = double(bounds.outsideBindPose) * 100.0;
+    if (frame->clip < 0 && check.agrees && outside > 0.0)
+        m_outside->setText(tr("0 % (%1 % within %2 m of the box: float noise)")
+                               .arg(outside, 0, 'f', 1)
+                               .arg(double(check.tolerance), 0, 'g', 2));
+    else
+        m_outside->setText(tr("%1 % of the vertices").arg(outside, 0, 'f', 1));
     if (bounds.sphere.isEmpty() || !bounds.finite || m_viewport.width() <= 0 || m_viewport.height() <= 0) {
         m_screenSize = ScreenSize{};
         m_screen->setText(tr("no skinned mesh"));
@@ -95,6 +111,11 @@ void BoundsPanel::refresh()
     m_screen->setText(tr("%1 — animation %2 (threshold %3 px)")
                           .arg(area, ticking ? tr("ticked") : tr("NOT ticked"))
                           .arg(m_lod.thresholdPixels, 0, 'f', 0));
+}
+
+QString BoundsPanel::bindFinding() const
+{
+    return m_bindFinding->text();
 }
 
 QString BoundsPanel::summary() const

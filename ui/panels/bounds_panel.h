@@ -26,6 +26,8 @@ public:
     const ScreenSize& screenSize() const { return m_screenSize; }
     // The readout as shown (for tests and the status bar).
     QString summary() const;
+    // The bind-pose finding as shown (empty when the bind box holds the mesh).
+    QString bindFinding() const;
 
 public Q_SLOTS:
     void refresh();
@@ -40,6 +42,7 @@ private:
     QLabel* m_bind;
     QLabel* m_outside;
     QLabel* m_character;
+    QLabel* m_bindFinding; // why the bind box does not hold the mesh, in words (hidden when it does)
     QLabel* m_screen;
 };
 

@@ -281,7 +281,6 @@ private Q_SLOTS:
         };
         const QString clip = QStringLiteral("--clip"), bend = QStringLiteral("Bend");
         row("no file", {}, 2, "expected one FILE");
-        row("two files", {"@", "@"}, 2, "expected one FILE");
         row("unknown option", {"@", "--frobnicate"}, 2, "frobnicate");
         row("missing value", {"@", "--clip"}, 2, "clip");
         row("empty clip", {"@", "--clip", ""}, 2, "--clip needs");

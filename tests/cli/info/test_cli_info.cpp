@@ -140,9 +140,6 @@ private Q_SLOTS:
         QTest::addColumn<QStringList>("arguments");
         QTest::addColumn<QString>("problem");
         QTest::newRow("no file") << QStringList{QStringLiteral("info")} << "missing FILE";
-        QTest::newRow("two files") << QStringList{QStringLiteral("info"), QStringLiteral("a.glb"),
-                                                  QStringLiteral("b.glb")}
-                                   << "expected one FILE";
         QTest::newRow("unknown option") << QStringList{QStringLiteral("info"), QStringLiteral("--bogus"),
                                                        QStringLiteral("a.glb")}
                                         << "bogus";
@@ -200,15 +197,13 @@ private Q_SLOTS:
         }
     }
 
-    void missingFileAndDirectory()
+    void missingFile()
     {
         const QString missing = m_dir.filePath(QStringLiteral("absent.glb"));
         CliRun run = runCli({QStringLiteral("info"), missing});
         QCOMPARE(run.exitCode, 3);
         checkErrorLine(run, missing, QStringLiteral("no such file"));
-        run = runCli({QStringLiteral("info"), m_dir.path()});
-        QCOMPARE(run.exitCode, 3);
-        checkErrorLine(run, m_dir.path(), QStringLiteral("is a directory"));
+        // A folder is a batch of the characters in it (tests/cli/batch).
     }
 
     void realCharacters_data()

@@ -126,7 +126,6 @@ private Q_SLOTS:
         QTest::addColumn<QString>("message");
         const QString rig = QStringLiteral("@RIG@");
         QTest::newRow("no file") << QStringList{} << "map: expected exactly one FILE, got 0";
-        QTest::newRow("two files") << QStringList{rig, rig} << "map: expected exactly one FILE, got 2";
         QTest::newRow("unknown algorithm")
             << QStringList{rig, "--algorithm", "neural"} << "map: unknown algorithm 'neural' (expected smart or meep)";
         QTest::newRow("algorithm wrong case")

@@ -123,7 +123,6 @@ void TestCliOptimize::badUsage_data()
     QTest::addColumn<QStringList>("arguments");
     const QString f = QStringLiteral("FIXTURE");
     QTest::newRow("no file") << QStringList{};
-    QTest::newRow("two files") << QStringList{f, f};
     QTest::newRow("unknown option") << QStringList{f, QStringLiteral("--bogus")};
     QTest::newRow("unknown mode") << QStringList{f, QStringLiteral("--mode"), QStringLiteral("fast")};
     QTest::newRow("tolerance with lossless") << QStringList{f, QStringLiteral("--tolerance"), QStringLiteral("0.1")};
