@@ -6,5 +6,6 @@ add_library(rigscope_ui STATIC ${RIGSCOPE_UI_SOURCES})
 target_link_libraries(rigscope_ui
   PUBLIC rigscope_core Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets
   PRIVATE rigscope_warnings)
-target_compile_definitions(rigscope_ui PRIVATE RIGSCOPE_VERSION="${PROJECT_VERSION}")
+target_compile_definitions(rigscope_ui PRIVATE RIGSCOPE_VERSION="${PROJECT_VERSION}"
+  RIGSCOPE_SOURCE_README="${CMAKE_SOURCE_DIR}/README.md") # Help > User Guide falls back to it
 set_target_properties(rigscope_ui PROPERTIES AUTOMOC ON)

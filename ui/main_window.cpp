@@ -6,8 +6,11 @@
 #include "core/profile/profile_json.h"
 #include "ui/animation/animation_controller.h"
 #include "ui/commands/apply_mapping_profile.h"
+#include "ui/dialogs/shortcuts_dialog.h"
 #include "ui/document/character_document.h"
+#include "ui/document/profile_preview.h"
 #include "ui/document/user_interaction.h"
+#include "ui/help/user_guide.h"
 #include "ui/panels/animation_panel.h"
 #include "ui/panels/bone_mapping_panel.h"
 #include "ui/panels/bounds_panel.h"
@@ -26,9 +29,12 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QMimeData>
+#include <QPushButton>
 #include <QSettings>
 #include <QStatusBar>
 #include <QUndoStack>
+
+#include <memory>
 
 namespace rigscope::ui {
 
@@ -150,9 +156,17 @@ void MainWindow::createActions()
     QAction* undo = m_document->undoStack()->createUndoAction(this, tr("&Undo"));
     undo->setShortcut(QKeySequence::Undo);
     QAction* redo = m_document->undoStack()->createRedoAction(this, tr("&Redo"));
-    redo->setShortcuts({QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z), QKeySequence::Redo});
+    // Spelled out: QKeySequence::Redo is Ctrl+Shift+Z on Linux, so adding it to Ctrl+Shift+Z made the
+    // shortcut ambiguous; Ctrl+Y is what Windows-trained artists press.
+    redo->setShortcuts({QKeySequence(Qt::CTRL | Qt::Key_Y), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z)});
     edit->addAction(undo);
     edit->addAction(redo);
+    edit->addSeparator();
+    QAction* mirror =
+        edit->addAction(tr("&Mirror Mapping Left/Right"), m_mappingPanel, &BoneMappingPanel::mirrorMapping);
+    mirror->setEnabled(false);
+    connect(m_document, &CharacterDocument::characterChanged, mirror,
+            [this, mirror] { mirror->setEnabled(m_document->jointCount() > 0); });
 
     m_viewMenu = menuBar()->addMenu(tr("&View"));
     QAction* frame = m_viewMenu->addAction(tr("&Frame All"), m_viewport, &ViewportWidget::frameAll);
@@ -168,10 +182,38 @@ void MainWindow::createActions()
     bounds->setChecked(m_viewport->isBoundsVisible());
     connect(bounds, &QAction::toggled, m_viewport, &ViewportWidget::setBoundsVisible);
     m_viewMenu->addSeparator();
+    // Space toggles playback from anywhere in the window. It was the Play button's own shortcut, which
+    // QAbstractButton::setText drops (it replaces the shortcut with the new text's mnemonic) as soon as
+    // the button reads "Pause": Space worked once. The action owns the key now, so the button must not.
+    QAction* play = m_viewMenu->addAction(tr("&Play / Pause"), m_animation, &AnimationController::togglePlaying);
+    play->setShortcut(Qt::Key_Space);
+    play->setEnabled(false);
+    m_animationPanel->playButton()->setShortcut(QKeySequence());
+    connect(m_animation, &AnimationController::clipChanged, play, [play](int clip) { play->setEnabled(clip >= 0); });
+    m_viewMenu->addSeparator();
     for (QDockWidget* dock : findChildren<QDockWidget*>())
         m_viewMenu->addAction(dock->toggleViewAction());
 
     QMenu* help = menuBar()->addMenu(tr("&Help"));
+    QAction* guide = help->addAction(tr("&User Guide"), this, [this] {
+        const QString path = findUserGuide(QCoreApplication::applicationDirPath(), compiledUserGuidePath());
+        if (path.isEmpty()) {
+            m_interaction->showMessage(tr("User guide"),
+                                       tr("The user guide (README.md, section \"User guide\") is not installed "
+                                          "next to RigScope; read it in the project's repository."));
+            return;
+        }
+        if (!m_interaction->openLocalFile(path))
+            m_interaction->showMessage(tr("User guide"),
+                                       tr("No application could open %1; its \"User guide\" section is the guide.")
+                                           .arg(QDir::toNativeSeparators(path)));
+    });
+    guide->setShortcut(QKeySequence::HelpContents);
+    help->addAction(tr("&Keyboard Shortcuts"), this, [this] {
+        ShortcutsDialog dialog(collectShortcuts(*this), this);
+        dialog.exec();
+    });
+    help->addSeparator();
     help->addAction(tr("&About RigScope"), this, &MainWindow::showAbout);
     help->addAction(tr("About &Qt"), qApp, &QApplication::aboutQt);
 }
@@ -250,11 +292,18 @@ bool MainWindow::importMappingProfile()
         m_interaction->showError(tr("Could not import the mapping profile"), oneLine(profile.error()));
         return false;
     }
-    auto* command = new ApplyMappingProfile(*m_document, *profile, QFileInfo(path).fileName());
+    // The command computes the result without applying it: the artist sees it first, and Apply pushes it
+    // as one undoable step; Cancel drops it and the mapping stays as it was.
+    const QString name = QFileInfo(path).fileName();
+    auto command = std::make_unique<ApplyMappingProfile>(*m_document, *profile, name);
     const ProfileApplyReport report = command->report();
-    m_document->undoStack()->push(command);
-    m_statusLabel->setText(tr("Profile %1: %2 bones applied, %3 unmatched, %4 conflicts")
-                               .arg(QFileInfo(path).fileName())
+    if (!m_interaction->confirmProfileApply(describeProfileApply(report, *profile, *m_document, name))) {
+        m_statusLabel->setText(tr("Profile %1 not applied").arg(name));
+        return false;
+    }
+    m_document->undoStack()->push(command.release());
+    m_statusLabel->setText(tr("Profile %1: %2 bones applied, %3 unmatched, %4 conflicts (see Findings)")
+                               .arg(name)
                                .arg(report.applied.size())
                                .arg(report.unmatched.size())
                                .arg(report.conflicts.size()));

@@ -1,6 +1,7 @@
 #include "core/mapping/smart_mapper.h"
 
 #include "core/mapping/limb_fitting.h"
+#include "core/mapping/mapping_checks.h"
 #include "core/mapping/skeleton_structure.h"
 
 #include <algorithm>
@@ -477,11 +478,11 @@ SmartMappingResult mapSkeletonSmart(const SkeletonView& view)
     }
     enforceTree(s, chosen);
 
-    std::vector<std::string> missing;
+    std::vector<T> missing;
     for (T type : allHumanoidBoneTypes()) {
         const int j = chosen.get(type);
         if (j < 0) {
-            missing.emplace_back(toString(type));
+            missing.push_back(type);
             continue;
         }
         BoneAssignment& bone = result.bones[static_cast<std::size_t>(j)];
@@ -492,12 +493,8 @@ SmartMappingResult mapSkeletonSmart(const SkeletonView& view)
         bone.confidence = std::clamp(confidence, 0.05f, 1.0f);
     }
     result.findings = std::move(chosen.findings);
-    if (!missing.empty()) {
-        std::string text = "missing types:";
-        for (const std::string& m : missing)
-            text += " " + m;
-        result.findings.push_back(std::move(text));
-    }
+    if (!missing.empty())
+        result.findings.push_back(missingTypesFinding(missing));
     return result;
 }
 

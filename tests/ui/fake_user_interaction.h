@@ -2,7 +2,10 @@
 // A UserInteraction that answers from a script and records what it was asked, so the window's dialogs
 // never block a test.
 
+#include "ui/document/profile_preview.h"
 #include "ui/document/user_interaction.h"
+
+#include <vector>
 
 #include <QStringList>
 
@@ -17,6 +20,11 @@ public:
     QStringList unsavedAsked; // file names
     QStringList errors;       // messages
     QStringList saveTitles;
+    bool applyProfileAnswer = true;
+    std::vector<ui::ProfilePreview> previews; // what confirmProfileApply was shown
+    QStringList messages;                     // showMessage texts
+    QStringList opened;                       // openLocalFile paths
+    bool openFileAnswer = true;               // what openLocalFile returns
 
     ui::UnsavedEditsChoice askUnsavedEdits(const QString& fileName) override
     {
@@ -29,6 +37,17 @@ public:
     {
         saveTitles << title;
         return saveAnswer;
+    }
+    bool confirmProfileApply(const ui::ProfilePreview& preview) override
+    {
+        previews.push_back(preview);
+        return applyProfileAnswer;
+    }
+    void showMessage(const QString&, const QString& message) override { messages << message; }
+    bool openLocalFile(const QString& path) override
+    {
+        opened << path;
+        return openFileAnswer;
     }
 };
 

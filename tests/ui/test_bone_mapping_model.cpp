@@ -7,6 +7,7 @@
 #include "ui/models/bone_mapping_model.h"
 #include "ui/models/clip_list_model.h"
 #include "ui/models/findings_model.h"
+#include "ui/models/mapping_review.h"
 #include "ui/models/optimize_stats_model.h"
 
 #include <QAbstractItemModelTester>
@@ -34,7 +35,8 @@ private Q_SLOTS:
 void TestBoneMappingModel::emptyDocument()
 {
     CharacterDocument document;
-    BoneMappingModel model(document);
+    MappingReview review(document);
+    BoneMappingModel model(document, review);
     QAbstractItemModelTester tester(&model, QAbstractItemModelTester::FailureReportingMode::QtTest);
     QCOMPARE(model.rowCount(), 0);
     QVERIFY(!model.index(0, 0).isValid());
@@ -45,7 +47,8 @@ void TestBoneMappingModel::emptyDocument()
 void TestBoneMappingModel::treeFollowsJointHierarchy()
 {
     CharacterDocument document;
-    BoneMappingModel model(document);
+    MappingReview review(document);
+    BoneMappingModel model(document, review);
     QAbstractItemModelTester tester(&model, QAbstractItemModelTester::FailureReportingMode::QtTest);
     document.setCharacter(test::makeUiTestRig(), QStringLiteral("rig.glb"));
 
@@ -80,7 +83,8 @@ void TestBoneMappingModel::columnsShowTheMapping()
 {
     CharacterDocument document;
     document.setCharacter(test::makeUiTestRig(), QStringLiteral("rig.glb"));
-    BoneMappingModel model(document);
+    MappingReview review(document);
+    BoneMappingModel model(document, review);
     QAbstractItemModelTester tester(&model, QAbstractItemModelTester::FailureReportingMode::QtTest);
     for (int joint = 0; joint < document.jointCount(); ++joint) {
         const BoneAssignment& bone = document.mapping().bones[std::size_t(joint)];
@@ -89,8 +93,12 @@ void TestBoneMappingModel::columnsShowTheMapping()
         QCOMPARE(type.data().toString(), expected);
         QCOMPARE(type.data(Qt::EditRole).toInt(), bone.type ? toIndex(*bone.type) : -1);
         QCOMPARE(type.data(BoneMappingModel::ConfidenceRole).toFloat(), bone.confidence);
-        QCOMPARE(model.indexOfJoint(joint, BoneMappingModel::ByHandColumn).data(Qt::CheckStateRole).toInt(),
-                 int(Qt::Unchecked));
+        const QModelIndex byHand = model.indexOfJoint(joint, BoneMappingModel::ByHandColumn);
+        QCOMPARE(byHand.data().toString(), QStringLiteral("auto"));
+        QVERIFY(!byHand.data(BoneMappingModel::ByHandRole).toBool());
+        // Not a checkbox: it cannot be toggled, so it must not look like one.
+        QVERIFY(!byHand.data(Qt::CheckStateRole).isValid());
+        QVERIFY(!(model.flags(byHand) & Qt::ItemIsUserCheckable));
         QVERIFY(model.flags(type) & Qt::ItemIsEditable);
         QVERIFY(!(model.flags(model.indexOfJoint(joint)) & Qt::ItemIsEditable));
     }
@@ -101,7 +109,8 @@ void TestBoneMappingModel::setDataPushesAnUndoCommand()
 {
     CharacterDocument document;
     document.setCharacter(test::makeUiTestRig(), QStringLiteral("rig.glb"));
-    BoneMappingModel model(document);
+    MappingReview review(document);
+    BoneMappingModel model(document, review);
     QAbstractItemModelTester tester(&model, QAbstractItemModelTester::FailureReportingMode::QtTest);
     QSignalSpy changed(&model, &QAbstractItemModel::dataChanged);
 
@@ -112,8 +121,8 @@ void TestBoneMappingModel::setDataPushesAnUndoCommand()
     QCOMPARE(document.undoStack()->count(), 1);
     QVERIFY(document.isDirty());
     QCOMPARE(type.data().toString(), QStringLiteral("shin-right"));
-    QCOMPARE(model.indexOfJoint(joint, BoneMappingModel::ByHandColumn).data(Qt::CheckStateRole).toInt(),
-             int(Qt::Checked));
+    QCOMPARE(model.indexOfJoint(joint, BoneMappingModel::ByHandColumn).data().toString(), QStringLiteral("hand"));
+    QVERIFY(model.indexOfJoint(joint, BoneMappingModel::ByHandColumn).data(BoneMappingModel::ByHandRole).toBool());
     QVERIFY(changed.count() >= 1);
 
     // The same value again is not a new undo step.
@@ -154,7 +163,8 @@ void TestBoneMappingModel::setDataRefusesBadEdits()
     QFETCH(QVariant, value);
     CharacterDocument document;
     document.setCharacter(test::makeUiTestRig(), QStringLiteral("rig.glb"));
-    BoneMappingModel model(document);
+    MappingReview review(document);
+    BoneMappingModel model(document, review);
     const BoneMapping before = document.mapping();
     QVERIFY(!model.setData(model.indexOfJoint(3, column), value, role));
     QVERIFY(!model.setData(QModelIndex(), 0, Qt::EditRole)); // invalid index
@@ -166,8 +176,9 @@ void TestBoneMappingModel::setDataRefusesBadEdits()
 void TestBoneMappingModel::modelsSurviveCharacterReplacement()
 {
     CharacterDocument document;
-    BoneMappingModel model(document);
-    FindingsModel findings(document);
+    MappingReview review(document);
+    BoneMappingModel model(document, review);
+    FindingsModel findings(document, review);
     ClipListModel clips(document);
     QAbstractItemModelTester t1(&model, QAbstractItemModelTester::FailureReportingMode::QtTest);
     QAbstractItemModelTester t2(&findings, QAbstractItemModelTester::FailureReportingMode::QtTest);
@@ -188,7 +199,8 @@ void TestBoneMappingModel::modelsSurviveCharacterReplacement()
 void TestBoneMappingModel::findingsModel()
 {
     CharacterDocument document;
-    FindingsModel model(document);
+    MappingReview review(document);
+    FindingsModel model(document, review);
     QAbstractItemModelTester tester(&model, QAbstractItemModelTester::FailureReportingMode::QtTest);
     QCOMPARE(model.rowCount(), 0);
     document.setCharacter(test::makeUiTestRig(), QStringLiteral("rig.glb"));

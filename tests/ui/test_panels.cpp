@@ -7,6 +7,7 @@
 #include "tests/ui/ui_test_rig.h"
 #include "ui/animation/animation_controller.h"
 #include "ui/document/character_document.h"
+#include "ui/models/bone_filter_model.h"
 #include "ui/models/bone_mapping_model.h"
 #include "ui/models/optimize_stats_model.h"
 #include "ui/panels/animation_panel.h"
@@ -44,12 +45,13 @@ void TestPanels::treeSelectionIsTheDocumentsSelection()
     doc.setCharacter(test::makeUiTestRig(), QStringLiteral("rig.glb"));
     QSignalSpy selected(&doc, &CharacterDocument::selectedJointChanged);
     // Tree -> document
-    panel.treeView()->setCurrentIndex(panel.model()->indexOfJoint(7));
+    // The tree shows the filter proxy: its indexes are the proxy's.
+    panel.treeView()->setCurrentIndex(panel.filterModel()->mapFromSource(panel.model()->indexOfJoint(7)));
     QCOMPARE(doc.selectedJoint(), 7);
     QCOMPARE(selected.count(), 1);
     // Document -> tree
     doc.setSelectedJoint(4);
-    QCOMPARE(BoneMappingModel::jointOfIndex(panel.treeView()->currentIndex()), 4);
+    QCOMPARE(panel.treeView()->currentIndex().data(BoneMappingModel::JointRole).toInt(), 4);
     // Out of range clears the selection.
     doc.setSelectedJoint(99);
     QCOMPARE(doc.selectedJoint(), -1);
@@ -193,15 +195,19 @@ void TestPanels::optimizePanelOnTheSample()
     const Result<void> loaded = doc.load(sample);
     QVERIFY2(loaded.ok(), loaded.ok() ? "" : loaded.error().toString().c_str());
     QVERIFY(panel.hasResult());
-    const FileStats& stats = panel.model()->stats();
-    QCOMPARE(stats.clips.size(), doc.character().clips.size());
-    QVERIFY(stats.clips.size() >= 2);
+    // A copy, not a reference to the model's member: the lossy result below must be compared with it.
+    const FileStats lossless = panel.model()->stats();
+    QCOMPARE(lossless.clips.size(), doc.character().clips.size());
+    QVERIFY(lossless.clips.size() >= 2);
     // The sample is baked with redundant keys: lossless reduction removes some.
-    QVERIFY(stats.totals.keysAfter < stats.totals.keysBefore);
-    QCOMPARE(stats.totals.maxError, 0.0);
-    // Lossy with a tolerance removes at least as many.
+    QVERIFY(lossless.totals.keysAfter < lossless.totals.keysBefore);
+    QCOMPARE(lossless.totals.maxError, 0.0);
+    // Lossy with a tolerance removes strictly more on the sample's curved tracks, and says it lost something
+    // (QTRY: the panel may compute off the GUI thread).
     panel.modeBox()->setCurrentIndex(panel.modeBox()->findData(2));
-    QVERIFY(panel.model()->stats().totals.keysAfter <= stats.totals.keysAfter);
+    QTRY_VERIFY(panel.model()->stats().totals.keysAfter < lossless.totals.keysAfter);
+    QCOMPARE(panel.model()->stats().totals.keysBefore, lossless.totals.keysBefore);
+    QVERIFY(panel.model()->stats().totals.maxError > 0.0);
 
     // Writing: cancelled, refused (the open file itself), then written.
     asked.saveAnswer.clear();

@@ -22,7 +22,12 @@ AssignBoneType::AssignBoneType(CharacterDocument& document, int joint, std::opti
     }
     const QString typeText = type ? QString::fromLatin1(toString(*type).data(), qsizetype(toString(*type).size()))
                                   : QCoreApplication::translate("AssignBoneType", "none");
-    setText(QCoreApplication::translate("AssignBoneType", "Set %1 to %2").arg(document.jointName(joint), typeText));
+    // A type moving between bones names both, so the Edit menu says what undo will give back.
+    if (m_displacedJoint >= 0)
+        setText(QCoreApplication::translate("AssignBoneType", "Move %1 from %2 to %3")
+                    .arg(typeText, document.jointName(m_displacedJoint), document.jointName(joint)));
+    else
+        setText(QCoreApplication::translate("AssignBoneType", "Set %1 to %2").arg(document.jointName(joint), typeText));
 }
 
 void AssignBoneType::redo()

@@ -2,6 +2,8 @@
 // The artist sets (or clears) the humanoid type of one joint. A type belongs to one bone at most, so a
 // bone that had the type before loses it; undo gives it back. The edited bone is marked as set by hand
 // with confidence 1. Consecutive commands never merge: each pick in the type combo is one undo step.
+// The text names the bone ("Set LeftFoot to foot-left"), or both bones when the type moves from one to the
+// other ("Move foot-left from LeftToeBase to LeftFoot").
 
 #include "core/mapping/bone_mapping.h"
 

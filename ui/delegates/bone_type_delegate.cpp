@@ -1,19 +1,45 @@
 #include "ui/delegates/bone_type_delegate.h"
 
 #include "core/mapping/humanoid_bone_type.h"
+#include "ui/document/character_document.h"
+#include "ui/models/bone_mapping_model.h"
 
 #include <QComboBox>
 
 namespace rigscope::ui {
 
-QWidget* BoneTypeDelegate::createEditor(QWidget* parent, const QStyleOptionViewItem&, const QModelIndex&) const
+BoneTypeDelegate::BoneTypeDelegate(const CharacterDocument& document, QObject* parent)
+    : QStyledItemDelegate(parent), m_document(document)
 {
+}
+
+QString BoneTypeDelegate::itemText(int typeIndex, int joint) const
+{
+    if (typeIndex < 0 || typeIndex >= kHumanoidBoneTypeCount)
+        return tr("none");
+    const HumanoidBoneType type = allHumanoidBoneTypes()[std::size_t(typeIndex)];
+    const QString name = QString::fromLatin1(toString(type).data(), qsizetype(toString(type).size()));
+    const int holder = m_document.mapping().jointOf(type);
+    if (holder < 0 || holder == joint)
+        return name;
+    return tr("%1 — taken by %2").arg(name, BoneMappingModel::withoutNamespace(m_document.jointName(holder)));
+}
+
+QWidget* BoneTypeDelegate::createEditor(QWidget* parent, const QStyleOptionViewItem&, const QModelIndex& index) const
+{
+    const int joint = index.data(BoneMappingModel::JointRole).toInt();
     auto* combo = new QComboBox(parent);
-    combo->addItem(tr("none"), -1);
+    combo->addItem(itemText(-1, joint), -1);
     for (HumanoidBoneType type : allHumanoidBoneTypes()) {
-        const std::string_view text = toString(type);
-        combo->addItem(QString::fromLatin1(text.data(), qsizetype(text.size())), toIndex(type));
+        combo->addItem(itemText(toIndex(type), joint), toIndex(type));
+        const int holder = m_document.mapping().jointOf(type);
+        if (holder >= 0 && holder != joint) {
+            QFont font = combo->font();
+            font.setItalic(true);
+            combo->setItemData(combo->count() - 1, font, Qt::FontRole);
+        }
     }
+    combo->setMaxVisibleItems(kHumanoidBoneTypeCount + 1);
     // Commit on pick rather than on focus-out, so one pick is one undo step and the view updates at once.
     connect(combo, &QComboBox::activated, this, [this, combo] {
         auto* self = const_cast<BoneTypeDelegate*>(this);

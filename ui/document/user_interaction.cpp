@@ -1,5 +1,9 @@
 #include "ui/document/user_interaction.h"
 
+#include "ui/dialogs/profile_preview_dialog.h"
+
+#include <QDesktopServices>
+#include <QUrl>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QMessageBox>
@@ -33,6 +37,22 @@ QString DialogUserInteraction::askOpenFileName(const QString& title, const QStri
 QString DialogUserInteraction::askSaveFileName(const QString& title, const QString& suggestion, const QString& filter)
 {
     return QFileDialog::getSaveFileName(m_parent, title, suggestion, filter);
+}
+
+bool DialogUserInteraction::confirmProfileApply(const ProfilePreview& preview)
+{
+    ProfilePreviewDialog dialog(preview, m_parent);
+    return dialog.exec() == QDialog::Accepted;
+}
+
+void DialogUserInteraction::showMessage(const QString& title, const QString& message)
+{
+    QMessageBox::information(m_parent, title, message);
+}
+
+bool DialogUserInteraction::openLocalFile(const QString& path)
+{
+    return QDesktopServices::openUrl(QUrl::fromLocalFile(path));
 }
 
 } // namespace rigscope::ui

@@ -8,6 +8,8 @@ class QWidget;
 
 namespace rigscope::ui {
 
+struct ProfilePreview;
+
 enum class UnsavedEditsChoice { Save, Discard, Cancel };
 
 class UserInteraction {
@@ -22,6 +24,13 @@ public:
     virtual QString askOpenFileName(const QString& title, const QString& directory, const QString& filter) = 0;
     // A file to write; empty when the user cancelled.
     virtual QString askSaveFileName(const QString& title, const QString& suggestion, const QString& filter) = 0;
+    // Shows what applying a profile would do (applied, unmatched, conflicts, joints it does not cover);
+    // true applies it (as one undoable step), false leaves the mapping untouched.
+    virtual bool confirmProfileApply(const ProfilePreview& preview) = 0;
+    // Shows `message` (not an error: e.g. a document that is not installed).
+    virtual void showMessage(const QString& title, const QString& message) = 0;
+    // Opens a local file with the desktop's viewer (the user guide); false when nothing could open it.
+    virtual bool openLocalFile(const QString& path) = 0;
 };
 
 // QMessageBox / QFileDialog, parented to `parent` (which must outlive this object).
@@ -33,6 +42,9 @@ public:
     void showError(const QString& title, const QString& message) override;
     QString askOpenFileName(const QString& title, const QString& directory, const QString& filter) override;
     QString askSaveFileName(const QString& title, const QString& suggestion, const QString& filter) override;
+    bool confirmProfileApply(const ProfilePreview& preview) override;
+    void showMessage(const QString& title, const QString& message) override;
+    bool openLocalFile(const QString& path) override;
 
 private:
     QWidget* m_parent;

@@ -2,6 +2,10 @@
 
 #include "ui/commands/assign_bone_type.h"
 #include "ui/document/character_document.h"
+#include "ui/models/mapping_review.h"
+
+#include <QApplication>
+#include <QStyle>
 
 #include <QBrush>
 #include <QPalette>
@@ -20,8 +24,8 @@ QString typeName(const std::optional<HumanoidBoneType>& type)
 
 } // namespace
 
-BoneMappingModel::BoneMappingModel(CharacterDocument& document, QObject* parent)
-    : QAbstractItemModel(parent), m_document(document)
+BoneMappingModel::BoneMappingModel(CharacterDocument& document, const MappingReview& review, QObject* parent)
+    : QAbstractItemModel(parent), m_document(document), m_review(review)
 {
     rebuild();
     connect(&m_document, &CharacterDocument::characterChanged, this, [this] {
@@ -29,11 +33,23 @@ BoneMappingModel::BoneMappingModel(CharacterDocument& document, QObject* parent)
         rebuild();
         endResetModel();
     });
-    connect(&m_document, &CharacterDocument::assignmentChanged, this, &BoneMappingModel::jointChanged);
-    connect(&m_document, &CharacterDocument::mappingReset, this, [this] {
-        for (int joint = 0; joint < static_cast<int>(m_parentJoint.size()); ++joint)
-            jointChanged(joint);
-    });
+    // One edit can make or mend violations on other bones (a parent type moved): after every review, every
+    // row is refreshed. The review runs on the same document signals, before this (it was connected first).
+    connect(&m_review, &MappingReview::reviewed, this, &BoneMappingModel::allJointsChanged);
+}
+
+void BoneMappingModel::setNamespacesShown(bool shown)
+{
+    if (shown == m_namespacesShown)
+        return;
+    m_namespacesShown = shown;
+    allJointsChanged();
+}
+
+QString BoneMappingModel::withoutNamespace(const QString& name)
+{
+    const qsizetype cut = std::max(name.lastIndexOf(QLatin1Char(':')), name.lastIndexOf(QLatin1Char('|')));
+    return cut < 0 || cut + 1 >= name.size() ? name : name.mid(cut + 1);
 }
 
 void BoneMappingModel::rebuild()
@@ -119,34 +135,59 @@ QVariant BoneMappingModel::data(const QModelIndex& index, int role) const
     if (joint < 0 || joint >= m_document.jointCount())
         return {};
     const BoneAssignment& bone = m_document.mapping().bones[std::size_t(joint)];
-    if (role == JointRole)
-        return joint;
-    if (role == ConfidenceRole)
-        return bone.confidence;
+    switch (role) {
+    case JointRole: return joint;
+    case ConfidenceRole: return bone.confidence;
+    case TypeRole: return bone.type ? toIndex(*bone.type) : -1;
+    case ByHandRole: return bone.setByHand;
+    case ViolationRole: return !m_review.violationsOf(joint).isEmpty();
+    case FullNameRole: return m_document.jointName(joint);
+    default: break;
+    }
+    const QPalette palette = QApplication::palette();
     switch (index.column()) {
-    case NameColumn:
-        if (role == Qt::DisplayRole || role == Qt::ToolTipRole)
-            return m_document.jointName(joint);
+    case NameColumn: {
+        const QString name = m_document.jointName(joint);
+        if (role == Qt::DisplayRole)
+            return m_namespacesShown ? name : withoutNamespace(name);
+        if (role == Qt::ToolTipRole) {
+            const QStringList violations = m_review.violationsOf(joint);
+            return violations.isEmpty() ? name : name + QLatin1Char('\n') + violations.join(QLatin1Char('\n'));
+        }
+        if (role == Qt::DecorationRole && !m_review.violationsOf(joint).isEmpty())
+            return QApplication::style()->standardIcon(QStyle::SP_MessageBoxWarning);
         break;
+    }
     case TypeColumn:
         if (role == Qt::DisplayRole)
             return typeName(bone.type);
         if (role == Qt::EditRole)
             return bone.type ? toIndex(*bone.type) : -1;
+        if (role == Qt::ToolTipRole) {
+            const QStringList violations = m_review.violationsOf(joint);
+            return violations.isEmpty() ? tr("Double-click to choose the type") : violations.join(QLatin1Char('\n'));
+        }
         if (role == Qt::ForegroundRole && !bone.type)
-            return QBrush(QPalette().color(QPalette::Disabled, QPalette::Text));
+            return QBrush(palette.color(QPalette::Disabled, QPalette::Text));
         break;
     case ConfidenceColumn:
         if (role == Qt::DisplayRole)
             return bone.type ? QString::number(double(bone.confidence), 'f', 2) : QString();
         if (role == Qt::TextAlignmentRole)
             return QVariant::fromValue(Qt::Alignment(Qt::AlignRight | Qt::AlignVCenter));
+        if (role == Qt::ForegroundRole && bone.type && bone.confidence < kLowMappingConfidence)
+            return QBrush(QColor(0xd0, 0x70, 0x00)); // amber: a guess to look at
+        if (role == Qt::ToolTipRole && bone.type)
+            return bone.confidence < kLowMappingConfidence ? tr("Low confidence: check this bone")
+                                                           : tr("Mapper confidence");
         break;
     case ByHandColumn:
-        if (role == Qt::CheckStateRole)
-            return bone.setByHand ? Qt::Checked : Qt::Unchecked;
+        if (role == Qt::DisplayRole)
+            return bone.setByHand ? tr("hand") : tr("auto");
+        if (role == Qt::ForegroundRole && !bone.setByHand)
+            return QBrush(palette.color(QPalette::Disabled, QPalette::Text));
         if (role == Qt::ToolTipRole)
-            return bone.setByHand ? tr("Set by hand") : tr("Set by the mapper");
+            return bone.setByHand ? tr("Set by hand (right-click: Revert to Auto)") : tr("Set by the mapper");
         break;
     default: break;
     }
@@ -185,13 +226,23 @@ Qt::ItemFlags BoneMappingModel::flags(const QModelIndex& index) const
 
 QVariant BoneMappingModel::headerData(int section, Qt::Orientation orientation, int role) const
 {
-    if (orientation != Qt::Horizontal || role != Qt::DisplayRole)
+    if (orientation != Qt::Horizontal)
         return {};
+    if (role == Qt::ToolTipRole) {
+        switch (section) {
+        case ConfidenceColumn: return tr("The mapper's confidence, 0 to 1 (amber below %1)").arg(kLowMappingConfidence);
+        case ByHandColumn: return tr("Who set the type: the artist (hand) or the mapper (auto)");
+        default: return {};
+        }
+    }
+    if (role != Qt::DisplayRole)
+        return {};
+    // Short labels: the headers must not take the room the bone names need.
     switch (section) {
     case NameColumn: return tr("Bone");
     case TypeColumn: return tr("Type");
-    case ConfidenceColumn: return tr("Confidence");
-    case ByHandColumn: return tr("By hand");
+    case ConfidenceColumn: return tr("Conf.");
+    case ByHandColumn: return tr("Set");
     default: return {};
     }
 }
@@ -200,7 +251,16 @@ void BoneMappingModel::jointChanged(int joint)
 {
     if (joint < 0 || joint >= static_cast<int>(m_parentJoint.size()))
         return;
-    Q_EMIT dataChanged(indexOfJoint(joint, TypeColumn), indexOfJoint(joint, ByHandColumn));
+    Q_EMIT dataChanged(indexOfJoint(joint, NameColumn), indexOfJoint(joint, ByHandColumn));
+}
+
+void BoneMappingModel::allJointsChanged()
+{
+    // A new character is reviewed before this model resets: its reset refreshes everything.
+    if (static_cast<int>(m_parentJoint.size()) != m_document.jointCount())
+        return;
+    for (int joint = 0; joint < static_cast<int>(m_parentJoint.size()); ++joint)
+        jointChanged(joint);
 }
 
 } // namespace rigscope::ui

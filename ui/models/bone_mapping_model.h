@@ -1,16 +1,24 @@
 #pragma once
 // The joints of the mapped skin as a tree (a joint's parent is its nearest ancestor node that is also a
-// joint of the skin), with the mapping beside each: Name | Type | Confidence | By hand. Reads the
-// document's core data in place; setData() on the Type column pushes an AssignBoneType command and
-// changes nothing itself. Rows follow the skin's joint order among siblings.
+// joint of the skin), with the mapping beside each: Bone | Type | Conf. | Set. Reads the document's core
+// data in place; setData() on the Type column pushes an AssignBoneType command and changes nothing itself.
+// Rows follow the skin's joint order among siblings.
+//
+// Readability: the Bone column shows the name without its namespace ("mixamorig:LeftArm" -> "LeftArm",
+// Maya "a|b" paths -> "b") unless setNamespacesShown(true); the tooltip always has the full name, and the
+// bone's rule violations (core/mapping/mapping_checks.h, read from a MappingReview) with a warning icon.
+// The Set column is plain text ("hand" / "auto"), not a checkbox: reverting a bone is a command
+// (RevertBoneToAuto, the panel's context menu).
 
 #include <QAbstractItemModel>
+#include <QString>
 
 #include <vector>
 
 namespace rigscope::ui {
 
 class CharacterDocument;
+class MappingReview;
 
 class BoneMappingModel final : public QAbstractItemModel {
     Q_OBJECT
@@ -18,11 +26,18 @@ public:
     enum Column { NameColumn, TypeColumn, ConfidenceColumn, ByHandColumn, ColumnCount };
     enum Role {
         JointRole = Qt::UserRole + 1, // int: joint index into the skin
-        ConfidenceRole,               // float in [0, 1] (Confidence column; also readable on any column)
+        ConfidenceRole,               // float in [0, 1] (readable on any column)
+        TypeRole,                     // int: -1 for none or toIndex(type) (any column)
+        ByHandRole,                   // bool: set by the artist (any column)
+        ViolationRole,                // bool: the bone breaks a side or hierarchy rule (any column)
+        FullNameRole,                 // QString: the node name with its namespace (any column)
     };
 
-    // `document` must outlive the model.
-    explicit BoneMappingModel(CharacterDocument& document, QObject* parent = nullptr);
+    // `document` and `review` must outlive the model.
+    BoneMappingModel(CharacterDocument& document, const MappingReview& review, QObject* parent = nullptr);
+
+    bool namespacesShown() const { return m_namespacesShown; }
+    void setNamespacesShown(bool shown);
 
     QModelIndex index(int row, int column, const QModelIndex& parent = {}) const override;
     QModelIndex parent(const QModelIndex& child) const override;
@@ -36,13 +51,18 @@ public:
 
     QModelIndex indexOfJoint(int joint, int column = NameColumn) const;
     static int jointOfIndex(const QModelIndex& index); // -1 for an invalid index
+    // The name after the last ':' or '|' (the whole name when that would leave nothing).
+    static QString withoutNamespace(const QString& name);
 
 private:
     void rebuild();
     void jointChanged(int joint);
+    void allJointsChanged();
     const std::vector<int>& childrenOf(int joint) const; // joint -1: the roots
 
     CharacterDocument& m_document;
+    const MappingReview& m_review;
+    bool m_namespacesShown = false;
     std::vector<int> m_parentJoint;           // per joint, -1 for roots
     std::vector<int> m_rowInParent;           // per joint
     std::vector<std::vector<int>> m_children; // per joint

@@ -1,23 +1,32 @@
 #pragma once
-// The bone mapping panel: the joint tree with each bone's type (edited in place through a combo), the
-// mapper's confidence and whether it was set by hand; the algorithm choice (changing it re-maps as one
-// undoable step); the missing types and the mapper's findings. Its selection is the document's selected
-// joint, both ways.
+// The bone mapping panel: the joint tree with each bone's type (edited in place through a combo that marks
+// the types other bones have), the mapper's confidence and who set it; a filter (text, and mapped /
+// unmapped / low confidence / rule broken) that keeps the tree parents of matches; the algorithm choice
+// (changing it re-maps as one undoable step), with a banner while the seed-compatible mapper is selected
+// saying what it is and how many of its answers break the side or hierarchy rules; Mirror left/right; a
+// context menu per bone (Revert to Auto, Clear Type); the findings as they stand after every edit, and the
+// body diagram. Its selection is the document's selected joint, both ways.
 
 #include <QWidget>
 
-class QComboBox;
-class QLabel;
-class QListView;
 class QAction;
+class QCheckBox;
+class QComboBox;
 class QHBoxLayout;
+class QLabel;
+class QLineEdit;
+class QListView;
+class QPushButton;
 class QTreeView;
 
 namespace rigscope::ui {
 
+class BodyDiagram;
+class BoneFilterModel;
 class BoneMappingModel;
 class CharacterDocument;
 class FindingsModel;
+class MappingReview;
 
 class BoneMappingPanel final : public QWidget {
     Q_OBJECT
@@ -28,24 +37,50 @@ public:
     QTreeView* treeView() const { return m_tree; }
     QComboBox* algorithmBox() const { return m_algorithm; }
     BoneMappingModel* model() const { return m_model; }
+    BoneFilterModel* filterModel() const { return m_filter; }
     FindingsModel* findingsModel() const { return m_findingsModel; }
+    const MappingReview& review() const { return *m_review; }
+    BodyDiagram* bodyDiagram() const { return m_body; }
+    QLineEdit* filterEdit() const { return m_filterText; }
+    QComboBox* statusFilterBox() const { return m_filterStatus; }
+    QCheckBox* namespaceToggle() const { return m_showNamespaces; }
+    // The banner shown while the seed-compatible (meep) mapper is selected; hidden otherwise.
+    QLabel* seedBanner() const { return m_banner; }
+    QLabel* missingLabel() const { return m_missing; }
     // A compact button for one of the owner's actions (profile import/export, extras), following the
     // action's enabled state; `shortText` replaces the menu text, which is too long for the panel.
     void addActionButton(QAction* action, const QString& shortText);
 
+    // The context menu's edits on one joint, as undo commands (also used by the menu itself).
+    void revertJointToAuto(int joint);
+    void clearJointType(int joint);
+    // Swaps left and right types over the whole mapping (MirrorBoneMapping).
+    void mirrorMapping();
+
 private:
     void syncFromDocument();
     void updateMissing();
+    void updateBanner();
     void selectJointInTree(int joint);
+    void showContextMenu(const QPoint& position);
 
     CharacterDocument& m_document;
+    MappingReview* m_review;
     BoneMappingModel* m_model;
+    BoneFilterModel* m_filter;
     FindingsModel* m_findingsModel;
     QTreeView* m_tree;
     QComboBox* m_algorithm;
+    QLabel* m_banner;
     QLabel* m_missing;
+    QLineEdit* m_filterText;
+    QComboBox* m_filterStatus;
+    QCheckBox* m_showNamespaces;
+    QPushButton* m_mirror;
     QListView* m_findings;
+    BodyDiagram* m_body;
     QHBoxLayout* m_buttons;
+    bool m_followingDocument = false; // the tree follows the document's selection: do not echo it back
 };
 
 } // namespace rigscope::ui

@@ -4,6 +4,7 @@ rigscope_add_test(NAME test_mapping_taxonomy SOURCES test_mapping_taxonomy.cpp)
 rigscope_add_test(NAME test_mapping_meep SOURCES test_mapping_meep.cpp)
 rigscope_add_test(NAME test_mapping_names SOURCES test_mapping_names.cpp)
 rigscope_add_test(NAME test_mapping_smart SOURCES test_mapping_smart.cpp benchmark_rig.cpp benchmark_rig.h)
+rigscope_add_test(NAME test_mapping_checks SOURCES test_mapping_checks.cpp)
 rigscope_add_test(NAME test_mapping_real_characters SOURCES test_mapping_real_characters.cpp)
 
 # The bone lookups (owned with the profiles) keep their own folder.
