@@ -157,7 +157,11 @@ void TestWindowActions::spaceTogglesPlaybackEveryTime()
     for (int press = 0; press < 4; ++press) {
         const bool before = animation.isPlaying();
         QTest::keyClick(target, Qt::Key_Space);
-        QCOMPARE(animation.isPlaying(), !before);
+        // A button's shortcut clicks after a short animation, hence the wait.
+        QTRY_VERIFY2_WITH_TIMEOUT(animation.isPlaying() != before,
+                                  qPrintable(QStringLiteral("press %1").arg(press + 1)), 1000);
+        QTest::qWait(150); // nothing toggles it back (a key bound twice would)
+        QVERIFY2(animation.isPlaying() != before, qPrintable(QStringLiteral("press %1, later").arg(press + 1)));
     }
     animation.pause();
 }
