@@ -8,3 +8,5 @@ target_compile_definitions(rigscope PRIVATE
   RIGSCOPE_SAMPLE_CHARACTER="${RIGSCOPE_SAMPLE_CHARACTER}")
 set_target_properties(rigscope PROPERTIES AUTOMOC ON)
 install(TARGETS rigscope RUNTIME DESTINATION bin)
+# Help > User Guide opens the README (its "User guide" section); ui/help/user_guide.h looks for it here.
+install(FILES ${CMAKE_SOURCE_DIR}/README.md DESTINATION share/doc/rigscope)

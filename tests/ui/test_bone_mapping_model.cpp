@@ -94,7 +94,7 @@ void TestBoneMappingModel::columnsShowTheMapping()
         QCOMPARE(type.data(Qt::EditRole).toInt(), bone.type ? toIndex(*bone.type) : -1);
         QCOMPARE(type.data(BoneMappingModel::ConfidenceRole).toFloat(), bone.confidence);
         const QModelIndex byHand = model.indexOfJoint(joint, BoneMappingModel::ByHandColumn);
-        QCOMPARE(byHand.data().toString(), QStringLiteral("auto"));
+        QCOMPARE(byHand.data().toString(), QString());
         QVERIFY(!byHand.data(BoneMappingModel::ByHandRole).toBool());
         // Not a checkbox: it cannot be toggled, so it must not look like one.
         QVERIFY(!byHand.data(Qt::CheckStateRole).isValid());

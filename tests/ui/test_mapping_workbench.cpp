@@ -19,11 +19,13 @@
 #include "ui/widgets/body_diagram.h"
 
 #include <QAbstractItemModelTester>
+#include <QHeaderView>
 #include <QLabel>
 #include <QLineEdit>
 #include <QMenu>
 #include <QRegularExpression>
 #include <QTest>
+#include <QTreeView>
 
 #include <memory>
 
@@ -152,6 +154,7 @@ private Q_SLOTS:
     void bodyDiagramStatus();
     void seedMapperBanner();
     void panelContextEditsAreUndoable();
+    void boneColumnGetsTheRoom();
 };
 
 void TestMappingWorkbench::rigIsMappedAsExpected()
@@ -265,7 +268,12 @@ void TestMappingWorkbench::revertToAutoUndoRedo()
     stack.push(revert);
     QCOMPARE(w.typeOf(kFoot), std::optional(T::FootLeft));
     QVERIFY(!w.document.mapping().bones[kFoot].setByHand);
-    QCOMPARE(w.model.indexOfJoint(kFoot, BoneMappingModel::ByHandColumn).data().toString(), QStringLiteral("auto"));
+    QCOMPARE(w.model.indexOfJoint(kFoot, BoneMappingModel::ByHandColumn).data().toString(), QString());
+    QCOMPARE(w.model.indexOfJoint(kFoot, BoneMappingModel::ConfidenceColumn).data().toString(),
+             QString::number(double(w.document.mapping().bones[kFoot].confidence), 'f', 2));
+    stack.undo();
+    QCOMPARE(w.model.indexOfJoint(kFoot, BoneMappingModel::ConfidenceColumn).data().toString(), QStringLiteral("hand"));
+    stack.redo();
     stack.undo();
     QCOMPARE(w.typeOf(kFoot), std::optional(T::ToeLeft));
     QVERIFY(w.document.mapping().bones[kFoot].setByHand);
@@ -527,6 +535,28 @@ void TestMappingWorkbench::panelContextEditsAreUndoable()
     // The filter box drives the proxy.
     panel.filterEdit()->setText(QStringLiteral("calf"));
     QCOMPARE(panel.filterModel()->text(), QStringLiteral("calf"));
+}
+
+void TestMappingWorkbench::boneColumnGetsTheRoom()
+{
+    // The issue: at the dock's default width the Bone column got ~155 px, the other three ~250.
+    CharacterDocument document;
+    BoneMappingPanel panel(document);
+    document.setCharacter(makeFullRig(), QStringLiteral("rig.glb"));
+    panel.resize(420, 700);
+    panel.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&panel));
+    const QHeaderView* header = panel.treeView()->header();
+    QVERIFY(header->isSectionHidden(BoneMappingModel::ByHandColumn)); // Conf. says "hand" instead
+    const int others =
+        header->sectionSize(BoneMappingModel::TypeColumn) + header->sectionSize(BoneMappingModel::ConfidenceColumn);
+    QVERIFY2(header->sectionSize(BoneMappingModel::NameColumn) > others,
+             qPrintable(QStringLiteral("bone %1 px, others %2 px")
+                            .arg(header->sectionSize(BoneMappingModel::NameColumn))
+                            .arg(others)));
+    // The type column still fits its longest type.
+    QVERIFY(header->sectionSize(BoneMappingModel::TypeColumn) >=
+            panel.treeView()->fontMetrics().horizontalAdvance(QStringLiteral("upper-arm-right")));
 }
 
 QTEST_MAIN(TestMappingWorkbench)

@@ -171,21 +171,26 @@ QVariant BoneMappingModel::data(const QModelIndex& index, int role) const
             return QBrush(palette.color(QPalette::Disabled, QPalette::Text));
         break;
     case ConfidenceColumn:
+        // An artist's bone has no mapper confidence to show: it says "hand" (the panel hides the Set column
+        // to give the Bone column its room, so this is where the artist sees it).
+        if (role == Qt::DisplayRole && bone.setByHand)
+            return tr("hand");
         if (role == Qt::DisplayRole)
             return bone.type ? QString::number(double(bone.confidence), 'f', 2) : QString();
         if (role == Qt::TextAlignmentRole)
             return QVariant::fromValue(Qt::Alignment(Qt::AlignRight | Qt::AlignVCenter));
-        if (role == Qt::ForegroundRole && bone.type && bone.confidence < kLowMappingConfidence)
+        if (role == Qt::ForegroundRole && bone.type && !bone.setByHand && bone.confidence < kLowMappingConfidence)
             return QBrush(QColor(0xd0, 0x70, 0x00)); // amber: a guess to look at
+        if (role == Qt::ToolTipRole && bone.setByHand)
+            return tr("Set by hand (right-click: Revert to Auto)");
         if (role == Qt::ToolTipRole && bone.type)
             return bone.confidence < kLowMappingConfidence ? tr("Low confidence: check this bone")
                                                            : tr("Mapper confidence");
         break;
     case ByHandColumn:
+        // Only the artist's bones are marked: a column of "auto" would take room and say little.
         if (role == Qt::DisplayRole)
-            return bone.setByHand ? tr("hand") : tr("auto");
-        if (role == Qt::ForegroundRole && !bone.setByHand)
-            return QBrush(palette.color(QPalette::Disabled, QPalette::Text));
+            return bone.setByHand ? tr("hand") : QString();
         if (role == Qt::ToolTipRole)
             return bone.setByHand ? tr("Set by hand (right-click: Revert to Auto)") : tr("Set by the mapper");
         break;

@@ -7,8 +7,9 @@
 // Readability: the Bone column shows the name without its namespace ("mixamorig:LeftArm" -> "LeftArm",
 // Maya "a|b" paths -> "b") unless setNamespacesShown(true); the tooltip always has the full name, and the
 // bone's rule violations (core/mapping/mapping_checks.h, read from a MappingReview) with a warning icon.
-// The Set column is plain text ("hand" / "auto"), not a checkbox: reverting a bone is a command
-// (RevertBoneToAuto, the panel's context menu).
+// The Set column is plain text ("hand", empty for the mapper's bones), not a checkbox; the Conf. column
+// reads "hand" for those bones too (the panel hides Set). Reverting a bone is a command (RevertBoneToAuto,
+// the panel's context menu).
 
 #include <QAbstractItemModel>
 #include <QString>

@@ -50,20 +50,23 @@ BoneMappingPanel::BoneMappingPanel(CharacterDocument& document, QWidget* parent)
     m_tree->setIndentation(10); // rigs nest 10-20 levels deep: keep the names readable
     m_tree->setContextMenuPolicy(Qt::CustomContextMenu);
     // The Bone column takes all the room the others do not need: they get fixed widths fitted to their
-    // longest content ("upper-arm-right", "0.00", "auto"), not to their header labels.
+    // longest content ("upper-arm-right", "0.00" or "hand"), not to their header labels. The Set column is
+    // hidden: the Conf. column says "hand" for the artist's bones.
     QHeaderView* header = m_tree->header();
     header->setStretchLastSection(false);
     header->setMinimumSectionSize(24);
     header->setSectionResizeMode(BoneMappingModel::NameColumn, QHeaderView::Stretch);
     const QFontMetrics metrics = m_tree->fontMetrics();
-    const int pad = 3 * metrics.horizontalAdvance(QLatin1Char('M'));
+    const int pad = 2 * metrics.averageCharWidth() + 4; // the item's text margins
     auto fixed = [&](int column, const QString& widest) {
         header->setSectionResizeMode(column, QHeaderView::Interactive);
         header->resizeSection(column, metrics.horizontalAdvance(widest) + pad);
     };
     fixed(BoneMappingModel::TypeColumn, QStringLiteral("upper-arm-right"));
-    fixed(BoneMappingModel::ConfidenceColumn, QStringLiteral("0.00"));
-    fixed(BoneMappingModel::ByHandColumn, tr("auto"));
+    const QString number = QStringLiteral("0.00");
+    fixed(BoneMappingModel::ConfidenceColumn,
+          metrics.horizontalAdvance(tr("hand")) > metrics.horizontalAdvance(number) ? tr("hand") : number);
+    m_tree->setColumnHidden(BoneMappingModel::ByHandColumn, true);
     m_tree->setMinimumWidth(300);
 
     m_algorithm = new QComboBox(this);

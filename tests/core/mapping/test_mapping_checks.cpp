@@ -1,8 +1,10 @@
 // The rule checks on a mapping as it stands (side and hierarchy), the findings built from them, and the
 // candidate ranking for a missing type, on a hand-written Mixamo-like joint tree.
 
+#include "core/io/character_import.h"
 #include "core/mapping/mapping_candidates.h"
 #include "core/mapping/mapping_checks.h"
+#include "tests/support/test_support.h"
 
 #include <QObject>
 #include <QTest>
@@ -112,6 +114,8 @@ private Q_SLOTS:
     void candidatesForAMissingType();
     void candidatesSkipTheOtherSideAndHandEdits();
     void candidatesOnAnEmptyMapping();
+    void realCharacters_data();
+    void realCharacters();
 };
 
 void TestMappingChecks::violations_data()
@@ -274,6 +278,42 @@ void TestMappingChecks::candidatesOnAnEmptyMapping()
     QVERIFY(rankMappingCandidates(BoneMapping{}, SkeletonView{}, T::Hips).empty());
     QVERIFY(checkMappingRules(BoneMapping{}, SkeletonView{}).empty());
     QVERIFY(findingsFor(BoneMapping{}, SkeletonView{}).size() == 1); // everything is missing
+}
+
+void TestMappingChecks::realCharacters_data()
+{
+    QTest::addColumn<QString>("file");
+    QTest::newRow("Xbot") << QStringLiteral("Xbot.glb");
+    QTest::newRow("Soldier") << QStringLiteral("Soldier.glb");
+    QTest::newRow("RobotExpressive") << QStringLiteral("RobotExpressive.glb");
+    QTest::newRow("Fox") << QStringLiteral("Fox.glb");
+}
+
+void TestMappingChecks::realCharacters()
+{
+    QFETCH(QString, file);
+    const QString path = test::assetPath(file);
+    if (path.isEmpty())
+        QSKIP("the shared characters are not available");
+    const Result<Character> loaded = loadCharacter(path.toStdString());
+    QVERIFY2(loaded.ok(), loaded.ok() ? "" : loaded.error().toString().c_str());
+    const SkeletonView view = buildSkeletonView(loaded.value(), 0);
+    // The smart mapper enforces the hierarchy and follows side names: its answer breaks no rule.
+    const BoneMapping smart = mapBones(loaded.value(), MappingAlgorithm::Smart, 0);
+    QVERIFY(checkMappingRules(smart, view).empty());
+    // The seed's name-only greedy gives all 21 types away and many of them break a rule (on Xbot, the
+    // issue's example: Spine1 as shin-right).
+    const BoneMapping meep = mapBones(loaded.value(), MappingAlgorithm::Meep, 0);
+    const std::vector<MappingViolation> violations = checkMappingRules(meep, view);
+    QVERIFY(countMapperViolations(meep, violations) >= 10);
+    if (file == QLatin1String("Xbot.glb")) {
+        bool spine = false;
+        for (const MappingViolation& violation : violations)
+            spine = spine || describeViolation(violation, view) ==
+                                 "hierarchy: shin-right 'mixamorig:Spine1' is not below thigh-right "
+                                 "'mixamorig:RightLeg'";
+        QVERIFY(spine);
+    }
 }
 
 QTEST_APPLESS_MAIN(TestMappingChecks)
