@@ -83,6 +83,7 @@ BoneMappingPanel::BoneMappingPanel(CharacterDocument& document, QWidget* parent)
     m_banner->setObjectName(QStringLiteral("seedMapperBanner"));
     m_banner->setStyleSheet(QStringLiteral("QLabel { background: #fff3cd; color: #5c4400; border: 1px solid #e0c060;"
                                            " padding: 4px; }"));
+    m_banner->setSizePolicy(QSizePolicy::Preferred, QSizePolicy::Minimum); // grows to its wrapped lines
     m_banner->hide();
 
     m_filterText = new QLineEdit(this);
@@ -247,10 +248,9 @@ void BoneMappingPanel::updateBanner()
         return;
     const int answers = m_review->mapperAnswerCount();
     const int broken = m_review->mapperViolationCount();
-    m_banner->setText(tr("<b>meep</b> is the seed engine's name-only algorithm (edit distance between bone "
-                         "names and type names; no hierarchy, sides or rest pose), kept to reproduce its "
-                         "mappings. <b>%1 of its %2 answers break side or hierarchy rules.</b> Choose "
-                         "<i>smart</i> for a structural mapping.")
+    m_banner->setText(tr("<b>meep</b> is the seed engine's name-only algorithm (edit distance between names and "
+                         "type names; no hierarchy, sides or rest pose). <b>%1 of its %2 answers break side or "
+                         "hierarchy rules.</b> Choose <i>smart</i> for a structural mapping.")
                           .arg(broken)
                           .arg(answers));
 }
@@ -266,9 +266,9 @@ void BoneMappingPanel::updateMissing()
         names << QString::fromLatin1(toString(type).data(), qsizetype(toString(type).size()));
     const int broken = static_cast<int>(m_review->violations().size());
     QString text = names.isEmpty() ? tr("All 21 types are mapped.")
-                                   : tr("Missing (%1): %2").arg(names.size()).arg(names.join(QStringLiteral(", ")));
+                                   : tr("Missing (%1): %2.").arg(names.size()).arg(names.join(QStringLiteral(", ")));
     if (broken > 0)
-        text += QLatin1Char(' ') + tr("%n rule violation(s): see below.", nullptr, broken);
+        text += QLatin1Char(' ') + tr("%n rule violation(s) in the findings.", nullptr, broken);
     m_missing->setText(text);
 }
 
