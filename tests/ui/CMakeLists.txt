@@ -3,10 +3,10 @@
 # xvfb-run with Mesa).
 rigscope_add_test(NAME test_ui_bone_mapping_model SOURCES test_bone_mapping_model.cpp ui_test_rig.h GUI LIBS rigscope_ui)
 rigscope_add_test(NAME test_ui_commands SOURCES test_commands.cpp ui_test_rig.h GUI LIBS rigscope_ui)
-rigscope_add_test(NAME test_ui_document SOURCES test_document.cpp ui_test_rig.h GUI LIBS rigscope_ui)
+rigscope_add_test(NAME test_ui_document SOURCES test_document.cpp ui_test_rig.h ui_test_window.h GUI LIBS rigscope_ui)
 rigscope_add_test(NAME test_ui_panels SOURCES test_panels.cpp ui_test_rig.h GUI LIBS rigscope_ui)
 rigscope_add_test(NAME test_ui_mapping_workbench SOURCES test_mapping_workbench.cpp ui_test_rig.h GUI LIBS rigscope_ui)
-rigscope_add_test(NAME test_ui_window_actions SOURCES test_window_actions.cpp ui_test_rig.h fake_user_interaction.h GUI LIBS rigscope_ui)
+rigscope_add_test(NAME test_ui_window_actions SOURCES test_window_actions.cpp ui_test_rig.h ui_test_window.h fake_user_interaction.h GUI LIBS rigscope_ui)
 rigscope_add_test(NAME test_ui_camera SOURCES test_camera.cpp GUI LIBS rigscope_ui)
 rigscope_add_test(NAME test_ui_viewport SOURCES test_viewport.cpp ui_test_rig.h GUI LIBS rigscope_ui)
 # The viewport test saves its frame here for inspection.

@@ -4,6 +4,7 @@
 #include "tests/support/test_support.h"
 #include "tests/ui/fake_user_interaction.h"
 #include "tests/ui/ui_test_rig.h"
+#include "tests/ui/ui_test_window.h"
 #include "core/io/gltf_document.h"
 #include "core/profile/mapping_extras.h"
 #include "core/profile/profile_json.h"
@@ -25,6 +26,8 @@ using namespace rigscope::ui;
 
 namespace {
 
+using test::makeWindowWithTestRig;
+
 // The smallest file the importer accepts: one node, no skin.
 const QByteArray kTinyGltf =
     R"({"asset":{"version":"2.0"},"nodes":[{"name":"root"}],"scenes":[{"nodes":[0]}],"scene":0})";
@@ -32,16 +35,6 @@ const QByteArray kTinyGltf =
 void editMapping(CharacterDocument& document)
 {
     document.undoStack()->push(new AssignBoneType(document, 10, HumanoidBoneType::ToeLeft));
-}
-
-// A main window showing the UI test rig as "rig.glb", and the fake it asks its questions through.
-std::pair<std::unique_ptr<MainWindow>, test::FakeUserInteraction*> makeWindowWithTestRig()
-{
-    auto fake = std::make_unique<test::FakeUserInteraction>();
-    test::FakeUserInteraction* asked = fake.get();
-    auto window = std::make_unique<MainWindow>(std::move(fake));
-    window->document().setCharacter(test::makeUiTestRig(), QStringLiteral("rig.glb"));
-    return {std::move(window), asked};
 }
 
 } // namespace

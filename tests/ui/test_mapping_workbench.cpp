@@ -40,12 +40,7 @@ namespace {
 // j is node j + 1.
 Character makeFullRig()
 {
-    struct Spec {
-        const char* name;
-        int parent; // node index
-        glm::vec3 t;
-    };
-    const Spec specs[] = {
+    const test::RigNodeSpec specs[] = {
         {"Armature", -1, {0, 0, 0}},
         {"pelvis", 0, {0, 1.0f, 0}},           // j0
         {"spine_01", 1, {0, 0.1f, 0}},         // j1
@@ -72,16 +67,7 @@ Character makeFullRig()
     };
     Character c;
     c.sourcePath = "full_rig.glb";
-    for (const Spec& spec : specs) {
-        Node node;
-        node.name = spec.name;
-        node.parent = spec.parent;
-        node.rest.translation = spec.t;
-        c.nodes.push_back(node);
-    }
-    for (int i = 0; i < int(c.nodes.size()); ++i)
-        if (c.nodes[std::size_t(i)].parent >= 0)
-            c.nodes[std::size_t(c.nodes[std::size_t(i)].parent)].children.push_back(i);
+    test::addRigNodes(c, specs);
     c.sceneRoots = {0};
     Skin skin;
     for (int node = 1; node < int(c.nodes.size()); ++node) {

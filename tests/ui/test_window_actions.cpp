@@ -6,6 +6,7 @@
 #include "tests/support/test_support.h"
 #include "tests/ui/fake_user_interaction.h"
 #include "tests/ui/ui_test_rig.h"
+#include "tests/ui/ui_test_window.h"
 #include "ui/animation/animation_controller.h"
 #include "ui/commands/assign_bone_type.h"
 #include "ui/dialogs/shortcuts_dialog.h"
@@ -34,14 +35,7 @@ using namespace rigscope::ui;
 
 namespace {
 
-std::pair<std::unique_ptr<MainWindow>, test::FakeUserInteraction*> makeWindowWithTestRig()
-{
-    auto fake = std::make_unique<test::FakeUserInteraction>();
-    test::FakeUserInteraction* asked = fake.get();
-    auto window = std::make_unique<MainWindow>(std::move(fake));
-    window->document().setCharacter(test::makeUiTestRig(), QStringLiteral("rig.glb"));
-    return {std::move(window), asked};
-}
+using test::makeWindowWithTestRig;
 
 // Window shortcuts only fire in the active window.
 void showActive(QWidget& window)

@@ -9,16 +9,34 @@
 
 namespace rigscope::test {
 
+// One node of a hand-written rig: its name, its parent's node index (-1 for a root) and rest translation.
+struct RigNodeSpec {
+    const char* name;
+    int parent;
+    glm::vec3 t;
+};
+
+// Appends the nodes to `c` in order, with their children lists filled in.
+template <std::size_t N> inline void addRigNodes(Character& c, const RigNodeSpec (&specs)[N])
+{
+    for (const RigNodeSpec& spec : specs) {
+        Node node;
+        node.name = spec.name;
+        node.parent = spec.parent;
+        node.rest.translation = spec.t;
+        c.nodes.push_back(node);
+    }
+    for (int i = 0; i < static_cast<int>(c.nodes.size()); ++i) {
+        if (c.nodes[std::size_t(i)].parent >= 0)
+            c.nodes[std::size_t(c.nodes[std::size_t(i)].parent)].children.push_back(i);
+    }
+}
+
 inline Character makeUiTestRig()
 {
     Character c;
     c.sourcePath = "ui_test_rig.glb";
-    struct Spec {
-        const char* name;
-        int parent;
-        glm::vec3 t;
-    };
-    const Spec specs[] = {
+    const RigNodeSpec specs[] = {
         {"Armature", -1, {0, 0, 0}},         // 0, not a joint
         {"pelvis", 0, {0, 1.0f, 0}},         // 1 -> joint 0
         {"spine_01", 1, {0, 0.1f, 0}},       // 2 -> joint 1
@@ -34,17 +52,7 @@ inline Character makeUiTestRig()
         {"foot_l", 11, {0, -0.45f, 0}},      // 12 -> joint 11
         {"Body", 0, {0, 0, 0}},              // 13, instances the mesh
     };
-    for (const Spec& spec : specs) {
-        Node node;
-        node.name = spec.name;
-        node.parent = spec.parent;
-        node.rest.translation = spec.t;
-        c.nodes.push_back(node);
-    }
-    for (int i = 0; i < static_cast<int>(c.nodes.size()); ++i) {
-        if (c.nodes[std::size_t(i)].parent >= 0)
-            c.nodes[std::size_t(c.nodes[std::size_t(i)].parent)].children.push_back(i);
-    }
+    addRigNodes(c, specs);
     c.sceneRoots = {0};
 
     Skin skin;
