@@ -6,6 +6,7 @@
 // other ("Move foot-left from LeftToeBase to LeftFoot").
 
 #include "core/mapping/bone_mapping.h"
+#include "ui/commands/bone_reassignment.h"
 
 #include <QUndoCommand>
 
@@ -24,17 +25,13 @@ public:
     void redo() override;
     void undo() override;
 
-    int joint() const { return m_joint; }
+    int joint() const { return m_change.joint; }
     // The bone that had the type before and lost it, or -1.
-    int displacedJoint() const { return m_displacedJoint; }
+    int displacedJoint() const { return m_change.displacedJoint; }
 
 private:
     CharacterDocument& m_document;
-    int m_joint;
-    BoneAssignment m_before;
-    BoneAssignment m_after;
-    int m_displacedJoint = -1;
-    BoneAssignment m_displacedBefore;
+    BoneReassignment m_change;
 };
 
 } // namespace rigscope::ui

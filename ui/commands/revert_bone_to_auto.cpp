@@ -6,45 +6,46 @@
 
 namespace rigscope::ui {
 
-RevertBoneToAuto::RevertBoneToAuto(CharacterDocument& document, int joint, QUndoCommand* parent)
-    : QUndoCommand(parent), m_document(document), m_joint(joint)
+namespace {
+
+// The mapper's answer for `joint` now, or nothing when an artist's bone holds that type (their choice wins).
+BoneAssignment autoAssignment(const CharacterDocument& document, int joint)
 {
     const BoneMapping& mapping = document.mapping();
-    m_before = mapping.bones.at(static_cast<std::size_t>(joint));
     const BoneMapping fresh = mapBones(document.character(), mapping.algorithm, mapping.skin);
+    BoneAssignment answer;
     if (static_cast<std::size_t>(joint) < fresh.bones.size())
-        m_after = fresh.bones[static_cast<std::size_t>(joint)];
-    m_after.setByHand = false;
-    if (m_after.type) {
-        const int holder = mapping.jointOf(*m_after.type);
-        if (holder >= 0 && holder != joint) {
-            if (mapping.bones[static_cast<std::size_t>(holder)].setByHand) {
-                m_after = BoneAssignment{};
-            } else {
-                m_displacedJoint = holder;
-                m_displacedBefore = mapping.bones[static_cast<std::size_t>(holder)];
-            }
-        }
+        answer = fresh.bones[static_cast<std::size_t>(joint)];
+    answer.setByHand = false;
+    if (answer.type) {
+        const int holder = mapping.jointOf(*answer.type);
+        if (holder >= 0 && holder != joint && mapping.bones[static_cast<std::size_t>(holder)].setByHand)
+            return BoneAssignment{};
     }
-    const QString typeText =
-        m_after.type ? QString::fromLatin1(toString(*m_after.type).data(), qsizetype(toString(*m_after.type).size()))
-                     : QCoreApplication::translate("RevertBoneToAuto", "none");
+    return answer;
+}
+
+} // namespace
+
+RevertBoneToAuto::RevertBoneToAuto(CharacterDocument& document, int joint, QUndoCommand* parent)
+    : QUndoCommand(parent), m_document(document),
+      m_change(BoneReassignment::make(document.mapping(), joint, autoAssignment(document, joint)))
+{
+    const std::optional<HumanoidBoneType>& type = m_change.after.type;
+    const QString typeText = type ? QString::fromLatin1(toString(*type).data(), qsizetype(toString(*type).size()))
+                                  : QCoreApplication::translate("RevertBoneToAuto", "none");
     setText(QCoreApplication::translate("RevertBoneToAuto", "Revert %1 to auto (%2)")
                 .arg(document.jointName(joint), typeText));
 }
 
 void RevertBoneToAuto::redo()
 {
-    if (m_displacedJoint >= 0)
-        m_document.setAssignment(m_displacedJoint, BoneAssignment{});
-    m_document.setAssignment(m_joint, m_after);
+    m_change.redo(m_document);
 }
 
 void RevertBoneToAuto::undo()
 {
-    m_document.setAssignment(m_joint, m_before);
-    if (m_displacedJoint >= 0)
-        m_document.setAssignment(m_displacedJoint, m_displacedBefore);
+    m_change.undo(m_document);
 }
 
 } // namespace rigscope::ui

@@ -6,6 +6,7 @@
 // restores both bones exactly. The text reads "Revert LeftFoot to auto (foot-left)".
 
 #include "core/mapping/bone_mapping.h"
+#include "ui/commands/bone_reassignment.h"
 
 #include <QUndoCommand>
 
@@ -21,16 +22,12 @@ public:
     void redo() override;
     void undo() override;
 
-    const BoneAssignment& result() const { return m_after; }
-    int displacedJoint() const { return m_displacedJoint; } // -1 when no other bone loses its type
+    const BoneAssignment& result() const { return m_change.after; }
+    int displacedJoint() const { return m_change.displacedJoint; } // -1 when no other bone loses its type
 
 private:
     CharacterDocument& m_document;
-    int m_joint;
-    BoneAssignment m_before;
-    BoneAssignment m_after;
-    int m_displacedJoint = -1;
-    BoneAssignment m_displacedBefore;
+    BoneReassignment m_change;
 };
 
 } // namespace rigscope::ui
