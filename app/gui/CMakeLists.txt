@@ -9,3 +9,5 @@ target_compile_definitions(rigscope PRIVATE
 set_target_properties(rigscope PROPERTIES AUTOMOC ON)
 configure_file(${RIGSCOPE_SAMPLE_CHARACTER} ${CMAKE_CURRENT_BINARY_DIR}/rigscope_sample.glb COPYONLY)
 install(TARGETS rigscope RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT gui)
+# Help > User Guide opens the README (its "User guide" section); ui/help/user_guide.h looks for it here.
+install(FILES ${CMAKE_SOURCE_DIR}/README.md DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/rigscope COMPONENT gui)

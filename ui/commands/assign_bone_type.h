@@ -2,8 +2,11 @@
 // The artist sets (or clears) the humanoid type of one joint. A type belongs to one bone at most, so a
 // bone that had the type before loses it; undo gives it back. The edited bone is marked as set by hand
 // with confidence 1. Consecutive commands never merge: each pick in the type combo is one undo step.
+// The text names the bone ("Set LeftFoot to foot-left"), or both bones when the type moves from one to the
+// other ("Move foot-left from LeftToeBase to LeftFoot").
 
 #include "core/mapping/bone_mapping.h"
+#include "ui/commands/bone_reassignment.h"
 
 #include <QUndoCommand>
 
@@ -22,17 +25,13 @@ public:
     void redo() override;
     void undo() override;
 
-    int joint() const { return m_joint; }
+    int joint() const { return m_change.joint; }
     // The bone that had the type before and lost it, or -1.
-    int displacedJoint() const { return m_displacedJoint; }
+    int displacedJoint() const { return m_change.displacedJoint; }
 
 private:
     CharacterDocument& m_document;
-    int m_joint;
-    BoneAssignment m_before;
-    BoneAssignment m_after;
-    int m_displacedJoint = -1;
-    BoneAssignment m_displacedBefore;
+    BoneReassignment m_change;
 };
 
 } // namespace rigscope::ui

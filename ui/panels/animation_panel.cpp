@@ -32,7 +32,6 @@ AnimationPanel::AnimationPanel(CharacterDocument& document, AnimationController&
 
     m_restPose = new QPushButton(tr("Rest pose"), this);
     m_play = new QPushButton(tr("Play"), this);
-    m_play->setShortcut(Qt::Key_Space);
     m_play->setToolTip(tr("Play / pause (Space)"));
     m_loop = new QCheckBox(tr("Loop"), this);
     m_loop->setChecked(controller.isLooping());
