@@ -7,6 +7,7 @@
 #include "core/rig/clip_lookup.h"
 #include "ui/animation/animation_controller.h"
 #include "ui/document/character_document.h"
+#include "ui/document/profile_preview.h"
 #include "ui/document/user_interaction.h"
 #include "ui/main_window.h"
 #include "ui/window_screenshot.h"
@@ -36,6 +37,12 @@ public:
     }
     QString askOpenFileName(const QString&, const QString&, const QString&) override { return {}; }
     QString askSaveFileName(const QString&, const QString&, const QString&) override { return {}; }
+    bool confirmProfileApply(const rigscope::ui::ProfilePreview&) override { return false; }
+    void showMessage(const QString&, const QString& message) override
+    {
+        std::fprintf(stderr, "rigscope: %s\n", qPrintable(message));
+    }
+    bool openLocalFile(const QString&) override { return false; }
 };
 
 struct PoseRequest {
