@@ -57,6 +57,7 @@ QJsonObject toJson(const TrackStats& t)
     json.insert(QStringLiteral("node"), nodeLabel(t));
     json.insert(QStringLiteral("path"), QString::fromLatin1(toString(t.path)));
     json.insert(QStringLiteral("interpolation"), QString::fromLatin1(toString(t.interpolation)));
+    json.insert(QStringLiteral("keptSourceKeys"), t.keptSourceKeys);
     return json;
 }
 
@@ -71,10 +72,16 @@ QJsonObject toJson(const FileStats& stats, const QString& file, OptimizeMode mod
                                  {QStringLiteral("tracks"), tracks},
                                  {QStringLiteral("totals"), toJson(clip.totals)}});
     }
-    return QJsonObject{{QStringLiteral("file"), file},
-                       {QStringLiteral("mode"), QString::fromLatin1(toString(mode))},
-                       {QStringLiteral("clips"), clips},
-                       {QStringLiteral("totals"), toJson(stats.totals)}};
+    QJsonObject json{{QStringLiteral("file"), file},
+                     {QStringLiteral("mode"), QString::fromLatin1(toString(mode))},
+                     {QStringLiteral("clips"), clips},
+                     {QStringLiteral("totals"), toJson(stats.totals)},
+                     {QStringLiteral("fileBytesBefore"), qint64(stats.fileBytesBefore)},
+                     {QStringLiteral("fileBytesAfter"), qint64(stats.fileBytesAfter)},
+                     {QStringLiteral("percentFileSaved"), stats.percentFileBytesSaved()},
+                     {QStringLiteral("timeAccessorsBefore"), qint64(stats.timeAccessorsBefore)},
+                     {QStringLiteral("timeAccessorsAfter"), qint64(stats.timeAccessorsAfter)}};
+    return json;
 }
 
 QString totalsLine(const QString& label, const ReductionTotals& t)
@@ -126,6 +133,12 @@ QString table(const FileStats& stats, const QString& file, OptimizeMode mode)
         out += totalsLine(QStringLiteral("clip total"), clip.totals);
     }
     out += totalsLine(QStringLiteral("file total"), stats.totals);
+    out += QStringLiteral("  file: %1 -> %2 bytes (%3% saved), time arrays %4 -> %5\n")
+               .arg(stats.fileBytesBefore)
+               .arg(stats.fileBytesAfter)
+               .arg(stats.percentFileBytesSaved(), 0, 'f', 1)
+               .arg(stats.timeAccessorsBefore)
+               .arg(stats.timeAccessorsAfter);
     return out;
 }
 
@@ -158,6 +171,11 @@ int runOptimize(const QStringList& arguments)
         "--tolerance-rotation DEG overrides the rotation tolerance (an angle). Defaults: T = 0.0001.\n"
         "maxError is in the path's unit: file units (translation), scale factor, radians (rotation; file\n"
         "units with --error-distance), morph weight. 'node' is the node's name, or nodes[i] when unnamed.\n"
+        "--quantize stores rotations and morph weights as normalized 16-bit integers (glTF core); the\n"
+        "rounding is counted in maxError and lossy budgets it within the tolerance.\n"
+        "Bytes are what the files hold: bytesBefore/bytesAfter per track are its sampler accessors in the\n"
+        "input and in the optimized file (an accessor shared by several tracks counts for the first one);\n"
+        "fileBytesBefore/fileBytesAfter are the whole files (after is exact, -o or not).\n"
         "-o writes the optimized copy (.glb or .gltf); it never overwrites FILE unless --force is given."));
     parser.addPositionalArgument(QStringLiteral("FILE"), QStringLiteral("The glTF 2.0 character (.glb or .gltf)."));
     const QCommandLineOption modeOption(QStringLiteral("mode"), QStringLiteral("meep, lossless or lossy."),
@@ -174,8 +192,10 @@ int runOptimize(const QStringList& arguments)
                                           QStringLiteral("Write the optimized file here."), QStringLiteral("OUT"));
     const QCommandLineOption forceOption(QStringLiteral("force"), QStringLiteral("Allow -o to name FILE itself."));
     const QCommandLineOption jsonOption(QStringLiteral("json"), QStringLiteral("Print JSON instead of a table."));
-    for (const QCommandLineOption* option :
-         {&modeOption, &toleranceOption, &rotationOption, &distanceOption, &outputOption, &forceOption, &jsonOption})
+    const QCommandLineOption quantizeOption(QStringLiteral("quantize"),
+                                            QStringLiteral("Rotations and morph weights as normalized int16."));
+    for (const QCommandLineOption* option : {&modeOption, &toleranceOption, &rotationOption, &distanceOption,
+                                             &outputOption, &forceOption, &jsonOption, &quantizeOption})
         parser.addOption(*option);
     if (const int code = parseArguments(parser, QLatin1String(kCommand), arguments); code >= 0)
         return code;
@@ -203,6 +223,7 @@ int runOptimize(const QStringList& arguments)
     }
     OptimizeOptions options;
     options.mode = *mode;
+    options.quantize = parser.isSet(quantizeOption);
     double distance = 0.0;
     if (parser.isSet(distanceOption) && !parseTolerance(parser, QStringLiteral("error-distance"), true, distance))
         return ExitUsage;
@@ -252,13 +273,22 @@ int runOptimize(const QStringList& arguments)
         printError(character.error());
         return ExitInvalidInput;
     }
-    const std::vector<std::vector<int>> componentBytes = outputComponentBytes(*document, *character);
+    const std::vector<std::vector<int>> componentBytes = outputComponentBytes(*document, *character, options.quantize);
     KeyframeOptimizer optimizer(options);
-    const FileStats stats = optimizer.optimizeCharacter(*character, componentBytes);
+    FileStats stats = optimizer.optimizeCharacter(*character, componentBytes);
+    ExportSettings settings;
+    settings.quantize = options.quantize;
+    settings.binary = !parser.isSet(outputOption) || QFileInfo(output).suffix().toLower() == QLatin1String("glb");
+    // A file the writer cannot rewrite (an unsupported extension) still gets its key statistics; its byte
+    // figures then stay the optimizer's per-track model, and -o fails below.
+    const Result<void> measured = measureExportBytes(*document, *character, stats, settings);
+    if (!measured && !parser.isSet(outputOption))
+        printError(measured.error());
 
     if (parser.isSet(outputOption)) {
         ExportOptions exportOptions;
         exportOptions.allowOverwritingSource = parser.isSet(forceOption);
+        exportOptions.quantize = options.quantize;
         if (Result<void> written = exportOptimizedDocument(*document, *character, output.toStdString(), exportOptions);
             !written) {
             Error error = written.error();
@@ -267,6 +297,7 @@ int runOptimize(const QStringList& arguments)
             printError(error);
             return ExitFailure;
         }
+        stats.fileBytesAfter = static_cast<std::uint64_t>(QFileInfo(output).size()); // what was written
     }
     if (parser.isSet(jsonOption))
         printJson(toJson(stats, file, *mode));

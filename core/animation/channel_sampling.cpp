@@ -173,7 +173,7 @@ void sampleChannel(const Channel& channel, float time, float* out, std::uint32_t
         return;
     if (sampleOutsideKeys(channel, time, out))
         return;
-    const std::vector<float>& times = channel.times;
+    const SharedFloats& times = channel.times;
     const std::size_t n = times.size();
     std::size_t k = cursor;
     // Try the remembered interval and the one after it (the usual case when playing forwards).

@@ -13,6 +13,7 @@
 #include <cmath>
 #include <limits>
 #include <new>
+#include <unordered_map>
 
 namespace rigscope {
 
@@ -326,6 +327,8 @@ struct Importer {
 
     Result<void> clips()
     {
+        std::unordered_map<int, SharedFloats> timesOf;  // by input accessor index
+        std::unordered_map<int, SharedFloats> valuesOf; // by output accessor index
         for (std::size_t a = 0; a < m.animations.size(); ++a) {
             const tinygltf::Animation& anim = m.animations[a];
             const std::string place = "animations[" + std::to_string(a) + "]";
@@ -360,29 +363,40 @@ struct Importer {
                 ch.interpolation = sampler.interpolation == "STEP"          ? Interpolation::Step
                                    : sampler.interpolation == "CUBICSPLINE" ? Interpolation::CubicSpline
                                                                             : Interpolation::Linear;
-                Result<std::vector<float>> times = io::readAccessorAsFloats(m, sampler.input);
-                if (!times)
-                    return times.error();
-                for (std::size_t k = 0; k < times->size(); ++k) {
-                    const float t = (*times)[k];
-                    if (!std::isfinite(t))
-                        return makeError(sp + ".input", "key time " + std::to_string(k) + " of " +
-                                                            io::accessorPlace(sampler.input) + " is not finite");
-                    if (k > 0 && !(t > (*times)[k - 1]))
-                        return makeError(sp + ".input", "key times of " + io::accessorPlace(sampler.input) +
-                                                            " are not strictly increasing at key " + std::to_string(k) +
-                                                            " (" + std::to_string((*times)[k - 1]) + " then " +
-                                                            std::to_string(t) + ")");
+                // Channels on one input (output) accessor share its array: read and check it once.
+                if (auto shared = timesOf.find(sampler.input); shared != timesOf.end()) {
+                    ch.times = shared->second;
+                } else {
+                    Result<std::vector<float>> times = io::readAccessorAsFloats(m, sampler.input);
+                    if (!times)
+                        return times.error();
+                    for (std::size_t k = 0; k < times->size(); ++k) {
+                        const float t = (*times)[k];
+                        if (!std::isfinite(t))
+                            return makeError(sp + ".input", "key time " + std::to_string(k) + " of " +
+                                                                io::accessorPlace(sampler.input) + " is not finite");
+                        if (k > 0 && !(t > (*times)[k - 1]))
+                            return makeError(sp + ".input",
+                                             "key times of " + io::accessorPlace(sampler.input) +
+                                                 " are not strictly increasing at key " + std::to_string(k) + " (" +
+                                                 std::to_string((*times)[k - 1]) + " then " + std::to_string(t) + ")");
+                    }
+                    ch.times = std::move(*times);
+                    timesOf.emplace(sampler.input, ch.times);
                 }
-                Result<std::vector<float>> values = io::readAccessorAsFloats(m, sampler.output);
-                if (!values)
-                    return values.error();
-                for (std::size_t k = 0; k < values->size(); ++k)
-                    if (!std::isfinite((*values)[k]))
-                        return makeError(sp + ".output", "value " + std::to_string(k) + " of " +
-                                                             io::accessorPlace(sampler.output) + " is not finite");
-                ch.times = std::move(*times);
-                ch.values = std::move(*values);
+                if (auto shared = valuesOf.find(sampler.output); shared != valuesOf.end()) {
+                    ch.values = shared->second;
+                } else {
+                    Result<std::vector<float>> values = io::readAccessorAsFloats(m, sampler.output);
+                    if (!values)
+                        return values.error();
+                    for (std::size_t k = 0; k < values->size(); ++k)
+                        if (!std::isfinite((*values)[k]))
+                            return makeError(sp + ".output", "value " + std::to_string(k) + " of " +
+                                                                 io::accessorPlace(sampler.output) + " is not finite");
+                    ch.values = std::move(*values);
+                    valuesOf.emplace(sampler.output, ch.values);
+                }
                 clip.channels.push_back(std::move(ch));
             }
             c.clips.push_back(std::move(clip));

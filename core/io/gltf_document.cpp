@@ -10,7 +10,6 @@
 #include <QDir>
 #include <QFile>
 #include <QFileInfo>
-#include <QSaveFile>
 
 #include <tiny_gltf.h>
 
@@ -124,7 +123,7 @@ Result<GltfDocument> parse(const std::string& path, const std::vector<unsigned c
 
     GltfDocument document;
     document.path = path;
-    document.model = std::make_shared<tinygltf::Model>();
+    document.model = GltfModel(tinygltf::Model{});
     std::string err, warn;
     bool ok = false;
     try {
@@ -168,46 +167,21 @@ Result<GltfDocument> readGltfDocument(const std::string& path, const ReadOptions
     }
 }
 
-Result<void> writeGltfDocument(const GltfDocument& document, const std::string& path)
+GltfModel::GltfModel() = default;
+GltfModel::GltfModel(const tinygltf::Model& model) : m_model(std::make_unique<tinygltf::Model>(model)) {}
+GltfModel::GltfModel(tinygltf::Model&& model) : m_model(std::make_unique<tinygltf::Model>(std::move(model))) {}
+GltfModel::GltfModel(const GltfModel& other)
+    : m_model(other.m_model ? std::make_unique<tinygltf::Model>(*other.m_model) : nullptr)
 {
-    assert(document.model);
-    const QString qpath = QString::fromStdString(path);
-    const bool binary = qpath.endsWith(QLatin1String(".glb"), Qt::CaseInsensitive);
-    std::string bytes;
-    try {
-        tinygltf::TinyGLTF writer;
-        writer.SetImageWriter(&io::writeImageAsRead, nullptr);
-        std::ostringstream stream;
-        bool ok = false;
-        const tinygltf::Model& model = *document.model;
-        if (binary && !model.buffers.empty() && !model.buffers[0].uri.empty()) {
-            // tinygltf puts buffer 0 into the BIN chunk only when it has no uri; a buffer read from an
-            // external .bin or a data URI would otherwise be embedded as base64 inside the GLB.
-            tinygltf::Model copy = model;
-            copy.buffers[0].uri.clear();
-            ok = writer.WriteGltfSceneToStream(&copy, stream, false, true);
-        } else {
-            ok = writer.WriteGltfSceneToStream(&model, stream, !binary, binary);
-        }
-        if (!ok)
-            return Error{path, {}, "tinygltf could not serialise the document"};
-        bytes = stream.str();
-    } catch (const std::bad_alloc&) {
-        return Error{path, {}, "out of memory while serialising"};
-    } catch (const std::exception& e) {
-        return Error{path, {}, std::string("serialising failed: ") + e.what()};
-    }
-
-    QSaveFile file(qpath);
-    if (!file.open(QIODevice::WriteOnly))
-        return Error{path, {}, "cannot write: " + file.errorString().toStdString()};
-    if (file.write(bytes.data(), qint64(bytes.size())) != qint64(bytes.size())) {
-        file.cancelWriting();
-        return Error{path, {}, "cannot write: " + file.errorString().toStdString()};
-    }
-    if (!file.commit())
-        return Error{path, {}, "cannot write: " + file.errorString().toStdString()};
-    return {};
 }
+GltfModel& GltfModel::operator=(const GltfModel& other)
+{
+    if (this != &other)
+        m_model = other.m_model ? std::make_unique<tinygltf::Model>(*other.m_model) : nullptr;
+    return *this;
+}
+GltfModel::GltfModel(GltfModel&& other) noexcept = default;
+GltfModel& GltfModel::operator=(GltfModel&& other) noexcept = default;
+GltfModel::~GltfModel() = default;
 
 } // namespace rigscope

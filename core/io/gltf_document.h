@@ -25,10 +25,37 @@ struct ReadOptions {
     std::uint32_t maxJsonDepth = 512;        // deeper JSON nesting is refused before parsing
 };
 
+// Owns one tinygltf::Model with value semantics: a copy is a deep copy (editing it never changes the
+// original), a move is cheap. Reads through a const handle are const. Null only when default-constructed
+// or moved from.
+class GltfModel {
+public:
+    GltfModel();
+    explicit GltfModel(const tinygltf::Model& model); // deep copy
+    explicit GltfModel(tinygltf::Model&& model);
+    GltfModel(const GltfModel& other);
+    GltfModel& operator=(const GltfModel& other);
+    GltfModel(GltfModel&& other) noexcept;
+    GltfModel& operator=(GltfModel&& other) noexcept;
+    ~GltfModel();
+
+    tinygltf::Model* get() { return m_model.get(); }
+    const tinygltf::Model* get() const { return m_model.get(); }
+    tinygltf::Model* operator->() { return get(); }
+    const tinygltf::Model* operator->() const { return get(); }
+    tinygltf::Model& operator*() { return *m_model; }
+    const tinygltf::Model& operator*() const { return *m_model; }
+    explicit operator bool() const { return m_model != nullptr; }
+
+private:
+    std::unique_ptr<tinygltf::Model> m_model;
+};
+
+// The file as read: a value type (copies are independent; see GltfModel).
 struct GltfDocument {
-    std::string path;                       // as given by the caller
-    std::shared_ptr<tinygltf::Model> model; // never null in a successful Result
-    std::vector<std::string> warnings;      // what tinygltf warned about (e.g. an external image not found)
+    std::string path;                  // as given by the caller
+    GltfModel model;                   // never null in a successful Result
+    std::vector<std::string> warnings; // what tinygltf warned about (e.g. an external image not found)
 };
 
 // Reads and structurally checks a file (GLB chunk lengths, JSON depth, URIs, accessor/bufferView ranges).
@@ -37,8 +64,8 @@ struct GltfDocument {
 // "accessors[12]: range ends past bufferViews[3]").
 Result<GltfDocument> readGltfDocument(const std::string& path, const ReadOptions& options = {});
 
-// Writes the document atomically (QSaveFile): binary when `path` ends in .glb, else JSON .gltf with
-// embedded (data-URI) buffers. Images are written as they were read (never re-encoded).
+// Writes the document atomically through the one glTF writer (core/io/gltf_writer.h, which states the
+// contract): binary when `path` ends in .glb, else JSON .gltf with embedded (data-URI) buffers.
 Result<void> writeGltfDocument(const GltfDocument& document, const std::string& path);
 
 } // namespace rigscope

@@ -2,6 +2,8 @@
 
 #include "core/animation/pose.h"
 #include "core/optimize/keyframe_reduction.h"
+#include "core/optimize/output_quantization.h"
+#include "core/optimize/time_grid_sharing.h"
 #include "core/optimize/track_error.h"
 
 #include <algorithm>
@@ -89,31 +91,43 @@ TrackStats KeyframeOptimizer::optimizeChannel(Channel& channel, int valueCompone
     stats.interpolation = channel.interpolation;
     stats.keysBefore = channel.keyCount();
 
-    const bool measure = m_options.mode == OptimizeMode::Meep;
-    if (measure)
-        m_original = channel;
+    // The passes compact in place, so they run on m_work, whose storage this optimizer owns and reuses:
+    // the channel's arrays may be shared with other channels (one sampler input), and are only replaced,
+    // by exactly-sized new arrays, when keys were removed. An unreduced channel keeps sharing.
+    const std::size_t n = channel.keyCount();
+    m_work.path = channel.path;
+    m_work.interpolation = channel.interpolation;
+    m_work.components = channel.components;
+    m_work.times.resize(n);
+    m_work.values.resize(n * stride);
+    std::copy(channel.times.begin(), channel.times.end(), m_work.times.mutableData());
+    std::copy(channel.values.begin(), channel.values.end(), m_work.values.mutableData());
 
     ReductionCounts removed;
     std::size_t count = 0;
     if (m_options.mode == OptimizeMode::Meep) {
-        count = reduceMeep(channel.times.data(), channel.values.data(), channel.keyCount(), stride,
+        count = reduceMeep(m_work.times.mutableData(), m_work.values.mutableData(), n, stride,
                            channel.interpolation == Interpolation::CubicSpline, removed);
     } else {
-        count = reduceLossless(channel.times.data(), channel.values.data(), channel.keyCount(),
+        count = reduceLossless(m_work.times.mutableData(), m_work.values.mutableData(), n,
                                static_cast<std::size_t>(channel.components), channel.interpolation, removed);
     }
-    channel.times.resize(count);
-    channel.values.resize(count * stride);
+    m_work.times.resize(count);
+    m_work.values.resize(count * stride);
     stats.removedSameTime = removed.sameTime;
     stats.removedConstant = removed.constant;
 
     if (m_options.mode == OptimizeMode::Lossy) {
         const OptimizeTolerances& t = m_options.tolerances;
         const double distance = channel.path == AnimationPath::Rotation ? t.errorDistance : 0.0;
-        stats.removedByTolerance = m_lossy.reduce(channel, t.forPath(channel.path), distance, stats.maxError);
+        stats.removedByTolerance = m_lossy.reduce(m_work, spanTolerance(channel), distance, stats.maxError);
     }
-    if (measure)
-        stats.maxError = measureMaxError(m_original, channel);
+    if (m_options.mode == OptimizeMode::Meep)
+        stats.maxError = measureMaxError(channel, m_work);
+    if (m_work.keyCount() != n) {
+        channel.times = std::vector<float>(m_work.times.begin(), m_work.times.end());
+        channel.values = std::vector<float>(m_work.values.begin(), m_work.values.end());
+    }
 
     stats.keysAfter = channel.keyCount();
     const auto componentBytes = static_cast<std::uint64_t>(valueComponentBytes);
@@ -152,6 +166,15 @@ double KeyframeOptimizer::measureMaxError(const Channel& before, const Channel& 
     return worst;
 }
 
+double KeyframeOptimizer::spanTolerance(const Channel& channel) const
+{
+    const OptimizeTolerances& t = m_options.tolerances;
+    if (!m_options.quantize || !quantizableOutput(channel))
+        return t.forPath(channel.path);
+    const double distance = channel.path == AnimationPath::Rotation ? t.errorDistance : 0.0;
+    return std::max(0.0, t.forPath(channel.path) - shortGridErrorBound(channel.path, channel.components, distance));
+}
+
 ClipStats KeyframeOptimizer::optimizeClip(Clip& clip, std::span<const int> valueComponentBytes)
 {
     assert(valueComponentBytes.empty() || valueComponentBytes.size() == clip.channels.size());
@@ -170,6 +193,7 @@ FileStats KeyframeOptimizer::optimizeCharacter(Character& character,
                                                std::span<const std::vector<int>> valueComponentBytes)
 {
     assert(valueComponentBytes.empty() || valueComponentBytes.size() == character.clips.size());
+    const std::vector<Clip> original = character.clips; // shares every key array: no copy of the data
     FileStats stats;
     stats.clips.reserve(character.clips.size());
     for (std::size_t i = 0; i < character.clips.size(); ++i) {
@@ -179,9 +203,35 @@ FileStats KeyframeOptimizer::optimizeCharacter(Character& character,
         for (TrackStats& track : clip.tracks)
             if (track.node >= 0 && static_cast<std::size_t>(track.node) < character.nodes.size())
                 track.nodeName = character.nodes[static_cast<std::size_t>(track.node)].name;
-        stats.totals.add(clip.totals);
         stats.clips.push_back(std::move(clip));
     }
+    auto componentBytes = [&](std::size_t c, std::size_t i) {
+        return valueComponentBytes.empty() ? 4 : valueComponentBytes[c][i];
+    };
+    auto forEachChannel = [&](const auto& visit) {
+        for (std::size_t c = 0; c < character.clips.size(); ++c)
+            for (std::size_t i = 0; i < character.clips[c].channels.size(); ++i)
+                visit(original[c].channels[i], character.clips[c].channels[i], stats.clips[c].tracks[i],
+                      componentBytes(c, i));
+    };
+    {
+        std::vector<GridMember> members;
+        forEachChannel([&](const Channel& before, Channel& after, TrackStats& track, int bytes) {
+            const double tolerance = m_options.mode == OptimizeMode::Lossy ? spanTolerance(before) : 0.0;
+            members.push_back({&before, &after, &track, bytes, tolerance});
+        });
+        shareTimeGrids(members, m_options.mode != OptimizeMode::Lossy, m_options.mode != OptimizeMode::Meep,
+                       [this](const Channel& a, const Channel& b) { return measureMaxError(a, b); });
+    }
+    forEachChannel([&](const Channel& before, Channel& after, TrackStats& track, int bytes) {
+        if (m_options.quantize && quantizableOutput(after)) {
+            quantizeToShortGrid(after);
+            track.maxError = measureMaxError(before, after);
+        }
+        const std::uint64_t stride = recordFloats(after);
+        track.bytesAfter = trackBytes(track.keysAfter, stride, static_cast<std::uint64_t>(bytes));
+    });
+    stats.recomputeTotals();
     return stats;
 }
 

@@ -55,6 +55,11 @@ struct OptimizeTolerances {
 struct OptimizeOptions {
     OptimizeMode mode = OptimizeMode::Lossless;
     OptimizeTolerances tolerances; // used by Lossy only
+    // Round rotation and [-1, 1] weight outputs to normalized SHORT (output_quantization.h), so that the
+    // character holds what an export with ExportSettings::quantize writes. Lossy budgets the rounding
+    // (its span tolerance is lowered by shortGridErrorBound); maxError is then measured on the rounded
+    // curve against the input, in every mode. optimizeCharacter only.
+    bool quantize = false;
 };
 
 class KeyframeOptimizer {
@@ -72,14 +77,19 @@ public:
     ClipStats optimizeClip(Clip& clip, std::span<const int> valueComponentBytes = {});
 
     // Every clip of the character, with node names filled in. valueComponentBytes[clip][channel], or empty.
+    // Then the byte-aware time-grid sharing (time_grid_sharing.h) over the channels that shared a time
+    // array on import, and the rounding of options().quantize. In meep mode a track has either exactly
+    // three.js's keys or, when those would cost more bytes than sharing, the file's own
+    // (TrackStats::keptSourceKeys).
     FileStats optimizeCharacter(Character& character, std::span<const std::vector<int>> valueComponentBytes = {});
 
 private:
     double measureMaxError(const Channel& before, const Channel& after);
+    double spanTolerance(const Channel& channel) const;
 
     OptimizeOptions m_options;
     LossyReducer m_lossy;
-    Channel m_original; // meep's copy of the input, kept to reuse its storage
+    Channel m_work; // the channel being reduced (storage owned and reused from channel to channel)
     std::vector<float> m_sampleA;
     std::vector<float> m_sampleB;
 };

@@ -40,12 +40,14 @@ LossyReducer::LossyReducer()
 void LossyReducer::loadSegment(Channel& scratch, const Channel& source, std::size_t a, std::size_t b) const
 {
     const std::size_t stride = recordFloats(source);
-    scratch.times[0] = source.times[a];
-    scratch.times[1] = source.times[b];
+    float* times = scratch.times.mutableData(); // the scratch channels own their storage: no copy
+    times[0] = source.times[a];
+    times[1] = source.times[b];
     const float* va = source.values.data() + a * stride;
     const float* vb = source.values.data() + b * stride;
-    std::copy(va, va + stride, scratch.values.begin());
-    std::copy(vb, vb + stride, scratch.values.begin() + static_cast<std::ptrdiff_t>(stride));
+    float* values = scratch.values.mutableData();
+    std::copy(va, va + stride, values);
+    std::copy(vb, vb + stride, values + stride);
 }
 
 double LossyReducer::spanError(const Channel& channel, std::size_t a, std::size_t b, double tolerance,
@@ -103,8 +105,8 @@ std::size_t LossyReducer::reduce(Channel& channel, double tolerance, double erro
         m_sampleB.resize(c);
     }
 
-    std::vector<float>& times = channel.times;
-    float* values = channel.values.data();
+    float* times = channel.times.mutableData();
+    float* values = channel.values.mutableData();
     std::size_t write = 1; // key 0 stays in slot 0
     std::size_t a = 0;
     std::size_t end = 0; // the left key of the next same-time pair after a (or n-1); a span never crosses it
@@ -154,7 +156,7 @@ std::size_t LossyReducer::reduce(Channel& channel, double tolerance, double erro
         ++write;
         a = good;
     }
-    times.resize(write);
+    channel.times.resize(write);
     channel.values.resize(write * stride);
     return n - write;
 }

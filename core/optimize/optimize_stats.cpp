@@ -40,7 +40,25 @@ double ReductionTotals::percentKeysSaved() const
 
 double ReductionTotals::percentBytesSaved() const
 {
-    return bytesBefore == 0 ? 0.0 : 100.0 * double(bytesBefore - bytesAfter) / double(bytesBefore);
+    return bytesBefore == 0 ? 0.0 : 100.0 * (double(bytesBefore) - double(bytesAfter)) / double(bytesBefore);
+}
+
+void FileStats::recomputeTotals()
+{
+    totals = {};
+    for (ClipStats& clip : clips) {
+        clip.totals = {};
+        for (const TrackStats& track : clip.tracks)
+            clip.totals.add(track);
+        totals.add(clip.totals);
+    }
+}
+
+double FileStats::percentFileBytesSaved() const
+{
+    if (fileBytesBefore == 0)
+        return 0.0;
+    return 100.0 * (double(fileBytesBefore) - double(fileBytesAfter)) / double(fileBytesBefore);
 }
 
 std::uint64_t trackBytes(std::uint64_t keys, std::uint64_t floatsPerKey, std::uint64_t valueComponentBytes)

@@ -1,10 +1,13 @@
 #pragma once
 // Statistics of a keyframe reduction, as plain structs (the CLI prints them, the GUI shows them).
-// Bytes count what the sampler data occupies in the file: key times as 4-byte floats plus values at the
-// component size of the sampler's output accessor (4 for float, 2 or 1 for normalized integers); padding
-// and accessor/bufferView JSON are not counted. Each track counts its own times, even where the source file
-// shares one input accessor between samplers (the export writes one per track, so bytesAfter is exact for
-// the written file; bytesBefore may then exceed the source file's actual animation bytes).
+//
+// Bytes. KeyframeOptimizer fills bytesBefore/bytesAfter with a per-track model (key times as 4-byte floats
+// plus values at the output component size), which ignores sharing. measureExportBytes
+// (core/optimize/optimized_export.h) replaces them with what is really in the files: the accessor data of
+// each track's sampler input and output in the source and in the optimized file, an accessor shared by
+// several tracks attributed to the FIRST track (file order: clips, then channels) that uses it, so that
+// the tracks add up to the file's animation data exactly; padding and JSON are not counted. It also fills
+// fileBytesBefore/fileBytesAfter, the whole files. Every GUI and CLI figure comes from these structs.
 
 #include "core/rig/character.h"
 
@@ -30,6 +33,9 @@ struct TrackStats {
     // translation, scale factor, radians for rotation or file units when an error distance is used,
     // morph weight): 0 for lossless; measured for meep and lossy (see keyframe_optimizer.h).
     double maxError = 0.0;
+    // The track keeps the file's own keys because its reduced keys would cost more bytes than sharing the
+    // source's time array (time_grid_sharing.h); keysAfter == keysBefore then.
+    bool keptSourceKeys = false;
 };
 
 // Sums over tracks (or clips). maxError is the largest of the parts' (mixing units when paths differ: it
@@ -60,6 +66,17 @@ struct ClipStats {
 struct FileStats {
     std::vector<ClipStats> clips; // in file order
     ReductionTotals totals;
+    // Whole files, in bytes: the source on disk (with its external buffers) and the optimized file as it
+    // is (or will be) written; 0 until measureExportBytes fills them.
+    std::uint64_t fileBytesBefore = 0;
+    std::uint64_t fileBytesAfter = 0;
+    // The time arrays (input accessors) the optimized file will hold; 0 until measureExportBytes.
+    std::uint64_t timeAccessorsBefore = 0;
+    std::uint64_t timeAccessorsAfter = 0;
+
+    // Re-sums every clip's totals from its tracks and the file's from its clips.
+    void recomputeTotals();
+    double percentFileBytesSaved() const; // percent of fileBytesBefore; 0 when unknown
 };
 
 // Bytes of a track's sampler data: keys * 4 (float times) + keys * floatsPerKey * valueComponentBytes.

@@ -1,5 +1,8 @@
 #include "core/optimize/optimized_export.h"
 
+#include "core/io/gltf_writer.h"
+#include "core/optimize/output_quantization.h"
+
 #include <tiny_gltf.h>
 
 #include <algorithm>
@@ -7,30 +10,14 @@
 #include <cstring>
 #include <filesystem>
 #include <functional>
+#include <map>
+#include <set>
+#include <string_view>
+#include <unordered_map>
 
 namespace rigscope {
 
 namespace {
-
-const char* const kDraco = "KHR_draco_mesh_compression";
-const char* const kInstancing = "EXT_mesh_gpu_instancing";
-
-// Extensions known to hold no index into accessors, bufferViews or buffers, or whose indices we renumber.
-bool exportSupportsExtension(const std::string& name)
-{
-    if (name.rfind("KHR_materials_", 0) == 0)
-        return true;
-    static const char* const kSupported[] = {"KHR_texture_transform",
-                                             "KHR_texture_basisu",
-                                             "EXT_texture_webp",
-                                             "EXT_texture_avif",
-                                             "KHR_lights_punctual",
-                                             "KHR_mesh_quantization",
-                                             "KHR_xmp_json_ld",
-                                             kDraco,
-                                             kInstancing};
-    return std::any_of(std::begin(kSupported), std::end(kSupported), [&](const char* s) { return name == s; });
-}
 
 int componentBytes(int componentType)
 {
@@ -43,49 +30,45 @@ int componentBytes(int componentType)
     }
 }
 
-bool matches(const Channel& channel, const tinygltf::AnimationChannel& fileChannel)
+bool validIndex(int index, std::size_t size)
 {
-    return channel.sourceSampler == fileChannel.sampler && channel.targetNode == fileChannel.target_node &&
-           fileChannel.target_path == toString(channel.path);
+    return index >= 0 && static_cast<std::size_t>(index) < size;
 }
 
-// Calls visit(clipChannelIndex or -1, fileChannel) for each file channel, pairing them in order.
-// Returns false when some clip channel has no file channel (the character was not imported from this file).
-bool pairChannels(const tinygltf::Animation& animation, const Clip& clip,
-                  const std::function<void(int, std::size_t)>& visit)
+// The file channels the importer turned into clip channels, in order (it skips channels without a node).
+std::vector<std::size_t> importedChannels(const tinygltf::Animation& animation)
 {
-    std::size_t next = 0;
-    for (std::size_t j = 0; j < animation.channels.size(); ++j) {
-        int paired = -1;
-        if (next < clip.channels.size() && matches(clip.channels[next], animation.channels[j]))
-            paired = static_cast<int>(next++);
-        visit(paired, j);
-    }
-    return next == clip.channels.size();
+    std::vector<std::size_t> channels;
+    for (std::size_t j = 0; j < animation.channels.size(); ++j)
+        if (animation.channels[j].target_node >= 0)
+            channels.push_back(j);
+    return channels;
 }
 
-void align4(std::vector<unsigned char>& bytes)
+const tinygltf::AnimationSampler* samplerOf(const tinygltf::Animation& animation, std::size_t fileChannel)
 {
-    bytes.resize((bytes.size() + 3) & ~std::size_t(3), 0);
+    const int s = animation.channels[fileChannel].sampler;
+    return validIndex(s, animation.samplers.size()) ? &animation.samplers[static_cast<std::size_t>(s)] : nullptr;
 }
 
-// Appends the data as one new bufferView of buffer `buffer` (offsets into `bytes`); returns its index.
-int appendView(tinygltf::Model& model, std::vector<unsigned char>& bytes, int buffer, const void* data,
-               std::size_t length)
+// The encoding a channel's output is written with: the source's normalized integer type when it had one,
+// normalized SHORT for quantizable channels when quantizing, else float.
+struct OutputEncoding {
+    int componentType = TINYGLTF_COMPONENT_TYPE_FLOAT;
+    bool normalized = false;
+};
+
+OutputEncoding outputEncoding(const tinygltf::Accessor* sourceOutput, const Channel& channel, bool quantize)
 {
-    align4(bytes);
-    tinygltf::BufferView view;
-    view.buffer = buffer;
-    view.byteOffset = bytes.size();
-    view.byteLength = length;
-    const auto* p = static_cast<const unsigned char*>(data);
-    bytes.insert(bytes.end(), p, p + length);
-    model.bufferViews.push_back(view);
-    return static_cast<int>(model.bufferViews.size()) - 1;
+    if (sourceOutput && sourceOutput->normalized && sourceOutput->componentType != TINYGLTF_COMPONENT_TYPE_FLOAT)
+        return {sourceOutput->componentType, true};
+    if (quantize && quantizableOutput(channel))
+        return {TINYGLTF_COMPONENT_TYPE_SHORT, true};
+    return {};
 }
 
 template <typename T>
-void quantize(const std::vector<float>& values, float scale, float lo, std::vector<unsigned char>& out)
+void quantize(std::span<const float> values, float scale, float lo, std::vector<unsigned char>& out)
 {
     out.resize(values.size() * sizeof(T));
     for (std::size_t i = 0; i < values.size(); ++i) {
@@ -95,22 +78,21 @@ void quantize(const std::vector<float>& values, float scale, float lo, std::vect
     }
 }
 
-// The values encoded at the source output's component type (spec 3.11: normalized integers).
-std::vector<unsigned char> encodeValues(const std::vector<float>& values, int componentType, bool normalized)
+// The values at the given encoding (spec 3.11: normalized integers).
+void encodeValues(std::span<const float> values, OutputEncoding encoding, std::vector<unsigned char>& out)
 {
-    std::vector<unsigned char> out;
-    if (normalized) {
-        switch (componentType) {
-        case TINYGLTF_COMPONENT_TYPE_BYTE: quantize<std::int8_t>(values, 127.0f, -127.0f, out); return out;
-        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: quantize<std::uint8_t>(values, 255.0f, 0.0f, out); return out;
-        case TINYGLTF_COMPONENT_TYPE_SHORT: quantize<std::int16_t>(values, 32767.0f, -32767.0f, out); return out;
-        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: quantize<std::uint16_t>(values, 65535.0f, 0.0f, out); return out;
+    if (encoding.normalized) {
+        switch (encoding.componentType) {
+        case TINYGLTF_COMPONENT_TYPE_BYTE: quantize<std::int8_t>(values, 127.0f, -127.0f, out); return;
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: quantize<std::uint8_t>(values, 255.0f, 0.0f, out); return;
+        case TINYGLTF_COMPONENT_TYPE_SHORT: quantize<std::int16_t>(values, 32767.0f, -32767.0f, out); return;
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: quantize<std::uint16_t>(values, 65535.0f, 0.0f, out); return;
         default: break;
         }
     }
     out.resize(values.size() * sizeof(float));
-    std::memcpy(out.data(), values.data(), out.size());
-    return out;
+    if (!values.empty())
+        std::memcpy(out.data(), values.data(), out.size());
 }
 
 int accessorType(const Channel& channel)
@@ -124,311 +106,286 @@ int accessorType(const Channel& channel)
     return TINYGLTF_TYPE_SCALAR;
 }
 
-// Every accessor index the model refers to (besides accessors' own bufferViews), through `visit(int&)`.
-void forEachAccessorReference(tinygltf::Model& model, const std::function<void(int&)>& visit)
+std::uint64_t accessorBytes(const tinygltf::Accessor& accessor)
 {
-    for (tinygltf::Mesh& mesh : model.meshes) {
-        for (tinygltf::Primitive& primitive : mesh.primitives) {
-            for (auto& [name, index] : primitive.attributes)
-                visit(index);
-            if (primitive.indices >= 0)
-                visit(primitive.indices);
-            for (auto& target : primitive.targets)
-                for (auto& [name, index] : target)
-                    visit(index);
-        }
-    }
-    for (tinygltf::Skin& skin : model.skins)
-        if (skin.inverseBindMatrices >= 0)
-            visit(skin.inverseBindMatrices);
-    for (tinygltf::Animation& animation : model.animations) {
-        for (tinygltf::AnimationSampler& sampler : animation.samplers) {
-            visit(sampler.input);
-            visit(sampler.output);
-        }
-    }
-    for (tinygltf::Node& node : model.nodes) {
-        auto it = node.extensions.find(kInstancing);
-        if (it == node.extensions.end() || !it->second.IsObject() || !it->second.Has("attributes"))
-            continue;
-        tinygltf::Value::Object extension = it->second.Get<tinygltf::Value::Object>();
-        tinygltf::Value::Object attributes = extension["attributes"].Get<tinygltf::Value::Object>();
-        for (auto& [name, value] : attributes) {
-            int index = value.GetNumberAsInt();
-            visit(index);
-            value = tinygltf::Value(index);
-        }
-        extension["attributes"] = tinygltf::Value(std::move(attributes));
-        it->second = tinygltf::Value(std::move(extension));
-    }
+    const int components = tinygltf::GetNumComponentsInType(static_cast<std::uint32_t>(accessor.type));
+    return std::uint64_t(accessor.count) * std::uint64_t(std::max(components, 0)) *
+           std::uint64_t(componentBytes(accessor.componentType));
 }
 
-// Every bufferView index referred to from outside accessors (images, Draco primitives).
-void forEachOuterViewReference(tinygltf::Model& model, const std::function<void(int&)>& visit)
+std::uint64_t fnv1a(std::string_view bytes, std::uint64_t seed)
 {
-    for (tinygltf::Image& image : model.images)
-        if (image.bufferView >= 0)
-            visit(image.bufferView);
-    for (tinygltf::Mesh& mesh : model.meshes) {
-        for (tinygltf::Primitive& primitive : mesh.primitives) {
-            auto it = primitive.extensions.find(kDraco);
-            if (it == primitive.extensions.end() || !it->second.IsObject() || !it->second.Has("bufferView"))
+    std::uint64_t h = 1469598103934665603ull ^ seed;
+    for (unsigned char c : bytes) {
+        h ^= c;
+        h *= 1099511628211ull;
+    }
+    return h;
+}
+
+// Appends accessors for new animation data to one bufferView at the end of buffer 0, reusing an accessor
+// whose type and bytes are equal. Storage ids short-cut the comparison for arrays the character shares.
+class AnimationDataPool {
+public:
+    AnimationDataPool(tinygltf::Model& model) : m_model(model)
+    {
+        if (m_model.buffers.empty())
+            m_model.buffers.emplace_back();
+        std::vector<unsigned char>& bytes = m_model.buffers[0].data;
+        bytes.resize((bytes.size() + 3) & ~std::size_t(3), 0);
+        m_start = bytes.size();
+        m_view = static_cast<int>(m_model.bufferViews.size());
+        tinygltf::BufferView view;
+        view.buffer = 0;
+        view.byteOffset = m_start;
+        m_model.bufferViews.push_back(view);
+    }
+
+    int times(const SharedFloats& times)
+    {
+        const auto cached = m_byStorage.find({times.storageId(), -1});
+        if (cached != m_byStorage.end())
+            return cached->second;
+        encodeValues(times.span(), {}, m_scratch);
+        tinygltf::Accessor accessor;
+        accessor.componentType = TINYGLTF_COMPONENT_TYPE_FLOAT;
+        accessor.type = TINYGLTF_TYPE_SCALAR;
+        accessor.count = times.size();
+        accessor.minValues = {double(times.front())};
+        accessor.maxValues = {double(times.back())};
+        const int index = add(std::move(accessor));
+        m_byStorage[{times.storageId(), -1}] = index;
+        return index;
+    }
+
+    int values(const Channel& channel, OutputEncoding encoding)
+    {
+        const int tag = (encoding.componentType * 2 + (encoding.normalized ? 1 : 0)) * 64 + accessorType(channel);
+        const auto cached = m_byStorage.find({channel.values.storageId(), tag});
+        if (cached != m_byStorage.end())
+            return cached->second;
+        encodeValues(channel.values.span(), encoding, m_scratch);
+        tinygltf::Accessor accessor;
+        accessor.componentType = encoding.componentType;
+        accessor.normalized = encoding.normalized;
+        accessor.type = accessorType(channel);
+        const std::size_t perElement = accessor.type == TINYGLTF_TYPE_SCALAR ? 1 : std::size_t(channel.components);
+        accessor.count = channel.values.size() / perElement;
+        const int index = add(std::move(accessor));
+        m_byStorage[{channel.values.storageId(), tag}] = index;
+        return index;
+    }
+
+    void finish()
+    {
+        tinygltf::BufferView& view = m_model.bufferViews[static_cast<std::size_t>(m_view)];
+        view.byteLength = m_model.buffers[0].data.size() - m_start;
+    }
+
+private:
+    // Reuses an accessor with equal type and bytes, or appends m_scratch as a new one.
+    int add(tinygltf::Accessor accessor)
+    {
+        std::vector<unsigned char>& bytes = m_model.buffers[0].data;
+        const std::string_view data(reinterpret_cast<const char*>(m_scratch.data()), m_scratch.size());
+        const std::uint64_t seed = std::uint64_t(accessor.componentType) * 131 + std::uint64_t(accessor.type) * 7 +
+                                   (accessor.normalized ? 1 : 0);
+        const std::uint64_t hash = fnv1a(data, seed);
+        for (auto [it, end] = m_byContent.equal_range(hash); it != end; ++it) {
+            const tinygltf::Accessor& other = m_model.accessors[static_cast<std::size_t>(it->second)];
+            if (other.componentType != accessor.componentType || other.type != accessor.type ||
+                other.normalized != accessor.normalized || other.count != accessor.count)
                 continue;
-            tinygltf::Value::Object extension = it->second.Get<tinygltf::Value::Object>();
-            int index = extension["bufferView"].GetNumberAsInt();
-            visit(index);
-            extension["bufferView"] = tinygltf::Value(index);
-            it->second = tinygltf::Value(std::move(extension));
+            const unsigned char* stored = bytes.data() + m_start + other.byteOffset;
+            if (std::memcmp(stored, m_scratch.data(), m_scratch.size()) == 0)
+                return it->second;
+        }
+        bytes.resize((bytes.size() + 3) & ~std::size_t(3), 0);
+        accessor.bufferView = m_view;
+        accessor.byteOffset = bytes.size() - m_start;
+        bytes.insert(bytes.end(), m_scratch.begin(), m_scratch.end());
+        const int index = static_cast<int>(m_model.accessors.size());
+        m_model.accessors.push_back(std::move(accessor));
+        m_byContent.emplace(hash, index);
+        return index;
+    }
+
+    tinygltf::Model& m_model;
+    std::size_t m_start = 0; // where the new bufferView starts in buffer 0
+    int m_view = -1;
+    std::vector<unsigned char> m_scratch;
+    std::map<std::pair<const void*, int>, int> m_byStorage;
+    std::unordered_multimap<std::uint64_t, int> m_byContent;
+};
+
+// Accessor bytes per track, each accessor counted once, for the first track (in file order) that uses it.
+void attributeBytes(const tinygltf::Model& model, const Character& character,
+                    const std::function<void(std::size_t, std::size_t, std::uint64_t)>& set)
+{
+    std::set<int> counted;
+    auto once = [&](int accessor) -> std::uint64_t {
+        if (!validIndex(accessor, model.accessors.size()) || !counted.insert(accessor).second)
+            return 0;
+        return accessorBytes(model.accessors[static_cast<std::size_t>(accessor)]);
+    };
+    for (std::size_t c = 0; c < character.clips.size() && c < model.animations.size(); ++c) {
+        const tinygltf::Animation& animation = model.animations[c];
+        const std::vector<std::size_t> channels = importedChannels(animation);
+        for (std::size_t i = 0; i < character.clips[c].channels.size() && i < channels.size(); ++i) {
+            const tinygltf::AnimationSampler* sampler = samplerOf(animation, channels[i]);
+            if (sampler)
+                set(c, i, once(sampler->input) + once(sampler->output));
         }
     }
 }
 
-void forEachAccessorViewReference(tinygltf::Accessor& accessor, const std::function<void(int&)>& visit)
+std::uint64_t timeAccessorCount(const tinygltf::Model& model)
 {
-    if (accessor.bufferView >= 0)
-        visit(accessor.bufferView);
-    if (accessor.sparse.isSparse) {
-        visit(accessor.sparse.indices.bufferView);
-        visit(accessor.sparse.values.bufferView);
-    }
-}
-
-// new index of each old one (-1 when dropped), keeping order.
-std::vector<int> compactIndices(const std::vector<bool>& drop)
-{
-    std::vector<int> map(drop.size(), -1);
-    int next = 0;
-    for (std::size_t i = 0; i < drop.size(); ++i)
-        if (!drop[i])
-            map[i] = next++;
-    return map;
-}
-
-template <typename T> void eraseDropped(std::vector<T>& items, const std::vector<bool>& drop)
-{
-    std::size_t write = 0;
-    for (std::size_t i = 0; i < items.size(); ++i) {
-        if (drop[i])
-            continue;
-        if (write != i) // self-move-assignment would empty a vector member
-            items[write] = std::move(items[i]);
-        ++write;
-    }
-    items.resize(write);
-}
-
-void inBounds(int& index, std::size_t size)
-{
-    if (index < 0 || static_cast<std::size_t>(index) >= size)
-        index = -1;
+    std::set<int> inputs;
+    for (const tinygltf::Animation& animation : model.animations)
+        for (std::size_t j : importedChannels(animation))
+            if (const tinygltf::AnimationSampler* sampler = samplerOf(animation, j))
+                inputs.insert(sampler->input);
+    return inputs.size();
 }
 
 } // namespace
 
-std::vector<std::vector<int>> outputComponentBytes(const GltfDocument& source, const Character& character)
+std::vector<std::vector<int>> outputComponentBytes(const GltfDocument& source, const Character& character,
+                                                   bool quantize)
 {
     std::vector<std::vector<int>> bytes;
     const tinygltf::Model& model = *source.model;
     for (std::size_t c = 0; c < character.clips.size(); ++c) {
         const Clip& clip = character.clips[c];
         std::vector<int> perChannel(clip.channels.size(), 4);
-        if (c < model.animations.size()) {
-            const tinygltf::Animation& animation = model.animations[c];
-            for (std::size_t i = 0; i < clip.channels.size(); ++i) {
+        for (std::size_t i = 0; i < clip.channels.size(); ++i) {
+            const tinygltf::Accessor* output = nullptr;
+            if (c < model.animations.size()) {
+                const tinygltf::Animation& animation = model.animations[c];
                 const int s = clip.channels[i].sourceSampler;
-                if (s < 0 || static_cast<std::size_t>(s) >= animation.samplers.size())
-                    continue;
-                const int output = animation.samplers[static_cast<std::size_t>(s)].output;
-                if (output >= 0 && static_cast<std::size_t>(output) < model.accessors.size())
-                    perChannel[i] = componentBytes(model.accessors[static_cast<std::size_t>(output)].componentType);
+                if (validIndex(s, animation.samplers.size())) {
+                    const int o = animation.samplers[static_cast<std::size_t>(s)].output;
+                    if (validIndex(o, model.accessors.size()))
+                        output = &model.accessors[static_cast<std::size_t>(o)];
+                }
             }
+            perChannel[i] = componentBytes(outputEncoding(output, clip.channels[i], quantize).componentType);
         }
         bytes.push_back(std::move(perChannel));
     }
     return bytes;
 }
 
-Result<GltfDocument> buildOptimizedDocument(const GltfDocument& source, const Character& optimized)
+Result<GltfDocument> buildOptimizedDocument(const GltfDocument& source, const Character& optimized,
+                                            const ExportSettings& settings)
 {
     auto fail = [&](std::string place, std::string message) {
         return Error{source.path, std::move(place), std::move(message)};
     };
     const tinygltf::Model& original = *source.model;
-    for (const std::string& name : original.extensionsUsed)
-        if (!exportSupportsExtension(name))
-            return fail("extensionsUsed", "cannot write optimized clips: extension " + name +
-                                              " may refer to accessors or bufferViews that would be renumbered");
     if (optimized.clips.size() != original.animations.size())
         return fail("animations", "the character has " + std::to_string(optimized.clips.size()) + " clips for " +
                                       std::to_string(original.animations.size()) + " animations");
 
-    GltfDocument result;
-    result.path = source.path;
-    result.model = std::make_shared<tinygltf::Model>(original);
+    GltfDocument result = source;
     tinygltf::Model& model = *result.model;
-    const std::size_t oldAccessorCount = model.accessors.size();
-    const std::size_t oldViewCount = model.bufferViews.size();
-
-    std::vector<bool> wasAnimationData(oldAccessorCount, false);
-    for (const tinygltf::Animation& animation : original.animations)
-        for (const tinygltf::AnimationSampler& sampler : animation.samplers)
-            for (int index : {sampler.input, sampler.output})
-                if (index >= 0 && static_cast<std::size_t>(index) < oldAccessorCount)
-                    wasAnimationData[static_cast<std::size_t>(index)] = true;
-
-    // New sampler data goes into a temporary buffer appended after the file's, merged into buffer 0 below.
-    const int newDataBuffer = static_cast<int>(model.buffers.size());
-    std::vector<unsigned char> newBytes;
-
+    AnimationDataPool pool(model);
     for (std::size_t a = 0; a < model.animations.size(); ++a) {
         tinygltf::Animation& animation = model.animations[a];
         const tinygltf::Animation& sourceAnimation = original.animations[a];
         const Clip& clip = optimized.clips[a];
+        const std::string place = "animations[" + std::to_string(a) + "]";
+        const std::vector<std::size_t> imported = importedChannels(sourceAnimation);
+        if (imported.size() != clip.channels.size())
+            return fail(place, "the clip's channels do not match the animation's channels");
         std::vector<tinygltf::AnimationSampler> samplers;
         std::vector<int> keptSampler(sourceAnimation.samplers.size(), -1);
-        std::string problem;
-        const bool paired = pairChannels(sourceAnimation, clip, [&](int clipChannel, std::size_t j) {
+        std::map<std::tuple<int, int, std::string>, int> samplerOfData; // (input, output, interpolation)
+        std::size_t next = 0;
+        for (std::size_t j = 0; j < animation.channels.size(); ++j) {
             tinygltf::AnimationChannel& fileChannel = animation.channels[j];
             const int oldSampler = fileChannel.sampler;
-            const bool validSampler =
-                oldSampler >= 0 && static_cast<std::size_t>(oldSampler) < sourceAnimation.samplers.size();
-            if (clipChannel < 0) {
+            if (!validIndex(oldSampler, sourceAnimation.samplers.size()))
+                return fail(place + ".channels[" + std::to_string(j) + "]", "refers to a missing sampler");
+            const tinygltf::AnimationSampler& old = sourceAnimation.samplers[static_cast<std::size_t>(oldSampler)];
+            if (next >= imported.size() || imported[next] != j) {
                 // Not imported: its sampler stays as it was (shared by the channels that used it).
-                if (!validSampler)
-                    return;
                 int& kept = keptSampler[static_cast<std::size_t>(oldSampler)];
                 if (kept < 0) {
-                    samplers.push_back(sourceAnimation.samplers[static_cast<std::size_t>(oldSampler)]);
+                    samplers.push_back(old);
                     kept = static_cast<int>(samplers.size()) - 1;
                 }
                 fileChannel.sampler = kept;
-                return;
+                continue;
             }
-            const Channel& channel = clip.channels[static_cast<std::size_t>(clipChannel)];
-            if (channel.times.empty()) {
-                problem = "channels[" + std::to_string(j) + "] has no keys";
-                return;
+            const Channel& channel = clip.channels[next++];
+            if (channel.sourceSampler != oldSampler || channel.targetNode != fileChannel.target_node ||
+                fileChannel.target_path != toString(channel.path))
+                return fail(place, "the clip's channels do not match the animation's channels");
+            if (channel.times.empty())
+                return fail(place + ".channels[" + std::to_string(j) + "]", "has no keys");
+            const tinygltf::Accessor* oldOutput = validIndex(old.output, original.accessors.size())
+                                                      ? &original.accessors[std::size_t(old.output)]
+                                                      : nullptr;
+            const int input = pool.times(channel.times);
+            const int output = pool.values(channel, outputEncoding(oldOutput, channel, settings.quantize));
+            const std::string interpolation = toString(channel.interpolation);
+            const auto key = std::make_tuple(input, output, interpolation);
+            const bool plain = old.extras.Type() == tinygltf::NULL_TYPE && old.extensions.empty();
+            if (auto same = samplerOfData.find(key); plain && same != samplerOfData.end()) {
+                fileChannel.sampler = same->second;
+                continue;
             }
-            const tinygltf::AnimationSampler& old = sourceAnimation.samplers[static_cast<std::size_t>(oldSampler)];
-            const tinygltf::Accessor& oldOutput = original.accessors[static_cast<std::size_t>(old.output)];
-
-            tinygltf::Accessor input;
-            input.bufferView =
-                appendView(model, newBytes, newDataBuffer, channel.times.data(), channel.times.size() * sizeof(float));
-            input.componentType = TINYGLTF_COMPONENT_TYPE_FLOAT;
-            input.type = TINYGLTF_TYPE_SCALAR;
-            input.count = channel.times.size();
-            input.minValues = {double(channel.times.front())};
-            input.maxValues = {double(channel.times.back())};
-
-            const bool normalized = oldOutput.normalized && oldOutput.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT;
-            const std::vector<unsigned char> encoded = encodeValues(
-                channel.values, normalized ? oldOutput.componentType : TINYGLTF_COMPONENT_TYPE_FLOAT, normalized);
-            tinygltf::Accessor output;
-            output.bufferView = appendView(model, newBytes, newDataBuffer, encoded.data(), encoded.size());
-            output.componentType = normalized ? oldOutput.componentType : TINYGLTF_COMPONENT_TYPE_FLOAT;
-            output.normalized = normalized;
-            output.type = accessorType(channel);
-            const std::size_t perElement = output.type == TINYGLTF_TYPE_SCALAR ? 1 : std::size_t(channel.components);
-            output.count = channel.values.size() / perElement;
-
             tinygltf::AnimationSampler sampler = old; // keeps extras and extensions
-            sampler.input = static_cast<int>(model.accessors.size());
-            model.accessors.push_back(std::move(input));
-            sampler.output = static_cast<int>(model.accessors.size());
-            model.accessors.push_back(std::move(output));
-            sampler.interpolation = toString(channel.interpolation);
+            sampler.input = input;
+            sampler.output = output;
+            sampler.interpolation = interpolation;
             samplers.push_back(std::move(sampler));
             fileChannel.sampler = static_cast<int>(samplers.size()) - 1;
-        });
-        if (!problem.empty())
-            return fail("animations[" + std::to_string(a) + "]", problem);
-        if (!paired)
-            return fail("animations[" + std::to_string(a) + "]",
-                        "the clip's channels do not match the animation's channels");
+            if (plain)
+                samplerOfData.emplace(key, fileChannel.sampler);
+        }
         animation.samplers = std::move(samplers);
     }
-    tinygltf::Buffer staging;
-    staging.data = std::move(newBytes);
-    model.buffers.push_back(std::move(staging));
-
-    // Accessors: drop old sampler data nothing refers to any more.
-    std::vector<bool> accessorUsed(model.accessors.size(), false);
-    forEachAccessorReference(model, [&](int& index) {
-        if (index >= 0 && static_cast<std::size_t>(index) < accessorUsed.size())
-            accessorUsed[static_cast<std::size_t>(index)] = true;
-    });
-    std::vector<bool> dropAccessor(model.accessors.size(), false);
-    for (std::size_t i = 0; i < oldAccessorCount; ++i)
-        dropAccessor[i] = wasAnimationData[i] && !accessorUsed[i];
-
-    // BufferViews: drop those only dropped accessors used.
-    std::vector<bool> viewUsed(model.bufferViews.size(), false);
-    std::vector<bool> viewOfDropped(model.bufferViews.size(), false);
-    auto markIn = [&](std::vector<bool>& marks) {
-        return [&marks](int& index) {
-            if (index >= 0 && static_cast<std::size_t>(index) < marks.size())
-                marks[static_cast<std::size_t>(index)] = true;
-        };
-    };
-    for (std::size_t i = 0; i < model.accessors.size(); ++i)
-        forEachAccessorViewReference(model.accessors[i], markIn(dropAccessor[i] ? viewOfDropped : viewUsed));
-    forEachOuterViewReference(model, markIn(viewUsed));
-    std::vector<bool> dropView(model.bufferViews.size(), false);
-    for (std::size_t i = 0; i < oldViewCount; ++i)
-        dropView[i] = viewOfDropped[i] && !viewUsed[i];
-
-    const std::vector<int> accessorMap = compactIndices(dropAccessor);
-    const std::vector<int> viewMap = compactIndices(dropView);
-    forEachAccessorReference(model, [&](int& index) {
-        inBounds(index, accessorMap.size());
-        if (index >= 0)
-            index = accessorMap[static_cast<std::size_t>(index)];
-    });
-    auto remapView = [&](int& index) {
-        inBounds(index, viewMap.size());
-        if (index >= 0)
-            index = viewMap[static_cast<std::size_t>(index)];
-    };
-    for (tinygltf::Accessor& accessor : model.accessors)
-        forEachAccessorViewReference(accessor, remapView);
-    forEachOuterViewReference(model, remapView);
-    eraseDropped(model.accessors, dropAccessor);
-    eraseDropped(model.bufferViews, dropView);
-
-    // Buffers: repack from the remaining views; the staged data joins buffer 0.
-    const std::size_t fileBuffers = static_cast<std::size_t>(newDataBuffer);
-    std::vector<std::vector<unsigned char>> packed(std::max<std::size_t>(fileBuffers, 1));
-    for (std::size_t v = 0; v < model.bufferViews.size(); ++v) {
-        tinygltf::BufferView& view = model.bufferViews[v];
-        if (view.buffer < 0 || static_cast<std::size_t>(view.buffer) >= model.buffers.size())
-            return fail("bufferViews[" + std::to_string(v) + "]", "refers to a missing buffer");
-        const std::vector<unsigned char>& from = model.buffers[static_cast<std::size_t>(view.buffer)].data;
-        if (view.byteOffset + view.byteLength > from.size())
-            return fail("bufferViews[" + std::to_string(v) + "]", "range ends past its buffer");
-        const std::size_t target = static_cast<std::size_t>(view.buffer) == fileBuffers ? 0 : std::size_t(view.buffer);
-        std::vector<unsigned char>& to = packed[target];
-        align4(to);
-        const std::size_t offset = to.size();
-        to.insert(to.end(), from.begin() + static_cast<std::ptrdiff_t>(view.byteOffset),
-                  from.begin() + static_cast<std::ptrdiff_t>(view.byteOffset + view.byteLength));
-        view.byteOffset = offset;
-        view.buffer = static_cast<int>(target);
-    }
-    model.buffers.pop_back();
-    if (model.buffers.empty())
-        model.buffers.emplace_back();
-    std::vector<bool> dropBuffer(model.buffers.size(), false);
-    for (std::size_t b = 0; b < model.buffers.size(); ++b) {
-        align4(packed[b]);
-        model.buffers[b].data = std::move(packed[b]);
-        dropBuffer[b] = model.buffers[b].data.empty(); // a glTF buffer needs byteLength >= 1
-    }
-    const std::vector<int> bufferMap = compactIndices(dropBuffer);
-    for (tinygltf::BufferView& view : model.bufferViews)
-        view.buffer = bufferMap[static_cast<std::size_t>(view.buffer)];
-    eraseDropped(model.buffers, dropBuffer);
+    pool.finish();
+    io::mergeIdenticalAccessors(model);
+    if (Result<void> compacted = io::compactGltfModel(model, source.path); !compacted)
+        return compacted.error();
     return result;
+}
+
+Result<void> measureExportBytes(const GltfDocument& source, const Character& optimized, FileStats& stats,
+                                const ExportSettings& settings)
+{
+    Result<GltfDocument> built = buildOptimizedDocument(source, optimized, settings);
+    if (!built)
+        return built.error();
+    Result<std::string> bytes = io::serializeGltfModel(*built->model, settings.binary, source.path);
+    if (!bytes)
+        return bytes.error();
+    for (ClipStats& clip : stats.clips)
+        for (TrackStats& track : clip.tracks)
+            track.bytesBefore = track.bytesAfter = 0;
+    auto track = [&](std::size_t c, std::size_t i) -> TrackStats* {
+        if (c >= stats.clips.size() || i >= stats.clips[c].tracks.size())
+            return nullptr;
+        return &stats.clips[c].tracks[i];
+    };
+    attributeBytes(*source.model, optimized, [&](std::size_t c, std::size_t i, std::uint64_t b) {
+        if (TrackStats* t = track(c, i))
+            t->bytesBefore = b;
+    });
+    attributeBytes(*built->model, optimized, [&](std::size_t c, std::size_t i, std::uint64_t b) {
+        if (TrackStats* t = track(c, i))
+            t->bytesAfter = b;
+    });
+    stats.recomputeTotals();
+    stats.fileBytesBefore = io::gltfFileBytesOnDisk(*source.model, source.path);
+    stats.fileBytesAfter = bytes->size();
+    stats.timeAccessorsBefore = timeAccessorCount(*source.model);
+    stats.timeAccessorsAfter = timeAccessorCount(*built->model);
+    return {};
 }
 
 Result<void> exportOptimizedDocument(const GltfDocument& source, const Character& optimized,
@@ -440,7 +397,9 @@ Result<void> exportOptimizedDocument(const GltfDocument& source, const Character
         if (same && !ec)
             return Error{outputPath, {}, "refusing to overwrite the input file"};
     }
-    Result<GltfDocument> document = buildOptimizedDocument(source, optimized);
+    ExportSettings settings;
+    settings.quantize = options.quantize;
+    Result<GltfDocument> document = buildOptimizedDocument(source, optimized, settings);
     if (!document)
         return document.error();
     return writeGltfDocument(*document, outputPath);

@@ -86,8 +86,7 @@ Result<void> addMappingExtras(GltfDocument& document, const BoneMapping& mapping
 Result<GltfDocument> withMappingExtras(const GltfDocument& document, const BoneMapping& mapping)
 {
     assert(document.model);
-    GltfDocument copy = document;
-    copy.model = std::make_shared<tinygltf::Model>(*document.model);
+    GltfDocument copy = document; // a deep copy: GltfDocument is a value type
     if (Result<void> added = addMappingExtras(copy, mapping); !added)
         return added.error();
     return copy;

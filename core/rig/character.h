@@ -5,6 +5,8 @@
 // Units are the file's (glTF: metres, radians, seconds). Indices are into the vectors of Character;
 // -1 means "none".
 
+#include "core/rig/shared_floats.h"
+
 #include <glm/glm.hpp>
 #include <glm/gtc/quaternion.hpp>
 
@@ -38,21 +40,21 @@ struct Node {
 
 struct Skin {
     std::string name;
-    std::vector<int> joints;                     // node indices, in the file's order
-    std::vector<glm::mat4> inverseBindMatrices;  // one per joint (identity when the file gives none)
-    int skeleton = -1;                           // the file's `skeleton` node, or -1
+    std::vector<int> joints;                    // node indices, in the file's order
+    std::vector<glm::mat4> inverseBindMatrices; // one per joint (identity when the file gives none)
+    int skeleton = -1;                          // the file's `skeleton` node, or -1
 };
 
 // One mesh primitive with everything skinning and drawing need. Vertex arrays are parallel.
 struct Primitive {
     std::vector<glm::vec3> positions;
-    std::vector<glm::vec3> normals;    // empty when the file has none
-    std::vector<glm::u16vec4> joints;  // JOINTS_0 (skin joint indices); empty for a rigid primitive
-    std::vector<glm::vec4> weights;    // WEIGHTS_0, renormalised to sum 1; empty for a rigid primitive
+    std::vector<glm::vec3> normals;     // empty when the file has none
+    std::vector<glm::u16vec4> joints;   // JOINTS_0 (skin joint indices); empty for a rigid primitive
+    std::vector<glm::vec4> weights;     // WEIGHTS_0, renormalised to sum 1; empty for a rigid primitive
     std::vector<std::uint32_t> indices; // triangle list (3 per triangle); generated 0..n-1 when absent
-    int mode = 4;                      // glTF primitive mode; only triangles (4) are drawn
+    int mode = 4;                       // glTF primitive mode; only triangles (4) are drawn
     int material = -1;
-    int influences = 0;                // influences per vertex in the file (0, 4, 8, ...)
+    int influences = 0;                  // influences per vertex in the file (0, 4, 8, ...)
     std::uint32_t truncatedVertices = 0; // vertices that had more than 4 non-zero influences (4 largest kept)
 
     bool isSkinned() const { return !joints.empty(); }
@@ -68,36 +70,39 @@ struct Mesh {
 enum class AnimationPath : std::uint8_t { Translation, Rotation, Scale, Weights };
 enum class Interpolation : std::uint8_t { Step, Linear, CubicSpline };
 
-const char* toString(AnimationPath path);         // "translation", "rotation", "scale", "weights"
+const char* toString(AnimationPath path);          // "translation", "rotation", "scale", "weights"
 const char* toString(Interpolation interpolation); // "STEP", "LINEAR", "CUBICSPLINE"
 
 // One glTF channel with its sampler resolved. `values` is flat: for LINEAR/STEP, keyCount() * components
 // floats; for CUBICSPLINE, keyCount() * 3 * components (in-tangent, value, out-tangent per key, as in the file).
 // Rotations are x, y, z, w. `components` is 3 (translation, scale), 4 (rotation) or the morph target count.
+// `times` and `values` are SharedFloats: channels imported from one sampler input (or output) accessor share
+// one array (copy-on-write), so copying a channel or a character copies no key data; after import,
+// times.sharesStorageWith(other.times) tells that two channels read the same input accessor.
 struct Channel {
     int targetNode = -1;
     AnimationPath path = AnimationPath::Translation;
     Interpolation interpolation = Interpolation::Linear;
     int components = 3;
-    std::vector<float> times;  // seconds, strictly increasing after validation
-    std::vector<float> values;
-    int sourceSampler = -1;    // index of the sampler in the file's animation (for export)
+    SharedFloats times; // seconds, strictly increasing after validation
+    SharedFloats values;
+    int sourceSampler = -1; // index of the sampler in the file's animation (for export)
 
     std::size_t keyCount() const { return times.size(); }
 };
 
 struct Clip {
     std::string name;
-    std::vector<Channel> channels; // in the file's channel order
-    float startTime() const;        // min first key time over channels (0 when empty)
-    float endTime() const;          // max last key time over channels (0 when empty)
+    std::vector<Channel> channels;               // in the file's channel order
+    float startTime() const;                     // min first key time over channels (0 when empty)
+    float endTime() const;                       // max last key time over channels (0 when empty)
     float duration() const { return endTime(); } // glTF clips play from 0, so duration is the last key time
 };
 
 struct Character {
-    std::string sourcePath;        // the file it was imported from (as given by the user)
+    std::string sourcePath; // the file it was imported from (as given by the user)
     std::vector<Node> nodes;
-    std::vector<int> sceneRoots;   // root nodes of the default scene (or of all parentless nodes)
+    std::vector<int> sceneRoots; // root nodes of the default scene (or of all parentless nodes)
     std::vector<Skin> skins;
     std::vector<Mesh> meshes;
     std::vector<Clip> clips;

@@ -15,21 +15,10 @@ import { basename, join } from 'node:path';
 import { assetFiles, Checker, parseArgs, requireCli, runCliJson, skip, withTempDir } from './common.mjs';
 import { readGlb } from './glb.mjs';
 import { TRICKY_CASES, trickyGlb } from './synthetic_files.mjs';
-import { GltfCubicSplineInterpolant } from './three_scene.mjs';
-import { channelTrack } from './three_tracks.mjs';
+import { channelSampler, probeTimes } from './curve_error.mjs';
 
 const ASSETS = ['Soldier.glb', 'Xbot.glb', 'RobotExpressive.glb', 'Fox.glb'];
 const TOLERANCE = 2e-6;
-
-function sampler(gltf, anim, channel) {
-    const { track, interpolation, path } = channelTrack(gltf, anim, channel, 'issue', 'spec');
-    const size = track.getValueSize() / (interpolation === 'CUBICSPLINE' ? 3 : 1);
-    const result = new Float32Array(size);
-    const interpolant = interpolation === 'CUBICSPLINE'
-        ? new GltfCubicSplineInterpolant(track.times, track.values, size, result, path === 'rotation')
-        : track.createInterpolant(result);
-    return { interpolant, times: track.times };
-}
 
 function compareFile(cli, file, dir, checker) {
     const tag = basename(file);
@@ -45,21 +34,12 @@ function compareFile(cli, file, dir, checker) {
         if (!checker.check(outAnim && outAnim.channels.length === anim.channels.length, `${tag} clip ${a}: channel count changed`)) return;
         anim.channels.forEach((channel, k) => {
             const where = `${tag} clip ${a} channel ${k} node ${channel.target.node} ${channel.target.path}`;
-            const original = sampler(before, anim, channel);
-            const reduced = sampler(after, outAnim, outAnim.channels[k]);
+            const original = channelSampler(before, anim, channel);
+            const reduced = channelSampler(after, outAnim, outAnim.channels[k]);
             checker.check(reduced.times.length === json.clips[a].tracks[k].keysAfter,
                 `${where}: file has ${reduced.times.length} keys, JSON says ${json.clips[a].tracks[k].keysAfter}`);
             const t = original.times;
-            const times = [];
-            for (let i = 0; i < t.length; ++i) {
-                times.push(t[i]);
-                if (i + 1 < t.length) times.push((t[i] + t[i + 1]) / 2);
-            }
-            let seed = 12345 + k;
-            for (let i = 0; i < 200; ++i) {
-                seed = (seed * 1103515245 + 12345) % 2147483648;
-                times.push((seed / 2147483648) * t[t.length - 1]);
-            }
+            const times = probeTimes(t, 200, 12345 + k);
             let bad = 0;
             for (const time of times) {
                 const x = Array.from(original.interpolant.evaluate(time));

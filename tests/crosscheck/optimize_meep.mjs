@@ -77,10 +77,14 @@ function compareFile(cli, file, dir, checker, labels = []) {
             checker.check(t.path === channel.target.path, `${where}: JSON path '${t.path}'`);
             checker.check(t.interpolation === interpolation, `${where}: JSON interpolation '${t.interpolation}'`);
             checker.check(t.keysBefore === before, `${where}: keysBefore ${t.keysBefore}, file has ${before}`);
-            checker.check(t.keysAfter === track.times.length,
-                `${where}: rigscope keeps ${t.keysAfter} keys, three.js KeyframeTrack.optimize keeps ${track.times.length}`);
-            checker.check(t.removedSameTime === expectSameTime && t.removedByTolerance === 0 &&
-                t.removedSameTime + t.removedConstant === t.keysBefore - t.keysAfter,
+            // keptSourceKeys: rigscope kept the file's own keys because three.js's would cost more bytes than
+            // sharing the file's time array; the file must then hold exactly the input's keys.
+            const expected = t.keptSourceKeys ? channelTrack(gltf, anim, channel, 'issue', 'spec').track : track;
+            checker.check(t.keysAfter === expected.times.length,
+                `${where}: rigscope keeps ${t.keysAfter} keys, expected ${expected.times.length} ` +
+                `(three.js KeyframeTrack.optimize keeps ${track.times.length}, keptSourceKeys ${t.keptSourceKeys})`);
+            checker.check((t.keptSourceKeys ? t.removedSameTime === 0 : t.removedSameTime === expectSameTime) &&
+                t.removedByTolerance === 0 && t.removedSameTime + t.removedConstant === t.keysBefore - t.keysAfter,
                 `${where}: removed counts sameTime=${t.removedSameTime} constant=${t.removedConstant} ` +
                 `tolerance=${t.removedByTolerance} do not add up (expected sameTime ${expectSameTime})`);
             const unclamped = channelTrack(gltf, anim, channel, 'issue', 'three').track.optimize();
@@ -102,12 +106,12 @@ function compareFile(cli, file, dir, checker, labels = []) {
             checker.check(outChannel.target.node === channel.target.node && outChannel.target.path === channel.target.path,
                 `${where}: exported channel targets node ${outChannel.target.node} ${outChannel.target.path}`);
             const exportedTrack = channelTrack(exported, outAnim, outChannel, 'issue', 'spec').track;
-            checker.check(sameBits(exportedTrack.times, track.times),
-                `${where}: exported key times [${Array.from(exportedTrack.times).slice(0, 12)}] differ from three.js's ` +
-                `[${Array.from(track.times).slice(0, 12)}]`);
-            checker.check(sameBits(exportedTrack.values, track.values),
-                `${where}: exported key values differ from three.js's kept values ` +
-                `([${Array.from(exportedTrack.values).slice(0, 8)}] vs [${Array.from(track.values).slice(0, 8)}])`);
+            checker.check(sameBits(exportedTrack.times, expected.times),
+                `${where}: exported key times [${Array.from(exportedTrack.times).slice(0, 12)}] differ from the expected ` +
+                `[${Array.from(expected.times).slice(0, 12)}]`);
+            checker.check(sameBits(exportedTrack.values, expected.values),
+                `${where}: exported key values differ from the expected kept values ` +
+                `([${Array.from(exportedTrack.values).slice(0, 8)}] vs [${Array.from(expected.values).slice(0, 8)}])`);
         });
     });
     console.log(`${tag}: ${tracks} tracks compared, keys ${keysBefore} -> three.js ${keysThree}, ` +

@@ -6,6 +6,8 @@ set_target_properties(rigscope_optimize_fixtures PROPERTIES AUTOMOC OFF)
 foreach(name meep lossless lossy stats)
   rigscope_add_test(NAME test_optimize_${name} SOURCES test_optimize_${name}.cpp LIBS rigscope_optimize_fixtures)
 endforeach()
-rigscope_add_test(NAME test_optimize_export SOURCES test_optimize_export.cpp
-                  LIBS rigscope_optimize_fixtures TinyGLTF::TinyGLTF)
-target_include_directories(test_optimize_export SYSTEM PRIVATE /usr/include/stb)
+foreach(name export file_size)
+  rigscope_add_test(NAME test_optimize_${name} SOURCES test_optimize_${name}.cpp
+                    LIBS rigscope_optimize_fixtures TinyGLTF::TinyGLTF)
+  target_include_directories(test_optimize_${name} SYSTEM PRIVATE /usr/include/stb)
+endforeach()

@@ -91,9 +91,9 @@ Channel greedyResample(const Channel& input, double tolerance)
     std::vector<float> key(c);
     for (std::size_t i = 1; i + 1 < n; ++i) {
         pair.times = {lastTime, input.times[i + 1]};
-        std::copy(lastKept.begin(), lastKept.end(), pair.values.begin());
+        std::copy(lastKept.begin(), lastKept.end(), pair.values.mutableData());
         std::copy(input.values.begin() + std::ptrdiff_t((i + 1) * c),
-                  input.values.begin() + std::ptrdiff_t((i + 2) * c), pair.values.begin() + std::ptrdiff_t(c));
+                  input.values.begin() + std::ptrdiff_t((i + 2) * c), pair.values.mutableData() + std::ptrdiff_t(c));
         sampleChannel(pair, input.times[i], sampled.data());
         std::copy(input.values.begin() + std::ptrdiff_t(i * c), input.values.begin() + std::ptrdiff_t((i + 1) * c),
                   key.begin());

@@ -135,10 +135,10 @@ private Q_SLOTS:
             "no components", [](Character& c) { c.clips[0].channels[0].components = 0; }, "animations[0].channels[0]",
             "no components");
         row(
-            "key times not increasing", [](Character& c) { c.clips[0].channels[0].times[1] = 0.0f; },
+            "key times not increasing", [](Character& c) { c.clips[0].channels[0].times.set(1, 0.0f); },
             "animations[0].channels[0]", "not strictly increasing at key 1");
         row(
-            "key time infinite", [](Character& c) { c.clips[0].channels[0].times[1] = INFINITY; },
+            "key time infinite", [](Character& c) { c.clips[0].channels[0].times.set(1, INFINITY); },
             "animations[0].channels[0]", "not finite");
         row(
             "value count", [](Character& c) { c.clips[0].channels[0].values.pop_back(); }, "animations[0].channels[0]",

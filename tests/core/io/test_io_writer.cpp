@@ -1,0 +1,180 @@
+// The one glTF writer (core/io/gltf_writer.h): compaction (garbage collection, renumbering, repacking),
+// in-memory serialisation, atomic writes; and GltfDocument as a value type.
+#include "tests/core/io/io_fixtures.h"
+
+#include "core/io/gltf_document.h"
+#include "core/io/gltf_writer.h"
+
+#include <QFile>
+#include <QFileInfo>
+#include <QTemporaryDir>
+#include <QTest>
+
+#include <tiny_gltf.h>
+
+using namespace rigscope;
+using namespace rigscope::test;
+
+namespace {
+
+// Accessors 0 (POSITION), 1 (unused), 2 (indices); bufferViews 0, 1, 2 under them and 3 for an image.
+tinygltf::Model modelWithGarbage()
+{
+    FixtureBuilder b;
+    tinygltf::Model& m = b.model();
+    const float positions[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
+    const float unused[6] = {7, 7, 7, 7, 7, 7};
+    const std::uint16_t indices[3] = {0, 1, 2};
+    tinygltf::Primitive primitive;
+    primitive.attributes["POSITION"] = b.addAccessor(positions, 3, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3);
+    b.addAccessor(unused, 2, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3);
+    primitive.indices = b.addAccessor(indices, 3, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT, TINYGLTF_TYPE_SCALAR);
+    tinygltf::Mesh mesh;
+    mesh.primitives.push_back(primitive);
+    m.meshes.push_back(mesh);
+    const QByteArray png = tinyPng();
+    tinygltf::Image image;
+    image.mimeType = "image/png";
+    image.bufferView = b.addBufferView(png.constData(), std::size_t(png.size()));
+    m.images.push_back(image);
+    return m;
+}
+
+QByteArray viewBytes(const tinygltf::Model& m, int view)
+{
+    const tinygltf::BufferView& v = m.bufferViews.at(std::size_t(view));
+    const auto& data = m.buffers.at(std::size_t(v.buffer)).data;
+    return QByteArray(reinterpret_cast<const char*>(data.data() + v.byteOffset), qsizetype(v.byteLength));
+}
+
+} // namespace
+
+class TestIoWriter : public QObject {
+    Q_OBJECT
+private Q_SLOTS:
+    void documentCopiesAreIndependent();
+    void compactDropsUnusedAndRenumbers();
+    void compactRefusesUnknownExtensions();
+    void compactRejectsViewPastItsBuffer();
+    void serialisedSizeIsTheWrittenSize();
+    void atomicWriteFailureLeavesDestination();
+};
+
+void TestIoWriter::documentCopiesAreIndependent()
+{
+    QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("a.glb"));
+    QVERIFY(writeFile(path, fixtureGlb()));
+    Result<GltfDocument> read = readGltfDocument(path.toStdString());
+    QVERIFY(read.ok());
+    const std::string name = read->model->nodes[0].name;
+    GltfDocument copy = *read;
+    copy.model->nodes[0].name = "edited";
+    copy.model->buffers[0].data[0] ^= 0xFF;
+    QCOMPARE(read->model->nodes[0].name, name);
+    QVERIFY(read->model->buffers[0].data[0] != copy.model->buffers[0].data[0]);
+    GltfDocument assigned;
+    assigned = copy;
+    assigned.model->nodes[0].name = "again";
+    QCOMPARE(copy.model->nodes[0].name, std::string("edited"));
+    const tinygltf::Model* storage = copy.model.get();
+    GltfDocument moved = std::move(copy);
+    QCOMPARE(moved.model.get(), storage); // a move takes the model, it does not copy it
+}
+
+void TestIoWriter::compactDropsUnusedAndRenumbers()
+{
+    tinygltf::Model m = modelWithGarbage();
+    const QByteArray png = viewBytes(m, m.images[0].bufferView);
+    const QByteArray indices = viewBytes(m, m.accessors[2].bufferView);
+    const std::size_t before = m.buffers[0].data.size();
+    QVERIFY(io::compactGltfModel(m, "model.glb").ok());
+    QCOMPARE(m.accessors.size(), std::size_t(2));
+    QCOMPARE(m.bufferViews.size(), std::size_t(3));
+    QCOMPARE(m.meshes[0].primitives[0].attributes.at("POSITION"), 0);
+    QCOMPARE(m.meshes[0].primitives[0].indices, 1);
+    QCOMPARE(m.accessors[1].bufferView, 1);
+    QCOMPARE(m.images[0].bufferView, 2);
+    QCOMPARE(viewBytes(m, m.accessors[1].bufferView), indices);
+    QCOMPARE(viewBytes(m, m.images[0].bufferView), png);
+    // Positions (36 bytes), indices (6, padded to 8), the image (padded to 4): the unused view is gone.
+    QCOMPARE(m.buffers[0].data.size(), std::size_t(36 + 8 + ((png.size() + 3) & ~3)));
+    QVERIFY(m.buffers[0].data.size() < before);
+    for (const tinygltf::BufferView& view : m.bufferViews)
+        QCOMPARE(view.byteOffset % 4, std::size_t(0));
+}
+
+void TestIoWriter::compactRefusesUnknownExtensions()
+{
+    tinygltf::Model m = modelWithGarbage();
+    m.extensionsUsed = {"KHR_materials_unlit", "EXT_meshopt_compression"};
+    const tinygltf::Model before = m;
+    const Result<void> r = io::compactGltfModel(m, "model.glb");
+    QVERIFY(!r.ok());
+    QCOMPARE(r.error().file, std::string("model.glb"));
+    QCOMPARE(r.error().place, std::string("extensionsUsed"));
+    QVERIFY(r.error().message.find("EXT_meshopt_compression") != std::string::npos);
+    QVERIFY(m == before);
+}
+
+void TestIoWriter::compactRejectsViewPastItsBuffer()
+{
+    tinygltf::Model m = modelWithGarbage();
+    m.bufferViews[2].byteLength = m.buffers[0].data.size() + 1;
+    const Result<void> r = io::compactGltfModel(m, "model.glb");
+    QVERIFY(!r.ok());
+    QCOMPARE(r.error().place, std::string("bufferViews[2]"));
+    tinygltf::Model missing = modelWithGarbage();
+    missing.bufferViews[0].buffer = 5;
+    const Result<void> m2 = io::compactGltfModel(missing, "model.glb");
+    QVERIFY(!m2.ok());
+    QCOMPARE(m2.error().place, std::string("bufferViews[0]"));
+}
+
+void TestIoWriter::serialisedSizeIsTheWrittenSize()
+{
+    QTemporaryDir dir;
+    const QString in = dir.filePath(QStringLiteral("in.glb"));
+    QVERIFY(writeFile(in, fixtureGlb({.embeddedPng = true})));
+    Result<GltfDocument> doc = readGltfDocument(in.toStdString());
+    QVERIFY(doc.ok());
+    for (const char* name : {"out.glb", "out.gltf"}) {
+        const QString out = dir.filePath(QLatin1String(name));
+        const Result<std::string> bytes =
+            io::serializeGltfModel(*doc->model, io::isBinaryGltfPath(out.toStdString()), out.toStdString());
+        QVERIFY(bytes.ok());
+        QVERIFY(writeGltfDocument(*doc, out.toStdString()).ok());
+        QFile file(out);
+        QVERIFY(file.open(QIODevice::ReadOnly));
+        QCOMPARE(file.readAll(), QByteArray(bytes->data(), qsizetype(bytes->size())));
+    }
+    QCOMPARE(io::gltfFileBytesOnDisk(*doc->model, in.toStdString()), std::uint64_t(QFileInfo(in).size()));
+    QCOMPARE(io::gltfFileBytesOnDisk(*doc->model, dir.filePath(QStringLiteral("absent.glb")).toStdString()),
+             std::uint64_t(0));
+}
+
+void TestIoWriter::atomicWriteFailureLeavesDestination()
+{
+    QTemporaryDir dir;
+    // The destination is a folder: QSaveFile cannot replace it, and it stays a folder.
+    const QString folder = dir.filePath(QStringLiteral("taken.glb"));
+    QVERIFY(QDir().mkpath(folder));
+    const Result<void> r = io::writeFileAtomically(folder.toStdString(), "bytes");
+    QVERIFY(!r.ok());
+    QCOMPARE(r.error().file, folder.toStdString());
+    QVERIFY(QFileInfo(folder).isDir());
+    // A missing parent folder.
+    const QString orphan = dir.filePath(QStringLiteral("missing/out.glb"));
+    QVERIFY(!io::writeFileAtomically(orphan.toStdString(), "bytes").ok());
+    QVERIFY(!QFileInfo::exists(orphan));
+    // Success replaces the file whole.
+    const QString file = dir.filePath(QStringLiteral("file.bin"));
+    QVERIFY(writeFile(file, QByteArray("old content")));
+    QVERIFY(io::writeFileAtomically(file.toStdString(), "new").ok());
+    QFile f(file);
+    QVERIFY(f.open(QIODevice::ReadOnly));
+    QCOMPARE(f.readAll(), QByteArray("new"));
+}
+
+QTEST_GUILESS_MAIN(TestIoWriter)
+#include "test_io_writer.moc"
