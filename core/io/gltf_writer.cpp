@@ -230,6 +230,16 @@ Result<void> compactGltfModel(tinygltf::Model& model, const std::string& file)
                          "cannot rewrite the file: extension " + name +
                              " may refer to accessors or bufferViews that would be renumbered"};
 
+    // Checked on the file's own indices, before anything is renumbered or changed.
+    for (std::size_t v = 0; v < model.bufferViews.size(); ++v) {
+        const tinygltf::BufferView& view = model.bufferViews[v];
+        if (view.buffer < 0 || static_cast<std::size_t>(view.buffer) >= model.buffers.size())
+            return Error{file, "bufferViews[" + std::to_string(v) + "]", "refers to a missing buffer"};
+        const std::size_t size = model.buffers[static_cast<std::size_t>(view.buffer)].data.size();
+        if (view.byteOffset > size || view.byteLength > size - view.byteOffset)
+            return Error{file, "bufferViews[" + std::to_string(v) + "]", "range ends past its buffer"};
+    }
+
     std::vector<bool> keepAccessor(model.accessors.size(), false);
     forEachAccessorReference(model, markIn(keepAccessor));
     std::vector<bool> keepView(model.bufferViews.size(), false);
@@ -250,11 +260,7 @@ Result<void> compactGltfModel(tinygltf::Model& model, const std::string& file)
     std::vector<std::vector<unsigned char>> packed(model.buffers.size());
     for (std::size_t v = 0; v < model.bufferViews.size(); ++v) {
         tinygltf::BufferView& view = model.bufferViews[v];
-        if (view.buffer < 0 || static_cast<std::size_t>(view.buffer) >= model.buffers.size())
-            return Error{file, "bufferViews[" + std::to_string(v) + "]", "refers to a missing buffer"};
         const std::vector<unsigned char>& from = model.buffers[static_cast<std::size_t>(view.buffer)].data;
-        if (view.byteOffset > from.size() || view.byteLength > from.size() - view.byteOffset)
-            return Error{file, "bufferViews[" + std::to_string(v) + "]", "range ends past its buffer"};
         std::vector<unsigned char>& to = packed[static_cast<std::size_t>(view.buffer)];
         align4(to);
         const std::size_t offset = to.size();

@@ -31,7 +31,7 @@ namespace rigscope::io {
 // KHR_texture_basisu, EXT_texture_webp, EXT_texture_avif, KHR_lights_punctual, KHR_mesh_quantization,
 // KHR_xmp_json_ld, KHR_draco_mesh_compression, EXT_mesh_gpu_instancing) the model is refused, unchanged,
 // with an Error at "extensionsUsed" naming it; a bufferView on a missing buffer or past its end is an
-// Error at "bufferViews[i]" (the model is then partly compacted: callers work on a copy).
+// Error at "bufferViews[i]" (the file's index), the model again unchanged.
 // `file` names the document in errors.
 Result<void> compactGltfModel(tinygltf::Model& model, const std::string& file);
 

@@ -290,6 +290,9 @@ Result<GltfDocument> buildOptimizedDocument(const GltfDocument& source, const Ch
 
     GltfDocument result = source;
     tinygltf::Model& model = *result.model;
+    // Before the new animation data exists: merged into an old accessor, a new one would keep the old
+    // bufferView alive beside its own bytes in the new one.
+    io::mergeIdenticalAccessors(model);
     AnimationDataPool pool(model);
     for (std::size_t a = 0; a < model.animations.size(); ++a) {
         tinygltf::Animation& animation = model.animations[a];
@@ -349,7 +352,6 @@ Result<GltfDocument> buildOptimizedDocument(const GltfDocument& source, const Ch
         animation.samplers = std::move(samplers);
     }
     pool.finish();
-    io::mergeIdenticalAccessors(model);
     if (Result<void> compacted = io::compactGltfModel(model, source.path); !compacted)
         return compacted.error();
     return result;
