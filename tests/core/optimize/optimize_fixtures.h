@@ -49,3 +49,17 @@ ValidatorReport runGltfValidator(const QString& file);
         }                                                                                                              \
         QVERIFY2(report_.errors == 0, qPrintable(report_.message));                                                    \
     } while (false)
+
+// Validates `output`, written from `input`: third-party inputs may carry errors of their own
+// (RobotExpressive's weights do not sum to 1), so then `output` must only add none.
+#define RIGSCOPE_VALIDATE_NO_NEW_ERRORS(input, output)                                                                 \
+    do {                                                                                                               \
+        const ::rigscope::test::ValidatorReport before_ = ::rigscope::test::runGltfValidator(input);                   \
+        if (before_.ran && before_.errors > 0) {                                                                       \
+            const ::rigscope::test::ValidatorReport after_ = ::rigscope::test::runGltfValidator(output);               \
+            QVERIFY2(after_.ran, qPrintable(after_.message));                                                          \
+            QVERIFY2(after_.errors <= before_.errors, qPrintable(after_.message));                                     \
+        } else {                                                                                                       \
+            RIGSCOPE_VALIDATE_GLTF(output);                                                                            \
+        }                                                                                                              \
+    } while (false)

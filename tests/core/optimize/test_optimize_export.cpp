@@ -470,16 +470,7 @@ void TestOptimizeExport::realFiles()
           static_cast<unsigned long long>(r.stats.totals.keysBefore),
           static_cast<unsigned long long>(r.stats.totals.keysAfter), r.stats.totals.percentKeysSaved(),
           r.stats.totals.percentBytesSaved(), r.stats.totals.maxError);
-    // Third-party files may carry errors of their own (RobotExpressive's weights do not sum to 1): what we
-    // write must add none.
-    const test::ValidatorReport before = test::runGltfValidator(path);
-    if (before.ran && before.errors > 0) {
-        const test::ValidatorReport after = test::runGltfValidator(out);
-        QVERIFY2(after.ran, qPrintable(after.message));
-        QVERIFY2(after.errors <= before.errors, qPrintable(after.message));
-        return;
-    }
-    RIGSCOPE_VALIDATE_GLTF(out);
+    RIGSCOPE_VALIDATE_NO_NEW_ERRORS(path, out);
 }
 
 void TestOptimizeExport::sampleShowsReductions()

@@ -244,16 +244,7 @@ void TestOptimizeFileSize::sizeNeverGrows()
                 QVERIFY2(t.maxError <= tolerance, qPrintable(QStringLiteral("clip %1 track %2").arg(c).arg(i)));
         }
     }
-    // Third-party files may carry errors of their own (RobotExpressive's weights do not sum to 1): what we
-    // write must add none.
-    const test::ValidatorReport before = test::runGltfValidator(path);
-    if (before.ran && before.errors > 0) {
-        const test::ValidatorReport after = test::runGltfValidator(out);
-        QVERIFY2(after.ran, qPrintable(after.message));
-        QVERIFY2(after.errors <= before.errors, qPrintable(after.message));
-        return;
-    }
-    RIGSCOPE_VALIDATE_GLTF(out);
+    RIGSCOPE_VALIDATE_NO_NEW_ERRORS(path, out);
 }
 
 void TestOptimizeFileSize::importSharesTimeArrays()
