@@ -1,14 +1,13 @@
 #include "core/profile/vrm_humanoid.h"
 
+#include "core/io/gltf_writer.h"
+
 #include "core/mapping/skeleton_analysis.h"
 
 #include <tiny_gltf.h>
 
 #include <QDir>
-#include <QFile>
 #include <QFileInfo>
-#include <QSaveFile>
-#include <QTemporaryDir>
 
 #include <algorithm>
 #include <cmath>
@@ -185,8 +184,7 @@ Result<VrmDocument> withVrmHumanoid(const GltfDocument& document, const Characte
     }
     restPoseFindings(character, mapping, out.findings);
 
-    out.document = document;
-    out.document.model = std::make_shared<tinygltf::Model>(model);
+    out.document = document; // GltfDocument is a value: this is a deep copy, the input stays as it was
     tinygltf::Model& copy = *out.document.model;
     const std::string extension = version == VrmVersion::V1 ? kVrm1Extension : kVrm0Extension;
     if (version == VrmVersion::V1) {
@@ -216,26 +214,12 @@ Result<std::vector<std::string>> writeVrm(const GltfDocument& document, const Ch
     Result<VrmDocument> vrm = withVrmHumanoid(document, character, mapping, version, meta);
     if (!vrm)
         return vrm.error();
-    // The document writer picks binary output by the .glb suffix; a .vrm is written as one beside a temporary
-    // name and its bytes moved into place through QSaveFile, so that a failure leaves `path` untouched.
-    if (QString::fromStdString(path).endsWith(QLatin1String(".glb"), Qt::CaseInsensitive)) {
-        if (Result<void> written = writeGltfDocument(vrm->document, path); !written)
-            return written.error();
-        return vrm->findings;
-    }
-    QTemporaryDir scratch;
-    if (!scratch.isValid())
-        return Error{path, {}, "cannot write: no temporary folder"};
-    const std::string glb = scratch.filePath(QStringLiteral("model.glb")).toStdString();
-    if (Result<void> written = writeGltfDocument(vrm->document, glb); !written)
-        return Error{path, {}, written.error().message};
-    QFile binary(QString::fromStdString(glb));
-    if (!binary.open(QIODevice::ReadOnly))
-        return Error{path, {}, "cannot write: " + binary.errorString().toLower().toStdString()};
-    const QByteArray bytes = binary.readAll();
-    QSaveFile output(QString::fromStdString(path));
-    if (!output.open(QIODevice::WriteOnly) || output.write(bytes) != bytes.size() || !output.commit())
-        return Error{path, {}, "cannot write: " + output.errorString().toLower().toStdString()};
+    // Through the one glTF writer: a .vrm is a binary glTF whatever its suffix, written atomically.
+    const Result<std::string> bytes = io::serializeGltfModel(*vrm->document.model, true, path);
+    if (!bytes)
+        return bytes.error();
+    if (Result<void> written = io::writeFileAtomically(path, *bytes); !written)
+        return written.error();
     return vrm->findings;
 }
 

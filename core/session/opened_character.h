@@ -25,7 +25,7 @@ struct OpenedCharacter {
     OpenedCharacter(const OpenedCharacter&) = delete; // the evaluation points into `character`
     OpenedCharacter& operator=(const OpenedCharacter&) = delete;
 
-    bool hasFile() const { return file.model != nullptr; }
+    bool hasFile() const { return static_cast<bool>(file.model); }
 
     GltfDocument file;
     Character character;

@@ -111,6 +111,8 @@ struct Analysis {
     FileStats stats;
     Character optimized;
     OptimizeMode mode;
+    std::uint64_t fileBytesBefore = 0, fileBytesAfter = 0; // bytes of the input and of the file to be written
+    QString measureError;
 };
 
 // What the optimizer reads and changes: the clips, and node names for the statistics. The meshes, which
@@ -163,15 +165,26 @@ void OptimizePanel::startAnalysis()
             const ReductionTotals totals = result.stats.totals;
             m_model->setStats(std::move(result.stats));
             m_optimized = std::move(result.optimized);
-            m_summary->setText(tr("%1: %2 → %3 keys (%4 % saved), %5 → %6 bytes (%7 % saved), max error %8")
-                                   .arg(QLatin1String(toString(result.mode)))
-                                   .arg(totals.keysBefore)
-                                   .arg(totals.keysAfter)
-                                   .arg(totals.percentKeysSaved(), 0, 'f', 1)
-                                   .arg(totals.bytesBefore)
-                                   .arg(totals.bytesAfter)
-                                   .arg(totals.percentBytesSaved(), 0, 'f', 1)
-                                   .arg(totals.maxError, 0, 'g', 3));
+            // Bytes are what the files hold: the input on disk and the optimized file exactly as it would be
+            // written (core measureExportBytes serialises it in memory), not an estimate from key counts.
+            QString text = tr("%1: %2 → %3 keys (%4 % saved); file %5 → %6 bytes (%7 % saved); "
+                              "animation data %8 → %9 bytes; max error %10")
+                               .arg(QLatin1String(toString(result.mode)))
+                               .arg(totals.keysBefore)
+                               .arg(totals.keysAfter)
+                               .arg(totals.percentKeysSaved(), 0, 'f', 1)
+                               .arg(result.fileBytesBefore)
+                               .arg(result.fileBytesAfter)
+                               .arg(result.fileBytesBefore ? 100.0 * (1.0 - double(result.fileBytesAfter) /
+                                                                               double(result.fileBytesBefore))
+                                                           : 0.0,
+                                    0, 'f', 1)
+                               .arg(totals.bytesBefore)
+                               .arg(totals.bytesAfter)
+                               .arg(totals.maxError, 0, 'g', 3);
+            if (!result.measureError.isEmpty())
+                text += tr(" (file size not measured: %1)").arg(result.measureError);
+            m_summary->setText(text);
         }
         if (m_rerun || generation != m_generation) {
             m_rerun = false;
@@ -185,6 +198,13 @@ void OptimizePanel::startAnalysis()
         const std::vector<std::vector<int>> componentBytes = outputComponentBytes(opened->file, analysis.optimized);
         KeyframeOptimizer optimizer(options);
         analysis.stats = optimizer.optimizeCharacter(analysis.optimized, componentBytes);
+        const Result<void> measured = measureExportBytes(opened->file, analysis.optimized, analysis.stats);
+        if (measured.ok()) {
+            analysis.fileBytesBefore = analysis.stats.fileBytesBefore;
+            analysis.fileBytesAfter = analysis.stats.fileBytesAfter;
+        } else {
+            analysis.measureError = QString::fromStdString(measured.error().toString());
+        }
         return analysis;
     }));
 }
