@@ -14,6 +14,21 @@ option(RIGSCOPE_BUILD_GUI "Build the Qt Widgets application (needs Qt6 Gui/Widge
 option(RIGSCOPE_BUILD_TESTS "Build the Qt Test suites" ON)
 option(RIGSCOPE_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(RIGSCOPE_WERROR "Treat warnings in RigScope's own code as errors" OFF)
+option(RIGSCOPE_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(RIGSCOPE_BUILD_FUZZERS "Build the libFuzzer targets in tests/fuzz (needs Clang, e.g. clang++-14)" OFF)
+
+# Sanitizers apply to every target of the project (core, CLI, tests), so that the code the tests or the
+# fuzzers reach is instrumented; UB is fatal so that a test or fuzzer run fails on the first report.
+if(RIGSCOPE_SANITIZE OR RIGSCOPE_BUILD_FUZZERS)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(RIGSCOPE_BUILD_FUZZERS)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "RIGSCOPE_BUILD_FUZZERS needs Clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++-14")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 
 # Warnings apply to our targets only (through this interface library), never to third-party headers,
 # which are included as SYSTEM by their imported targets.
@@ -47,6 +62,10 @@ if(RIGSCOPE_BUILD_TESTS)
   enable_testing()
   find_package(Qt6 6.4 REQUIRED COMPONENTS Test)
   add_subdirectory(tests)
+endif()
+
+if(RIGSCOPE_BUILD_FUZZERS)
+  add_subdirectory(tests/fuzz)
 endif()
 
 if(RIGSCOPE_BUILD_BENCHMARKS)

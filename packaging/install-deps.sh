@@ -11,6 +11,7 @@ $SUDO apt-get install -y -qq --no-install-recommends \
   qt6-base-dev qt6-base-dev-tools libqt6opengl6-dev libgl-dev libglx-mesa0 libgl1-mesa-dri \
   libtinygltf-dev libglm-dev nlohmann-json3-dev libstb-dev \
   libbenchmark-dev \
+  clang-14 libfuzzer-14-dev \
   xvfb xauth
 # Node.js runs the Khronos glTF-Validator in the tests. Only install Debian's when no node is present,
 # so a machine with its own Node.js (and bundled npm) keeps it.

@@ -1,19 +1,39 @@
 #include "app/cli/cli_output.h"
 
 #include "app/cli/cli_command.h"
+#include "core/common/printable_text.h"
 
 #include <QCoreApplication>
 
+#include <cerrno>
+#include <cstdint>
 #include <cstdio>
+#include <cstring>
 
 namespace rigscope::cli {
 
+namespace {
+
+int g_stdoutError = 0; // errno of the first failed write to stdout
+
+void writeOut(const char* data, std::size_t size)
+{
+    if (std::fwrite(data, 1, size, stdout) != size && g_stdoutError == 0)
+        g_stdoutError = errno != 0 ? errno : EIO;
+}
+
+} // namespace
+
 void printError(const QString& message)
 {
-    // One line: newlines inside a message would break scripts that read the first line.
-    QString line = message;
-    line.replace(QLatin1Char('\n'), QLatin1Char(' '));
-    std::fprintf(stderr, "rigscope-cli: %s\n", line.toUtf8().constData());
+    // One line: newlines inside a message would break scripts that read the first line. Other control
+    // bytes (a NUL from a file name would end the line early in C output) are shown as \xNN.
+    QString spaced = message;
+    spaced.replace(QLatin1Char('\n'), QLatin1Char(' ')).replace(QLatin1Char('\r'), QLatin1Char(' '));
+    const QByteArray utf8 = spaced.toUtf8();
+    const std::string line =
+        "rigscope-cli: " + printableText(std::string_view(utf8.constData(), std::size_t(utf8.size())), SIZE_MAX) + "\n";
+    std::fwrite(line.data(), 1, line.size(), stderr);
 }
 
 void printError(const Error& error)
@@ -24,13 +44,27 @@ void printError(const Error& error)
 void printOut(const QString& text)
 {
     const QByteArray utf8 = text.toUtf8();
-    std::fwrite(utf8.constData(), 1, static_cast<std::size_t>(utf8.size()), stdout);
+    writeOut(utf8.constData(), static_cast<std::size_t>(utf8.size()));
 }
 
 void printJson(const QJsonObject& object)
 {
     const QByteArray json = QJsonDocument(object).toJson(QJsonDocument::Indented);
-    std::fwrite(json.constData(), 1, static_cast<std::size_t>(json.size()), stdout);
+    writeOut(json.constData(), static_cast<std::size_t>(json.size()));
+}
+
+int finishStandardOutput(int exitCode)
+{
+    errno = 0;
+    if (std::fflush(stdout) != 0 && g_stdoutError == 0)
+        g_stdoutError = errno != 0 ? errno : EIO;
+    if (std::ferror(stdout) && g_stdoutError == 0)
+        g_stdoutError = EIO;
+    if (g_stdoutError == 0)
+        return exitCode;
+    printError(QStringLiteral("cannot write to standard output: %1")
+                   .arg(QString::fromLocal8Bit(std::strerror(g_stdoutError))));
+    return exitCode == ExitOk ? ExitFailure : exitCode;
 }
 
 int parseArguments(QCommandLineParser& parser, const QString& commandName, const QStringList& arguments)

@@ -17,10 +17,16 @@ namespace rigscope::cli {
 void printError(const QString& message);
 void printError(const Error& error);
 
-// Writes text to stdout as UTF-8.
+// Writes text to stdout as UTF-8. A failed write is remembered for finishStandardOutput.
 void printOut(const QString& text);
 // Writes the JSON document to stdout (indented), with a trailing newline.
 void printJson(const QJsonObject& object);
+
+// Flushes stdout and checks that everything written to it arrived (a full disk behind "> file",
+// "> /dev/full", a closed pipe). When not, prints "rigscope-cli: cannot write to standard output: <the
+// system's reason>" on stderr and returns ExitFailure if `exitCode` was ExitOk; otherwise returns
+// `exitCode`. main() calls it once, last.
+int finishStandardOutput(int exitCode);
 
 // Parses `arguments` (as given to a runX function) with `parser`, after adding --help. On a parse error
 // prints it and returns ExitUsage; on --help prints `parser.helpText()` and returns ExitOk; otherwise

@@ -21,16 +21,10 @@ const char* const kUsage =
     "Run 'rigscope-cli <command> --help' for the options of a command.\n"
     "Exit codes: 0 success, 1 failure while writing, 2 bad usage, 3 unreadable or invalid input.\n";
 
-} // namespace
-
-int main(int argc, char** argv)
+// Everything but the final check of stdout, which main() does whatever the command returned.
+int run(const QStringList& arguments)
 {
-    QCoreApplication app(argc, argv);
-    QCoreApplication::setApplicationName(QStringLiteral("rigscope-cli"));
-    QCoreApplication::setApplicationVersion(QStringLiteral(RIGSCOPE_VERSION));
-
-    QStringList args = QCoreApplication::arguments();
-    args.removeFirst();
+    QStringList args = arguments;
     if (args.isEmpty()) {
         std::fputs(kUsage, stderr);
         return rigscope::cli::ExitUsage;
@@ -55,4 +49,17 @@ int main(int argc, char** argv)
 
     rigscope::cli::printError(QStringLiteral("unknown command '%1' (try 'rigscope-cli --help')").arg(command));
     return rigscope::cli::ExitUsage;
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+    QCoreApplication app(argc, argv);
+    QCoreApplication::setApplicationName(QStringLiteral("rigscope-cli"));
+    QCoreApplication::setApplicationVersion(QStringLiteral(RIGSCOPE_VERSION));
+
+    QStringList args = QCoreApplication::arguments();
+    args.removeFirst();
+    return rigscope::cli::finishStandardOutput(run(args));
 }

@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <new>
 
@@ -29,9 +30,82 @@ std::string primitivePlace(std::size_t mesh, std::size_t primitive)
     return "meshes[" + std::to_string(mesh) + "].primitives[" + std::to_string(primitive) + "]";
 }
 
+// The mesh and skin data the import decodes, counted per use: an accessor that 40 primitives share is
+// decoded (and held) 40 times, so a per-accessor limit alone would let a small file ask for gigabytes.
+struct ImportBudget {
+    std::uint64_t decodedLeft = 0;
+    std::uint64_t virtualLeft = kMaxVirtualBytesPerImport;
+
+    static ImportBudget forModel(const tinygltf::Model& model)
+    {
+        std::uint64_t bufferBytes = 0;
+        for (const tinygltf::Buffer& buffer : model.buffers)
+            bufferBytes += buffer.data.size();
+        return ImportBudget{kMaxDecodedBytesPerBufferByte * bufferBytes + kMaxVirtualBytesPerImport};
+    }
+
+    Result<void> spend(const tinygltf::Model& model, int index)
+    {
+        if (index < 0 || std::size_t(index) >= model.accessors.size())
+            return {}; // the reader reports it
+        const tinygltf::Accessor& a = model.accessors[std::size_t(index)];
+        const io::ElementLayout layout = io::elementLayout(a.componentType, a.type);
+        // Decoded to 4-byte floats or integers, whatever the component size.
+        const std::uint64_t bytes = std::uint64_t(a.count) * std::uint64_t(layout.components) * 4u;
+        if (a.bufferView < 0) {
+            if (bytes > virtualLeft)
+                return makeError(io::accessorPlace(index),
+                                 "accessors without a bufferView, counted at every use, exceed " +
+                                     std::to_string(kMaxVirtualBytesPerImport) + " bytes of decoded data");
+            virtualLeft -= bytes;
+        }
+        if (bytes > decodedLeft)
+            return makeError(io::accessorPlace(index),
+                             "mesh and skin data, counted at every use of an accessor, exceed " +
+                                 std::to_string(kMaxDecodedBytesPerBufferByte) + " times the buffers' size plus " +
+                                 std::to_string(kMaxVirtualBytesPerImport) + " bytes");
+        decodedLeft -= bytes;
+        return {};
+    }
+};
+
+// Node transforms are doubles in tinygltf and floats here: a value beyond FLT_MAX (or a NaN, which JSON
+// cannot spell but a corrupt number parser could produce) would turn every world matrix below the node
+// into infinities or NaNs, so it is refused where it is read.
+Result<void> finiteTransform(const tinygltf::Node& node, const std::string& place)
+{
+    const std::pair<const char*, const std::vector<double>*> properties[] = {{"matrix", &node.matrix},
+                                                                             {"translation", &node.translation},
+                                                                             {"rotation", &node.rotation},
+                                                                             {"scale", &node.scale}};
+    for (const auto& [name, values] : properties)
+        for (std::size_t k = 0; k < values->size(); ++k)
+            if (!std::isfinite(float((*values)[k]))) {
+                char number[32];
+                std::snprintf(number, sizeof number, "%g", (*values)[k]);
+                return makeError(place + "." + name + "[" + std::to_string(k) + "]",
+                                 std::string("value ") + number + " is not a finite 32-bit float");
+            }
+    return {};
+}
+
 struct Importer {
     const tinygltf::Model& m;
     Character c;
+    ImportBudget budget = ImportBudget::forModel(m);
+
+    Result<std::vector<float>> readFloats(int index)
+    {
+        if (Result<void> r = budget.spend(m, index); !r)
+            return r.error();
+        return io::readAccessorAsFloats(m, index);
+    }
+    Result<std::vector<std::uint32_t>> readUints(int index)
+    {
+        if (Result<void> r = budget.spend(m, index); !r)
+            return r.error();
+        return io::readAccessorAsUints(m, index);
+    }
 
     Result<void> nodes()
     {
@@ -43,6 +117,8 @@ struct Importer {
             dst.mesh = src.mesh;
             dst.skin = src.skin;
             dst.children = src.children;
+            if (Result<void> r = finiteTransform(src, "nodes[" + std::to_string(i) + "]"); !r)
+                return r;
             if (src.matrix.size() == 16) {
                 float values[16];
                 for (int k = 0; k < 16; ++k)
@@ -91,7 +167,7 @@ struct Importer {
             dst.joints = src.joints;
             dst.skeleton = src.skeleton;
             if (src.inverseBindMatrices >= 0) {
-                Result<std::vector<float>> values = io::readAccessorAsFloats(m, src.inverseBindMatrices);
+                Result<std::vector<float>> values = readFloats(src.inverseBindMatrices);
                 if (!values)
                     return values.error();
                 dst.inverseBindMatrices.resize(src.joints.size());
@@ -138,7 +214,7 @@ struct Importer {
             return makeError(place + ".attributes." + name, io::accessorPlace(index) + " has " +
                                                                 std::to_string(a.count) + " elements for " +
                                                                 std::to_string(vertices) + " vertices");
-        return io::readAccessorAsFloats(m, index);
+        return readFloats(index);
     }
 
     Result<void> skinWeights(const tinygltf::Primitive& prim, const std::string& place, std::size_t jointCount,
@@ -174,10 +250,10 @@ struct Importer {
             if (ja.count != vertices || wa.count != vertices)
                 return makeError(place,
                                  jn + "/" + wn + " counts differ from the vertex count " + std::to_string(vertices));
-            Result<std::vector<std::uint32_t>> j = io::readAccessorAsUints(m, ji);
+            Result<std::vector<std::uint32_t>> j = readUints(ji);
             if (!j)
                 return j.error();
-            Result<std::vector<float>> w = io::readAccessorAsFloats(m, wi);
+            Result<std::vector<float>> w = readFloats(wi);
             if (!w)
                 return w.error();
             if (jointCount > 0)
@@ -293,7 +369,7 @@ struct Importer {
             const tinygltf::Accessor& a = m.accessors[std::size_t(prim.indices)];
             if (a.type != TINYGLTF_TYPE_SCALAR)
                 return makeError(place + ".indices", io::accessorPlace(prim.indices) + " is not SCALAR");
-            Result<std::vector<std::uint32_t>> indices = io::readAccessorAsUints(m, prim.indices);
+            Result<std::vector<std::uint32_t>> indices = readUints(prim.indices);
             if (!indices)
                 return indices.error();
             for (std::size_t k = 0; k < indices->size(); ++k)

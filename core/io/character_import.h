@@ -3,12 +3,25 @@
 // joint indices within the skin, inverse bind matrix counts, node cycles, sampler times strictly
 // increasing and finite, sampler output counts. Vertices with more than 4 influences keep the 4 largest,
 // renormalised, and a warning says how many.
+//
+// Memory: mesh and skin accessors are decoded into the Character once per use (a primitive holds its own
+// arrays), so the total is bounded, not each accessor: the decoded mesh and skin data of one import, counted
+// at every use, may not exceed kMaxDecodedBytesPerBufferByte times the bytes of all buffers plus
+// kMaxVirtualBytesPerImport, and the part decoded from accessors without a bufferView (zeros, maybe
+// sparse) may not exceed kMaxVirtualBytesPerImport. Beyond either, the import fails naming the accessor
+// whose use crossed the limit. Node transforms whose values are not finite as 32-bit floats are refused
+// ("nodes[3].translation[0]").
 
 #include "core/common/result.h"
 #include "core/io/gltf_document.h"
 #include "core/rig/character.h"
 
+#include <cstdint>
+
 namespace rigscope {
+
+inline constexpr std::uint64_t kMaxDecodedBytesPerBufferByte = 16;
+inline constexpr std::uint64_t kMaxVirtualBytesPerImport = std::uint64_t(64) << 20;
 
 Result<Character> importCharacter(const GltfDocument& document);
 

@@ -1,16 +1,19 @@
 #include "core/io/gltf_document.h"
 
+#include "core/io/atomic_write.h"
+#include "core/io/empty_objects.h"
 #include "core/io/glb_container.h"
 #include "core/io/image_passthrough.h"
 #include "core/io/json_guard.h"
 #include "core/io/json_preflight.h"
+#include "core/io/lenient_rules.h"
+#include "core/io/parse_failure.h"
 #include "core/io/safe_fs.h"
 #include "core/io/structural_validation.h"
 
 #include <QDir>
 #include <QFile>
 #include <QFileInfo>
-#include <QSaveFile>
 
 #include <tiny_gltf.h>
 
@@ -24,15 +27,6 @@ namespace {
 Error fileError(const std::string& path, std::string place, std::string message)
 {
     return Error{path, std::move(place), std::move(message)};
-}
-
-// tinygltf's messages are multi-line and end in newlines; keep the first line, trimmed.
-std::string firstLine(const std::string& text)
-{
-    std::string line = text.substr(0, text.find('\n'));
-    while (!line.empty() && (line.back() == '\r' || line.back() == ' ' || line.back() == '.'))
-        line.pop_back();
-    return line.empty() ? std::string("tinygltf could not parse the file") : line;
 }
 
 std::vector<std::string> splitLines(const std::string& text)
@@ -92,12 +86,14 @@ Result<GltfDocument> parse(const std::string& path, const std::vector<unsigned c
     std::string_view json;
     std::uint32_t glbLength = 0;
     long long binLength = -1;
+    const unsigned char* binData = nullptr;
     if (binary) {
         Result<io::GlbLayout> layout = io::parseGlbLayout(bytes.data(), bytes.size());
         if (!layout)
             return fileError(path, layout.error().place, layout.error().message);
         glbLength = layout->declaredLength;
         binLength = layout->hasBin ? layout->binLength : 0;
+        binData = layout->hasBin ? bytes.data() + layout->binOffset : nullptr;
         json = std::string_view(reinterpret_cast<const char*>(bytes.data()) + layout->jsonOffset, layout->jsonLength);
     } else {
         if (!startsLikeJson(bytes.data(), bytes.size()))
@@ -141,12 +137,14 @@ Result<GltfDocument> parse(const std::string& path, const std::vector<unsigned c
         return fileError(path, {}, "parser failed");
     }
     if (!ok) {
-        std::string message = firstLine(err);
-        if (!fs.lastRefusal.empty())
-            message += " (" + fs.lastRefusal + ")";
-        return fileError(path, {}, message);
+        Error failure = io::explainParseFailure(json, *document.model, err, fs);
+        failure.file = path;
+        return failure;
     }
     document.warnings = splitLines(warn);
+    if (binary)
+        io::acceptShortGlbBuffer(*document.model, binData, std::size_t(binLength > 0 ? binLength : 0),
+                                 document.warnings);
     if (Result<void> r = io::validateGltfStructure(*document.model); !r)
         return fileError(path, r.error().place, r.error().message);
     return document;
@@ -168,12 +166,21 @@ Result<GltfDocument> readGltfDocument(const std::string& path, const ReadOptions
     }
 }
 
-Result<void> writeGltfDocument(const GltfDocument& document, const std::string& path)
+Result<GltfDocument> parseGltfDocument(const std::string& path, const std::vector<unsigned char>& bytes,
+                                       const ReadOptions& options)
+{
+    try {
+        return parse(path, bytes, options);
+    } catch (const std::bad_alloc&) {
+        return fileError(path, {}, "out of memory");
+    } catch (const std::exception& e) {
+        return fileError(path, {}, std::string("unexpected failure: ") + e.what());
+    }
+}
+
+Result<std::string> serializeGltfDocument(const GltfDocument& document, bool binary)
 {
     assert(document.model);
-    const QString qpath = QString::fromStdString(path);
-    const bool binary = qpath.endsWith(QLatin1String(".glb"), Qt::CaseInsensitive);
-    std::string bytes;
     try {
         tinygltf::TinyGLTF writer;
         writer.SetImageWriter(&io::writeImageAsRead, nullptr);
@@ -190,24 +197,22 @@ Result<void> writeGltfDocument(const GltfDocument& document, const std::string& 
             ok = writer.WriteGltfSceneToStream(&model, stream, !binary, binary);
         }
         if (!ok)
-            return Error{path, {}, "tinygltf could not serialise the document"};
-        bytes = stream.str();
+            return makeError({}, "tinygltf could not serialise the document");
+        return io::restoreEmptyObjects(stream.str(), binary);
     } catch (const std::bad_alloc&) {
-        return Error{path, {}, "out of memory while serialising"};
+        return makeError({}, "out of memory while serialising");
     } catch (const std::exception& e) {
-        return Error{path, {}, std::string("serialising failed: ") + e.what()};
+        return makeError({}, std::string("serialising failed: ") + e.what());
     }
+}
 
-    QSaveFile file(qpath);
-    if (!file.open(QIODevice::WriteOnly))
-        return Error{path, {}, "cannot write: " + file.errorString().toStdString()};
-    if (file.write(bytes.data(), qint64(bytes.size())) != qint64(bytes.size())) {
-        file.cancelWriting();
-        return Error{path, {}, "cannot write: " + file.errorString().toStdString()};
-    }
-    if (!file.commit())
-        return Error{path, {}, "cannot write: " + file.errorString().toStdString()};
-    return {};
+Result<void> writeGltfDocument(const GltfDocument& document, const std::string& path)
+{
+    const bool binary = QString::fromStdString(path).endsWith(QLatin1String(".glb"), Qt::CaseInsensitive);
+    Result<std::string> bytes = serializeGltfDocument(document, binary);
+    if (!bytes)
+        return Error{path, bytes.error().place, bytes.error().message};
+    return writeFileAtomically(path, *bytes);
 }
 
 } // namespace rigscope

@@ -37,8 +37,17 @@ struct GltfDocument {
 // "accessors[12]: range ends past bufferViews[3]").
 Result<GltfDocument> readGltfDocument(const std::string& path, const ReadOptions& options = {});
 
-// Writes the document atomically (QSaveFile): binary when `path` ends in .glb, else JSON .gltf with
-// embedded (data-URI) buffers. Images are written as they were read (never re-encoded).
+// readGltfDocument on bytes already in memory (fuzzers, tests): `path` names the file in errors, and its
+// folder is where external buffers are looked up. options.maxFileBytes applies to external files only.
+Result<GltfDocument> parseGltfDocument(const std::string& path, const std::vector<unsigned char>& bytes,
+                                       const ReadOptions& options = {});
+
+// The bytes of the document as a GLB (binary) or as JSON .gltf with embedded (data-URI) buffers. Images are
+// written as they were read (never re-encoded). Errors have no file (the caller names the destination).
+Result<std::string> serializeGltfDocument(const GltfDocument& document, bool binary);
+
+// serializeGltfDocument (binary when `path` ends in .glb) written with writeFileAtomically
+// (core/io/atomic_write.h): on failure the destination is untouched and the error says the system's reason.
 Result<void> writeGltfDocument(const GltfDocument& document, const std::string& path);
 
 } // namespace rigscope

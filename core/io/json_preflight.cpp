@@ -1,5 +1,7 @@
 #include "core/io/json_preflight.h"
 
+#include "core/common/printable_text.h"
+
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -140,22 +142,22 @@ std::string uriProblem(std::string_view uri, const PreflightOptions& options)
     const std::string decoded = decodeUriPercent(uri);
     for (unsigned char c : decoded)
         if (c < 0x20 || c == 0x7f)
-            return "uri '" + std::string(uri) + "' decodes to a control byte";
+            return "uri '" + printableText(uri) + "' decodes to a control byte";
     if (decoded.empty())
         return "uri is empty";
     const std::size_t colon = decoded.find(':');
     const std::size_t slash = decoded.find_first_of("/\\");
     if (colon != std::string::npos && (slash == std::string::npos || colon < slash))
-        return "uri '" + std::string(uri) + "' has a scheme; only relative file names and data: URIs are read";
+        return "uri '" + printableText(uri) + "' has a scheme; only relative file names and data: URIs are read";
     if (options.allowPathsOutsideFolder)
         return {};
     if (decoded.front() == '/' || decoded.front() == '\\')
-        return "uri '" + std::string(uri) + "' is an absolute path outside the model's folder";
+        return "uri '" + printableText(uri) + "' is an absolute path outside the model's folder";
     std::size_t start = 0;
     while (start <= decoded.size()) {
         const std::size_t end = std::min(decoded.find_first_of("/\\", start), decoded.size());
         if (decoded.compare(start, end - start, "..") == 0 && end - start == 2)
-            return "uri '" + std::string(uri) + "' leaves the model's folder";
+            return "uri '" + printableText(uri) + "' leaves the model's folder";
         start = end + 1;
     }
     return {};
@@ -213,6 +215,8 @@ Result<void> checkImageBufferViews(const Json& root)
         const std::uint64_t bufferIndex = unsignedOr(view, "buffer", UINT64_MAX);
         if (buffers == root.end() || !buffers->is_array() || bufferIndex >= buffers->size())
             return makeError(viewName, "buffer is not a valid buffers index");
+        // byteLength, not the GLB BIN chunk's length, even where core/io/lenient_rules.h accepts a longer
+        // chunk: tinygltf hands the image decoder a pointer into its copy of byteLength bytes.
         const std::uint64_t bufferLength = unsignedOr((*buffers)[bufferIndex], "byteLength", 0);
         const std::uint64_t offset = unsignedOr(view, "byteOffset", 0);
         const std::uint64_t length = unsignedOr(view, "byteLength", UINT64_MAX);
@@ -295,6 +299,22 @@ Result<void> checkWhatTinygltfWouldReport(const Json& root, const PreflightOptio
 
 } // namespace
 
+std::string textPosition(std::string_view text, std::size_t byte)
+{
+    // nlohmann counts bytes from 1 and points at the character it could not use.
+    const std::size_t at = std::min(byte > 0 ? byte - 1 : 0, text.size());
+    std::size_t line = 1, column = 1;
+    for (std::size_t i = 0; i < at; ++i) {
+        if (text[i] == '\n') {
+            ++line;
+            column = 1;
+        } else if ((static_cast<unsigned char>(text[i]) & 0xC0) != 0x80) {
+            ++column; // UTF-8 continuation bytes do not start a column
+        }
+    }
+    return "line " + std::to_string(line) + ", column " + std::to_string(column) + " (byte " + std::to_string(at) + ")";
+}
+
 std::string decodeUriPercent(std::string_view uri)
 {
     std::string out;
@@ -316,9 +336,12 @@ std::string decodeUriPercent(std::string_view uri)
 
 Result<void> preflightGltfJson(std::string_view json, const PreflightOptions& options)
 {
-    const Json root = Json::parse(json.begin(), json.end(), nullptr, /*allow_exceptions=*/false);
-    if (root.is_discarded())
-        return makeError("JSON", "not valid JSON");
+    Json root;
+    try {
+        root = Json::parse(json.begin(), json.end());
+    } catch (const Json::parse_error& e) {
+        return makeError("JSON", "not valid JSON at " + textPosition(json, e.byte));
+    }
     if (!root.is_object())
         return makeError("JSON", "top level is not an object");
 

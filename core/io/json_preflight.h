@@ -13,6 +13,8 @@
 
 #include "core/common/result.h"
 
+#include <cstddef>
+#include <string>
 #include <string_view>
 
 namespace rigscope::io {
@@ -25,6 +27,10 @@ struct PreflightOptions {
 // Fails with the place of the first offending value (e.g. "meshes[0].primitives[0].indices",
 // "images[1]", "buffers[0].uri") or with place "JSON" when the text is not a JSON object.
 Result<void> preflightGltfJson(std::string_view json, const PreflightOptions& options);
+
+// "line L, column C (byte B)" for nlohmann's parse_error::byte (1-based: the byte it stopped at). Lines and
+// columns count from 1, columns in UTF-8 characters; B counts from 0 (exposed for tests).
+std::string textPosition(std::string_view text, std::size_t byte);
 
 // Percent-decodes a URI the way tinygltf does before opening it (exposed for tests).
 std::string decodeUriPercent(std::string_view uri);

@@ -5,16 +5,27 @@
 
 #include <new>
 
+#include <sys/stat.h>
+
 namespace rigscope::io {
 
 namespace {
+
+void recordRefusal(SafeFsContext& context, const std::string& path, const std::string& reason)
+{
+    const std::string prefix = context.folder + "/";
+    if (path.compare(0, prefix.size(), prefix) != 0)
+        return;
+    context.refusedUri = path.substr(prefix.size());
+    context.lastRefusal = reason;
+}
 
 bool fileExists(const std::string& path, void* user)
 {
     auto* context = static_cast<SafeFsContext*>(user);
     const std::string reason = refuseReason(*context, path);
     if (!reason.empty())
-        context->lastRefusal = reason;
+        recordRefusal(*context, path, reason);
     return reason.empty();
 }
 
@@ -28,7 +39,7 @@ bool readWholeFile(std::vector<unsigned char>* out, std::string* err, const std:
     auto* context = static_cast<SafeFsContext*>(user);
     const std::string reason = refuseReason(*context, path);
     if (!reason.empty()) {
-        context->lastRefusal = reason;
+        recordRefusal(*context, path, reason);
         if (err)
             *err += reason;
         return false;
@@ -70,14 +81,24 @@ std::string refuseReason(const SafeFsContext& context, const std::string& path)
         return "file name contains a NUL byte";
     const QFileInfo info(QString::fromStdString(path));
     if (!info.exists())
-        return "'" + path + "' does not exist";
-    if (!info.isFile())
-        return "'" + path + "' is not a regular file";
+        return info.isSymLink() ? "is a symbolic link to nothing" : "does not exist";
+    if (info.isDir())
+        return "is a directory, not a file";
+    if (!info.isFile()) {
+        struct stat status {};
+        if (::stat(path.c_str(), &status) == 0 && S_ISFIFO(status.st_mode))
+            return "is a FIFO, not a regular file";
+        if (::stat(path.c_str(), &status) == 0 && S_ISSOCK(status.st_mode))
+            return "is a socket, not a regular file";
+        return "is a device or other special file, not a regular file";
+    }
     const std::string canonical = info.canonicalFilePath().toStdString();
     if (!context.allowOutside && canonical.compare(0, context.folder.size() + 1, context.folder + "/") != 0)
-        return "'" + path + "' is outside the model's folder";
+        return info.isSymLink() ? "resolves outside the model's folder (a symbolic link)"
+                                : "is outside the model's folder";
     if (std::uint64_t(info.size()) > context.maxBytes)
-        return "'" + path + "' is larger than the limit of " + std::to_string(context.maxBytes) + " bytes";
+        return "is larger than the limit of " + std::to_string(context.maxBytes) + " bytes (" +
+               std::to_string(info.size()) + " bytes)";
     return {};
 }
 

@@ -15,14 +15,20 @@ struct SafeFsContext {
     std::string folder;         // canonical absolute path of the model's folder, no trailing slash
     bool allowOutside = false;  // accept regular files anywhere
     std::uint64_t maxBytes = 0; // largest file accepted
-    std::string lastRefusal;    // why the last file was refused, for the error message
+    // The last file refused inside the model's folder, for the error message: its URI as tinygltf asked for
+    // it (relative to the folder) and why (refuseReason). tinygltf's second probe, relative to the current
+    // directory, is refused like any other but not recorded: it would hide the reason with "does not exist".
+    std::string refusedUri;
+    std::string lastRefusal;
 };
 
 // Callbacks bound to `context`, which must outlive every tinygltf call that uses them. Writing is refused:
 // core writes files itself, atomically.
 tinygltf::FsCallbacks makeSafeFsCallbacks(SafeFsContext* context);
 
-// Why `path` may not be read under `context`, or empty when it may.
+// Why `path` may not be read under `context`, or empty when it may. The reason does not repeat the path
+// ("is a directory, not a file", "does not exist", "is larger than the limit of N bytes (M bytes)",
+// "resolves outside the model's folder (a symbolic link)", "is a FIFO, not a regular file", ...).
 std::string refuseReason(const SafeFsContext& context, const std::string& path);
 
 } // namespace rigscope::io

@@ -1,12 +1,13 @@
 #include "core/profile/profile_json.h"
 
+#include "core/io/atomic_write.h"
+
 #include <QFile>
 #include <QFileInfo>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QJsonValue>
-#include <QSaveFile>
 
 #include <cmath>
 #include <limits>
@@ -280,12 +281,7 @@ Result<void> exportMappingProfile(const MappingProfile& profile, const std::stri
     if (Result<void> valid = validateMappingProfile(profile); !valid)
         return inFile(std::move(valid.error()), path);
     const QByteArray bytes = serializeMappingProfile(profile);
-    QSaveFile output(QString::fromStdString(path));
-    if (!output.open(QIODevice::WriteOnly))
-        return Error{path, {}, "cannot write: " + output.errorString().toLower().toStdString()};
-    if (output.write(bytes) != bytes.size() || !output.commit())
-        return Error{path, {}, "cannot write: " + output.errorString().toLower().toStdString()};
-    return {};
+    return writeFileAtomically(path, std::string_view(bytes.constData(), std::size_t(bytes.size())));
 }
 
 } // namespace rigscope
