@@ -359,8 +359,12 @@ struct Importer {
             if (!normals)
                 return normals.error();
             out.normals.resize(vertices);
-            for (std::size_t v = 0; v < vertices; ++v)
+            for (std::size_t v = 0; v < vertices; ++v) {
                 out.normals[v] = glm::vec3((*normals)[v * 3], (*normals)[v * 3 + 1], (*normals)[v * 3 + 2]);
+                if (!std::isfinite(out.normals[v].x) || !std::isfinite(out.normals[v].y) ||
+                    !std::isfinite(out.normals[v].z))
+                    return makeError(place + ".attributes.NORMAL", "normal " + std::to_string(v) + " is not finite");
+            }
         }
         if (Result<void> r = skinWeights(prim, place, jointCount, out); !r)
             return r;

@@ -3,6 +3,7 @@
 // nothing else left behind), and a full standard output. Exit codes and the words of the one stderr line
 // are asserted.
 #include "tests/core/io/small_tmpfs.h"
+#include "tests/core/io/file_checks.h"
 #include "tests/support/test_support.h"
 
 #include <QDir>
@@ -17,22 +18,6 @@
 using namespace rigscope::test;
 
 namespace {
-
-QString corpusFile(const QString& name)
-{
-    return QStringLiteral(RIGSCOPE_SOURCE_DIR "/tests/core/io/malformed/") + name;
-}
-
-QByteArray readAll(const QString& path)
-{
-    QFile file(path);
-    return file.open(QIODevice::ReadOnly) ? file.readAll() : QByteArray("<unreadable>");
-}
-
-QStringList entries(const QString& folder)
-{
-    return QDir(folder).entryList(QDir::AllEntries | QDir::Hidden | QDir::System | QDir::NoDotAndDotDot, QDir::Name);
-}
 
 // Runs `program arguments` with stdout going to `stdoutFile` (empty: captured and dropped).
 CliRun runProgram(const QString& program, const QStringList& arguments, const QString& stdoutFile = {})

@@ -3,6 +3,7 @@
 // the test may mount one). After a failure the destination is as it was and no temporary file is left.
 #include "core/io/atomic_write.h"
 #include "tests/core/io/small_tmpfs.h"
+#include "tests/core/io/file_checks.h"
 #include "tests/support/test_support.h"
 
 #include <QDir>
@@ -18,17 +19,6 @@ using namespace rigscope;
 using namespace rigscope::test;
 
 namespace {
-
-QByteArray readAll(const QString& path)
-{
-    QFile file(path);
-    return file.open(QIODevice::ReadOnly) ? file.readAll() : QByteArray("<unreadable>");
-}
-
-QStringList entries(const QString& folder)
-{
-    return QDir(folder).entryList(QDir::AllEntries | QDir::Hidden | QDir::System | QDir::NoDotAndDotDot, QDir::Name);
-}
 
 mode_t modeOf(const QString& path)
 {

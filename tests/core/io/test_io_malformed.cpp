@@ -4,6 +4,7 @@
 #include "core/io/character_import.h"
 #include "core/io/gltf_document.h"
 #include "core/io/json_preflight.h"
+#include "tests/core/io/file_checks.h"
 #include "tests/support/test_support.h"
 
 #include <QDir>
@@ -18,11 +19,6 @@ using namespace rigscope;
 using namespace rigscope::test;
 
 namespace {
-
-QString corpusFile(const QString& name)
-{
-    return QStringLiteral(RIGSCOPE_SOURCE_DIR "/tests/core/io/malformed/") + name;
-}
 
 // A copy of a corpus file in `dir` (external buffers are looked up beside the model).
 QString copyToDir(const QTemporaryDir& dir, const QString& name)
@@ -76,6 +72,9 @@ private Q_SLOTS:
         QTest::newRow("matrix beyond the float range") << "matrix_beyond_float.gltf"
                                                        << "nodes[0].matrix[13]"
                                                        << "value -1e+300 is not a finite 32-bit float";
+        QTest::newRow("infinite normal") << "normal_infinite.gltf"
+                                         << "meshes[0].primitives[0].attributes.NORMAL"
+                                         << "normal 2 is not finite";
     }
 
     void refused()

@@ -113,6 +113,16 @@ def main():
     d = base_document()
     d["nodes"][0]["matrix"] = [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, -1e300, 0, 1]
     write_json("matrix_beyond_float.gltf", d)
+    # A float normal that is infinite: 0x7f800000 in the buffer.
+    d = base_document()
+    normals = struct.pack("<9f", 0, 0, 1, 0, 0, 1, 0, 0, 1)[:28] + struct.pack("<I", 0x7F800000) + struct.pack("<f", 1)
+    data = triangle_bytes() + normals
+    d["buffers"][0] = {"byteLength": len(data),
+                       "uri": "data:application/octet-stream;base64," + base64.b64encode(data).decode()}
+    d["bufferViews"].append({"buffer": 0, "byteOffset": 36, "byteLength": 36})
+    d["accessors"].append({"bufferView": 1, "componentType": 5126, "count": 3, "type": "VEC3"})
+    d["meshes"][0]["primitives"][0]["attributes"]["NORMAL"] = 1
+    write_json("normal_infinite.gltf", d)
 
 
 if __name__ == "__main__":
