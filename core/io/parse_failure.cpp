@@ -102,8 +102,12 @@ Error explainParseFailure(std::string_view json, const tinygltf::Model& partial,
                           const SafeFsContext& fs)
 {
     const Json root = Json::parse(json.begin(), json.end(), nullptr, /*allow_exceptions=*/false);
+    // Before any array tinygltf checks the asset and the top level; those messages start with the quoted
+    // property (or the root), and no element is to blame.
     std::string place;
-    if (root.is_object())
+    if (err.rfind("\"asset\"", 0) == 0 || err.find(" in Asset") != std::string::npos)
+        place = "asset";
+    else if (root.is_object() && err.rfind("\"", 0) != 0 && err.rfind("Root element", 0) != 0)
         place = failingPlace(root, partial);
     const bool external = err.rfind("File not found", 0) == 0 || err.rfind("File read error", 0) == 0;
     if (external && !fs.refusedUri.empty())

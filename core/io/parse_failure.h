@@ -4,7 +4,7 @@
 // `byteLength'..."); this finds the element it stopped at and words the problem:
 //  - the place is the first element tinygltf did not finish, found by comparing the arrays of the JSON
 //    with what tinygltf had parsed so far (it parses arrays in a fixed order and stops at the first
-//    failure): "buffers[2]", "accessors[7]", ...;
+//    failure): "buffers[2]", "accessors[7]", ...; "asset" for the asset, no place for the top level;
 //  - a refused external file names the URI and the real reason (a directory, a FIFO, a symbolic link out
 //    of the folder, over the size limit, absent), from SafeFsContext;
 //  - a data URI that does not decode says why (not base64, a bad character and where, or a decoded

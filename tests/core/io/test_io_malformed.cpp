@@ -60,6 +60,9 @@ private Q_SLOTS:
         QTest::newRow("buffer without byteLength") << "buffer_without_byte_length.gltf"
                                                    << "buffers[0]"
                                                    << "byteLength";
+        QTest::newRow("asset without version") << "asset_without_version.gltf"
+                                               << "asset"
+                                               << "\"asset\" object";
         QTest::newRow("not JSON") << "invalid_json.gltf"
                                   << "JSON"
                                   << "not valid JSON at line 3, column 14 (byte 45)";

@@ -89,6 +89,11 @@ def main():
     del d["buffers"][0]["byteLength"]
     write_json("buffer_without_byte_length.gltf", d)
 
+    # Messages: tinygltf's check of the asset comes before any array; the place is the asset, not buffers[0].
+    d = base_document()
+    del d["asset"]["version"]
+    write_json("asset_without_version.gltf", d)
+
     # Messages: not JSON (balanced brackets, so only the JSON parser sees it): a trailing comma, line 3,
     # column 14.
     with open(os.path.join(HERE, "invalid_json.gltf"), "w", encoding="utf-8") as f:
