@@ -13,6 +13,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <map>
 #include <new>
 
 namespace rigscope {
@@ -69,6 +70,59 @@ struct ImportBudget {
     }
 };
 
+// How many times the import reads each accessor for meshes and skins (attributes it reads, indices, inverse
+// bind matrices).
+std::vector<int> meshAndSkinUses(const tinygltf::Model& model)
+{
+    std::vector<int> uses(model.accessors.size(), 0);
+    const auto count = [&](int index) {
+        if (index >= 0 && std::size_t(index) < uses.size())
+            ++uses[std::size_t(index)];
+    };
+    for (const tinygltf::Mesh& mesh : model.meshes)
+        for (const tinygltf::Primitive& primitive : mesh.primitives) {
+            for (const auto& [name, index] : primitive.attributes)
+                if (name == "POSITION" || name == "NORMAL" || name.rfind("JOINTS_", 0) == 0 ||
+                    name.rfind("WEIGHTS_", 0) == 0)
+                    count(index);
+            count(primitive.indices);
+        }
+    for (const tinygltf::Skin& skin : model.skins)
+        count(skin.inverseBindMatrices);
+    return uses;
+}
+
+// An accessor that several primitives use is decoded once: the decoded array is kept until its last use
+// (each use still gets its own copy, which the budget counts), so sharing costs one decode, not one per use.
+template <typename T> struct SharedAccessors {
+    std::vector<int> remainingUses;
+    std::map<int, std::vector<T>> decoded;
+
+    template <typename Decode> Result<std::vector<T>> read(int index, Decode decode)
+    {
+        if (index < 0 || std::size_t(index) >= remainingUses.size())
+            return decode();
+        int& left = remainingUses[std::size_t(index)];
+        auto it = decoded.find(index);
+        if (left <= 1) { // the last (or only) use takes the decoded array
+            left = 0;
+            if (it == decoded.end())
+                return decode();
+            std::vector<T> last = std::move(it->second);
+            decoded.erase(it);
+            return last;
+        }
+        --left;
+        if (it == decoded.end()) {
+            Result<std::vector<T>> values = decode();
+            if (!values)
+                return values;
+            it = decoded.emplace(index, std::move(*values)).first;
+        }
+        return it->second;
+    }
+};
+
 // Node transforms are doubles in tinygltf and floats here: a value beyond FLT_MAX (or a NaN, which JSON
 // cannot spell but a corrupt number parser could produce) would turn every world matrix below the node
 // into infinities or NaNs, so it is refused where it is read.
@@ -93,18 +147,20 @@ struct Importer {
     const tinygltf::Model& m;
     Character c;
     ImportBudget budget = ImportBudget::forModel(m);
+    SharedAccessors<float> sharedFloats{meshAndSkinUses(m), {}};
+    SharedAccessors<std::uint32_t> sharedUints{sharedFloats.remainingUses, {}};
 
     Result<std::vector<float>> readFloats(int index)
     {
         if (Result<void> r = budget.spend(m, index); !r)
             return r.error();
-        return io::readAccessorAsFloats(m, index);
+        return sharedFloats.read(index, [&] { return io::readAccessorAsFloats(m, index); });
     }
     Result<std::vector<std::uint32_t>> readUints(int index)
     {
         if (Result<void> r = budget.spend(m, index); !r)
             return r.error();
-        return io::readAccessorAsUints(m, index);
+        return sharedUints.read(index, [&] { return io::readAccessorAsUints(m, index); });
     }
 
     Result<void> nodes()

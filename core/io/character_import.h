@@ -4,8 +4,8 @@
 // increasing and finite, sampler output counts. Vertices with more than 4 influences keep the 4 largest,
 // renormalised, and a warning says how many.
 //
-// Memory: mesh and skin accessors are decoded into the Character once per use (a primitive holds its own
-// arrays), so the total is bounded, not each accessor: the decoded mesh and skin data of one import, counted
+// Memory: an accessor that several primitives (or skins) use is decoded once, but each use gets its own
+// copy in the Character (a primitive holds its own arrays), so the total is bounded, not each accessor: the decoded mesh and skin data of one import, counted
 // at every use, may not exceed kMaxDecodedBytesPerBufferByte times the bytes of all buffers plus
 // kMaxVirtualBytesPerImport, and the part decoded from accessors without a bufferView (zeros, maybe
 // sparse) may not exceed kMaxVirtualBytesPerImport. Beyond either, the import fails naming the accessor

@@ -167,6 +167,18 @@ private Q_SLOTS:
         QVERIFY2(again.ok(), again.ok() ? "" : again.error().toString().c_str());
     }
 
+    void anAccessorSharedByPrimitivesReachesEachOfThem()
+    {
+        Result<Character> loaded = loadCharacter(corpusFile(QStringLiteral("shared_accessor.gltf")).toStdString());
+        QVERIFY2(loaded.ok(), loaded.ok() ? "" : loaded.error().toString().c_str());
+        QCOMPARE(loaded->meshes[0].primitives.size(), std::size_t(3));
+        for (const Primitive& primitive : loaded->meshes[0].primitives) {
+            QCOMPARE(primitive.positions.size(), std::size_t(3));
+            QCOMPARE(primitive.positions[1], glm::vec3(1, 0, 0));
+            QCOMPARE(primitive.positions[2], glm::vec3(0, 1, 0));
+        }
+    }
+
     void glbBufferShorterThanItsBinChunkIsReadWithAWarning()
     {
         const std::string path = corpusFile(QStringLiteral("glb_buffer_shorter_than_bin.glb")).toStdString();

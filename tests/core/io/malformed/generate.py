@@ -59,6 +59,11 @@ def main():
     d["meshes"][0]["primitives"] = [{"attributes": {"POSITION": 1}} for _ in range(40)]
     write_json("shared_virtual_accessor.gltf", d)
 
+    # The accepted side of sharing: three primitives share one accessor, decoded once, each gets the data.
+    d = base_document()
+    d["meshes"][0]["primitives"] = [{"attributes": {"POSITION": 0}} for _ in range(3)]
+    write_json("shared_accessor.gltf", d)
+
     # Invalid output: a second scene without properties; tinygltf 2.7 wrote it back as null.
     d = base_document()
     d["scenes"].append({})
