@@ -5,12 +5,13 @@
 // renormalised, and a warning says how many.
 //
 // Memory: an accessor that several primitives (or skins) use is decoded once, but each use gets its own
-// copy in the Character (a primitive holds its own arrays), so the total is bounded, not each accessor: the decoded mesh and skin data of one import, counted
-// at every use, may not exceed kMaxDecodedBytesPerBufferByte times the bytes of all buffers plus
-// kMaxVirtualBytesPerImport, and the part decoded from accessors without a bufferView (zeros, maybe
-// sparse) may not exceed kMaxVirtualBytesPerImport. Beyond either, the import fails naming the accessor
-// whose use crossed the limit. Node transforms whose values are not finite as 32-bit floats are refused
-// ("nodes[3].translation[0]").
+// copy in the Character (a primitive holds its own arrays), so the total is bounded, not each accessor:
+// the decoded mesh and skin data of one import, counted at every use, may not exceed
+// kMaxDecodedBytesPerBufferByte times the bytes of all buffers plus kMaxVirtualBytesPerImport, and the part
+// decoded from accessors without a bufferView (zeros, maybe sparse) may not exceed
+// kMaxVirtualBytesPerImport. Beyond either, the import fails naming the accessor whose use crossed the
+// limit. Animation samplers are not counted here (clip storage is another matter). Node transforms and
+// normals that are not finite as 32-bit floats are refused ("nodes[3].translation[0]").
 
 #include "core/common/result.h"
 #include "core/io/gltf_document.h"
