@@ -1,5 +1,7 @@
 #include "ui/window_screenshot.h"
 
+#include "core/io/atomic_write.h"
+
 #include "ui/animation/animation_controller.h"
 #include "ui/document/character_document.h"
 #include "ui/main_window.h"
@@ -10,7 +12,7 @@
 #include <QElapsedTimer>
 #include <QImage>
 #include <QPixmap>
-#include <QSaveFile>
+#include <QBuffer>
 
 namespace rigscope::ui {
 
@@ -34,17 +36,12 @@ Result<void> saveWindowScreenshot(MainWindow& window, const QString& path, int t
     const QImage image = window.grab().toImage();
     if (image.isNull())
         return Error{file, {}, "the window could not be grabbed"};
-    QSaveFile out(path);
-    if (!out.open(QIODevice::WriteOnly))
-        return Error{file, {}, out.errorString().toStdString()};
-    if (!image.save(&out, "PNG")) {
-        const std::string reason = out.errorString().toStdString();
-        out.cancelWriting();
-        return Error{file, {}, "could not write the PNG: " + reason};
-    }
-    if (!out.commit())
-        return Error{file, {}, out.errorString().toStdString()};
-    return {};
+    QByteArray png;
+    QBuffer buffer(&png);
+    if (!buffer.open(QIODevice::WriteOnly) || !image.save(&buffer, "PNG"))
+        return Error{file, {}, "the picture could not be encoded as PNG"};
+    // The one atomic writer of core: on failure the old file stays and the error says the system's reason.
+    return writeFileAtomically(file, std::string_view(png.constData(), std::size_t(png.size())));
 }
 
 } // namespace rigscope::ui

@@ -1,9 +1,13 @@
 #include "core/io/gltf_document.h"
 
+#include "core/io/atomic_write.h"
+#include "core/io/empty_objects.h"
 #include "core/io/glb_container.h"
 #include "core/io/image_passthrough.h"
 #include "core/io/json_guard.h"
 #include "core/io/json_preflight.h"
+#include "core/io/lenient_rules.h"
+#include "core/io/parse_failure.h"
 #include "core/io/safe_fs.h"
 #include "core/io/structural_validation.h"
 
@@ -23,15 +27,6 @@ namespace {
 Error fileError(const std::string& path, std::string place, std::string message)
 {
     return Error{path, std::move(place), std::move(message)};
-}
-
-// tinygltf's messages are multi-line and end in newlines; keep the first line, trimmed.
-std::string firstLine(const std::string& text)
-{
-    std::string line = text.substr(0, text.find('\n'));
-    while (!line.empty() && (line.back() == '\r' || line.back() == ' ' || line.back() == '.'))
-        line.pop_back();
-    return line.empty() ? std::string("tinygltf could not parse the file") : line;
 }
 
 std::vector<std::string> splitLines(const std::string& text)
@@ -91,12 +86,14 @@ Result<GltfDocument> parse(const std::string& path, const std::vector<unsigned c
     std::string_view json;
     std::uint32_t glbLength = 0;
     long long binLength = -1;
+    const unsigned char* binData = nullptr;
     if (binary) {
         Result<io::GlbLayout> layout = io::parseGlbLayout(bytes.data(), bytes.size());
         if (!layout)
             return fileError(path, layout.error().place, layout.error().message);
         glbLength = layout->declaredLength;
         binLength = layout->hasBin ? layout->binLength : 0;
+        binData = layout->hasBin ? bytes.data() + layout->binOffset : nullptr;
         json = std::string_view(reinterpret_cast<const char*>(bytes.data()) + layout->jsonOffset, layout->jsonLength);
     } else {
         if (!startsLikeJson(bytes.data(), bytes.size()))
@@ -140,12 +137,14 @@ Result<GltfDocument> parse(const std::string& path, const std::vector<unsigned c
         return fileError(path, {}, "parser failed");
     }
     if (!ok) {
-        std::string message = firstLine(err);
-        if (!fs.lastRefusal.empty())
-            message += " (" + fs.lastRefusal + ")";
-        return fileError(path, {}, message);
+        Error failure = io::explainParseFailure(json, *document.model, err, fs);
+        failure.file = path;
+        return failure;
     }
     document.warnings = splitLines(warn);
+    if (binary)
+        io::acceptShortGlbBuffer(*document.model, binData, std::size_t(binLength > 0 ? binLength : 0),
+                                 document.warnings);
     if (Result<void> r = io::validateGltfStructure(*document.model); !r)
         return fileError(path, r.error().place, r.error().message);
     return document;
@@ -160,6 +159,18 @@ Result<GltfDocument> readGltfDocument(const std::string& path, const ReadOptions
         if (!bytes)
             return bytes.error();
         return parse(path, *bytes, options);
+    } catch (const std::bad_alloc&) {
+        return fileError(path, {}, "out of memory");
+    } catch (const std::exception& e) {
+        return fileError(path, {}, std::string("unexpected failure: ") + e.what());
+    }
+}
+
+Result<GltfDocument> parseGltfDocument(const std::string& path, const std::vector<unsigned char>& bytes,
+                                       const ReadOptions& options)
+{
+    try {
+        return parse(path, bytes, options);
     } catch (const std::bad_alloc&) {
         return fileError(path, {}, "out of memory");
     } catch (const std::exception& e) {

@@ -64,6 +64,11 @@ struct GltfDocument {
 // "accessors[12]: range ends past bufferViews[3]").
 Result<GltfDocument> readGltfDocument(const std::string& path, const ReadOptions& options = {});
 
+// readGltfDocument on bytes already in memory (fuzzers, tests): `path` names the file in errors, and its
+// folder is where external buffers are looked up. options.maxFileBytes applies to external files only.
+Result<GltfDocument> parseGltfDocument(const std::string& path, const std::vector<unsigned char>& bytes,
+                                       const ReadOptions& options = {});
+
 // Writes the document atomically through the one glTF writer (core/io/gltf_writer.h, which states the
 // contract): binary when `path` ends in .glb, else JSON .gltf with embedded (data-URI) buffers.
 Result<void> writeGltfDocument(const GltfDocument& document, const std::string& path);

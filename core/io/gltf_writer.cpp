@@ -1,5 +1,8 @@
 #include "core/io/gltf_writer.h"
 
+#include "core/io/atomic_write.h"
+#include "core/io/empty_objects.h"
+
 #include "core/io/gltf_document.h"
 #include "core/io/image_passthrough.h"
 
@@ -304,26 +307,16 @@ Result<std::string> serializeGltfModel(const tinygltf::Model& model, bool binary
         }
         if (!ok)
             return Error{file, {}, "tinygltf could not serialise the document"};
-        return stream.str();
+        // tinygltf writes an element with no properties (`"scenes": [{}]`) as null, which no reader accepts.
+        Result<std::string> restored = restoreEmptyObjects(stream.str(), binary);
+        if (!restored)
+            return Error{file, restored.error().place, restored.error().message};
+        return restored;
     } catch (const std::bad_alloc&) {
         return Error{file, {}, "out of memory while serialising"};
     } catch (const std::exception& e) {
         return Error{file, {}, std::string("serialising failed: ") + e.what()};
     }
-}
-
-Result<void> writeFileAtomically(const std::string& path, std::string_view bytes)
-{
-    QSaveFile file(QString::fromStdString(path));
-    if (!file.open(QIODevice::WriteOnly))
-        return Error{path, {}, "cannot write: " + file.errorString().toStdString()};
-    if (file.write(bytes.data(), qint64(bytes.size())) != qint64(bytes.size())) {
-        file.cancelWriting();
-        return Error{path, {}, "cannot write: " + file.errorString().toStdString()};
-    }
-    if (!file.commit())
-        return Error{path, {}, "cannot write: " + file.errorString().toStdString()};
-    return {};
 }
 
 std::uint64_t gltfFileBytesOnDisk(const tinygltf::Model& model, const std::string& path)
@@ -350,7 +343,7 @@ Result<void> writeGltfDocument(const GltfDocument& document, const std::string& 
     Result<std::string> bytes = io::serializeGltfModel(*document.model, io::isBinaryGltfPath(path), path);
     if (!bytes)
         return bytes.error();
-    return io::writeFileAtomically(path, *bytes);
+    return writeFileAtomically(path, *bytes);
 }
 
 } // namespace rigscope

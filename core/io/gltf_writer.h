@@ -4,8 +4,8 @@
 //    reference to them, repacks every buffer from the bufferViews that remain and drops emptied buffers;
 //  - serializeGltfModel: the bytes of a .glb or an embedded-buffer .gltf, in memory (so a size can be known
 //    before anything is written);
-//  - writeFileAtomically / writeGltfDocument (declared in gltf_document.h): QSaveFile, so a failure leaves
-//    the destination untouched.
+//  - writeGltfDocument (declared in gltf_document.h): serializeGltfModel, then writeFileAtomically
+//    (core/io/atomic_write.h), so a failure leaves the destination untouched and says the system's reason.
 // Internal to core (it includes tinygltf); other folders use it through gltf_document.h and the exporters.
 
 #include "core/common/result.h"
@@ -49,9 +49,6 @@ Result<std::string> serializeGltfModel(const tinygltf::Model& model, bool binary
 
 // True when `path` ends in .glb (any case): the format serializeGltfModel should be asked for.
 bool isBinaryGltfPath(const std::string& path);
-
-// Writes `bytes` to `path` atomically (QSaveFile); on failure `path` is untouched and the Error names it.
-Result<void> writeFileAtomically(const std::string& path, std::string_view bytes);
 
 // The bytes of a file on disk as the glTF it is: the file itself plus the external (non data-URI) buffers
 // `model` names relative to it. 0 for a file that cannot be read.

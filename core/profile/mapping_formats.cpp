@@ -6,7 +6,8 @@
 
 #include <QFile>
 #include <QFileInfo>
-#include <QSaveFile>
+
+#include "core/io/atomic_write.h"
 
 namespace rigscope {
 
@@ -14,10 +15,7 @@ namespace {
 
 Result<void> writeText(const QByteArray& bytes, const std::string& path)
 {
-    QSaveFile output(QString::fromStdString(path));
-    if (!output.open(QIODevice::WriteOnly) || output.write(bytes) != bytes.size() || !output.commit())
-        return Error{path, {}, "cannot write: " + output.errorString().toLower().toStdString()};
-    return {};
+    return writeFileAtomically(path, std::string_view(bytes.constData(), std::size_t(bytes.size())));
 }
 
 Result<ImportedMapping> fromGltf(const std::string& path)

@@ -1,5 +1,6 @@
 #include "core/profile/vrm_humanoid.h"
 
+#include "core/io/atomic_write.h"
 #include "core/io/gltf_writer.h"
 
 #include "core/mapping/skeleton_analysis.h"
@@ -218,7 +219,7 @@ Result<std::vector<std::string>> writeVrm(const GltfDocument& document, const Ch
     const Result<std::string> bytes = io::serializeGltfModel(*vrm->document.model, true, path);
     if (!bytes)
         return bytes.error();
-    if (Result<void> written = io::writeFileAtomically(path, *bytes); !written)
+    if (Result<void> written = writeFileAtomically(path, *bytes); !written)
         return written.error();
     return vrm->findings;
 }
