@@ -64,6 +64,11 @@ std::string explain(const CharacterEvaluation& evaluation, const PosedFrame& res
                    " degrees, which the skin does not apply: the bind box an engine culls with is turned away from "
                    "the skinned mesh.";
         }
+        const glm::vec3 offset(world[3]);
+        if (glm::length(offset) > 0.01f * glm::length(rest.bounds.box.size())) {
+            return "The mesh node '" + meshNode + "' is moved by " + format("%.3g m", double(glm::length(offset))) +
+                   ", which the skin does not apply: the bind box an engine culls with sits beside the skinned mesh.";
+        }
     }
     // Stale inverse bind matrices: joint world (rest) * inverse bind should be the identity for a bind pose.
     double worst = 0.0;

@@ -25,6 +25,18 @@ int meshNode(const Character& character)
     return character.skinnedMeshNodes().front();
 }
 
+// The random rig's mesh node hangs under its root, which is moved: undo both, so the mesh node's world
+// transform is the identity and the bind box is the stored shape, as an exporter that gets it right writes.
+void neutraliseMeshNode(Character& character)
+{
+    const int mesh = meshNode(character);
+    Transform neutral;
+    const int parent = character.nodes[std::size_t(mesh)].parent;
+    if (parent >= 0)
+        neutral.translation = -character.nodes[std::size_t(parent)].rest.translation;
+    character.nodes[std::size_t(mesh)].rest = neutral;
+}
+
 } // namespace
 
 class TestBindPoseCheck : public QObject {
@@ -34,7 +46,7 @@ private Q_SLOTS:
     void agreesWhenTheMeshNodeIsNeutral()
     {
         Character character = test::evaluationCharacter(1);
-        character.nodes[std::size_t(meshNode(character))].rest = Transform{};
+        neutraliseMeshNode(character);
         const BindPoseCheck result = check(character);
         QVERIFY2(result.agrees, result.explanation.c_str());
         QVERIFY(result.explanation.empty());
@@ -77,10 +89,20 @@ private Q_SLOTS:
         QVERIFY(result.outsideFraction > 0.9f);
     }
 
+    void explainsAMovedMeshNode()
+    {
+        Character character = test::evaluationCharacter(1);
+        neutraliseMeshNode(character);
+        character.nodes[std::size_t(meshNode(character))].rest.translation += glm::vec3(0.0f, 0.0f, 40.0f);
+        const BindPoseCheck result = check(character);
+        QVERIFY(!result.agrees);
+        QVERIFY2(result.explanation.find("is moved by") != std::string::npos, result.explanation.c_str());
+    }
+
     void explainsStaleInverseBindMatrices()
     {
         Character character = test::evaluationCharacter(1);
-        character.nodes[std::size_t(meshNode(character))].rest = Transform{};
+        neutraliseMeshNode(character);
         character.skins[0].inverseBindMatrices[0][3] += glm::vec4(0.0f, 50.0f, 0.0f, 0.0f);
         const BindPoseCheck result = check(character);
         QVERIFY(!result.agrees);
@@ -90,7 +112,7 @@ private Q_SLOTS:
     void floatNoiseIsNotAFinding()
     {
         Character character = test::evaluationCharacter(1);
-        character.nodes[std::size_t(meshNode(character))].rest = Transform{};
+        neutraliseMeshNode(character);
         // A rest pose a hair off the bind shape: a joint moved by far less than a millionth of the mesh.
         character.nodes[std::size_t(character.skins[0].joints[0])].rest.translation += glm::vec3(1e-9f, 0.0f, 0.0f);
         const BindPoseCheck result = check(character);

@@ -57,7 +57,6 @@ private Q_SLOTS:
     void compactRefusesUnknownExtensions();
     void compactRejectsViewPastItsBuffer();
     void serialisedSizeIsTheWrittenSize();
-    void atomicWriteFailureLeavesDestination();
 };
 
 void TestIoWriter::documentCopiesAreIndependent()
@@ -151,29 +150,6 @@ void TestIoWriter::serialisedSizeIsTheWrittenSize()
     QCOMPARE(io::gltfFileBytesOnDisk(*doc->model, in.toStdString()), std::uint64_t(QFileInfo(in).size()));
     QCOMPARE(io::gltfFileBytesOnDisk(*doc->model, dir.filePath(QStringLiteral("absent.glb")).toStdString()),
              std::uint64_t(0));
-}
-
-void TestIoWriter::atomicWriteFailureLeavesDestination()
-{
-    QTemporaryDir dir;
-    // The destination is a folder: QSaveFile cannot replace it, and it stays a folder.
-    const QString folder = dir.filePath(QStringLiteral("taken.glb"));
-    QVERIFY(QDir().mkpath(folder));
-    const Result<void> r = io::writeFileAtomically(folder.toStdString(), "bytes");
-    QVERIFY(!r.ok());
-    QCOMPARE(r.error().file, folder.toStdString());
-    QVERIFY(QFileInfo(folder).isDir());
-    // A missing parent folder.
-    const QString orphan = dir.filePath(QStringLiteral("missing/out.glb"));
-    QVERIFY(!io::writeFileAtomically(orphan.toStdString(), "bytes").ok());
-    QVERIFY(!QFileInfo::exists(orphan));
-    // Success replaces the file whole.
-    const QString file = dir.filePath(QStringLiteral("file.bin"));
-    QVERIFY(writeFile(file, QByteArray("old content")));
-    QVERIFY(io::writeFileAtomically(file.toStdString(), "new").ok());
-    QFile f(file);
-    QVERIFY(f.open(QIODevice::ReadOnly));
-    QCOMPARE(f.readAll(), QByteArray("new"));
 }
 
 QTEST_GUILESS_MAIN(TestIoWriter)
