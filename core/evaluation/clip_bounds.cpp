@@ -38,10 +38,15 @@ struct ShellStore {
     std::span<const float> all() const { return points; }
 };
 
-using Scratch = std::vector<std::pair<float, std::uint32_t>>;
+constexpr std::size_t kShellBins = 64;
+using Scratch = std::vector<std::uint32_t>; // kShellBins + 1 histogram bins
 
 // Stores the points of `xyz` farthest from `sphere`'s centre (at most store.perFrame) as frame f's shell.
-void collectShell(std::span<const float> xyz, const Sphere& sphere, std::size_t f, ShellStore& store, Scratch& scratch)
+// Two streaming passes and no sort: a histogram of the squared distances (bins linear in d^2 between
+// kShellStart^2 r^2 and r^2) picks the lowest threshold that keeps at most perFrame points, then the points
+// beyond it are copied. Rounding at a bin edge only moves the threshold: whatever it is, every point not
+// stored is within it (rho), which is all the certificate needs.
+void collectShell(std::span<const float> xyz, const Sphere& sphere, std::size_t f, ShellStore& store, Scratch& bins)
 {
     if (sphere.isEmpty()) {
         // No points: nothing to certify (rho = -infinity passes any test).
@@ -51,34 +56,43 @@ void collectShell(std::span<const float> xyz, const Sphere& sphere, std::size_t 
         return;
     }
     const float cx = sphere.center.x, cy = sphere.center.y, cz = sphere.center.z;
-    float threshold = kShellStart * sphere.radius;
-    threshold *= threshold;
-    scratch.clear();
+    const float r2 = sphere.radius * sphere.radius;
+    const float low = kShellStart * kShellStart * r2;
+    const float binWidth = (r2 - low) / float(kShellBins);
+    const float perBin = binWidth > 0.0f ? 1.0f / binWidth : 0.0f;
     const std::size_t n = xyz.size() / 3;
+    std::uint32_t* counts = bins.data();
+    std::fill(counts, counts + kShellBins + 1, 0u);
     for (std::size_t i = 0; i < n; ++i) {
         const float dx = xyz[3 * i] - cx, dy = xyz[3 * i + 1] - cy, dz = xyz[3 * i + 2] - cz;
         const float d2 = dx * dx + dy * dy + dz * dz;
-        if (d2 > threshold)
-            scratch.emplace_back(d2, std::uint32_t(i));
+        if (d2 > low)
+            ++counts[std::min<std::size_t>(kShellBins, std::size_t((d2 - low) * perBin))];
     }
-    const std::size_t keep = store.perFrame;
-    if (scratch.size() > keep) {
-        // The (keep + 1)-th farthest point sets the threshold; only points strictly beyond it are kept.
-        std::nth_element(scratch.begin(), scratch.begin() + std::ptrdiff_t(keep), scratch.end(),
-                         [](const auto& a, const auto& b) { return a.first > b.first; });
-        threshold = scratch[keep].first;
-        scratch.resize(keep);
-    }
-    float* out = store.points.data() + 3 * keep * f;
+    // From the outermost bin inwards, as far as the budget allows.
+    std::size_t kept = 0, bin = kShellBins + 1;
+    while (bin > 0 && kept + counts[bin - 1] <= store.perFrame)
+        kept += counts[--bin];
+    const float threshold = low + float(bin) * binWidth;
+    float* out = store.points.data() + 3 * store.perFrame * f;
     std::uint32_t stored = 0;
-    for (const auto& [d2, i] : scratch) {
-        if (!(d2 > threshold))
-            continue;
-        std::copy_n(xyz.data() + 3 * i, 3, out + 3 * stored);
-        ++stored;
+    bool overflow = false;
+    for (std::size_t i = 0; i < n; ++i) {
+        const float dx = xyz[3 * i] - cx, dy = xyz[3 * i + 1] - cy, dz = xyz[3 * i + 2] - cz;
+        if (dx * dx + dy * dy + dz * dz > threshold) {
+            if (stored == store.perFrame) {
+                overflow = true; // rounding at the bin edge let in more than the bins counted
+                break;
+            }
+            std::copy_n(xyz.data() + 3 * i, 3, out + 3 * stored);
+            ++stored;
+        }
     }
     store.count[f] = stored;
-    store.rho[f] = std::sqrt(double(threshold)) * (1.0 + kDistanceSlack);
+    // A shell that could not hold every point beyond the threshold certifies nothing: the frame is skinned
+    // again at certification (rho = infinity fails every test), so the result stays exact.
+    store.rho[f] =
+        overflow ? std::numeric_limits<double>::infinity() : std::sqrt(double(threshold)) * (1.0 + kDistanceSlack);
     store.center[f] = sphere.center;
 }
 
@@ -146,8 +160,7 @@ ClipBounds computeClipBounds(const CharacterEvaluation& evaluation, const FrameE
     const auto work = [&] {
         FrameEvaluator evaluator(evaluation, frameOptions);
         PosedFrame frame = evaluator.makeFrame();
-        Scratch scratch;
-        scratch.reserve(frame.positions.size() / 3);
+        Scratch scratch(kShellBins + 1);
         for (std::size_t b; (b = nextBlock.fetch_add(1)) < blocks;) {
             evaluator.resetWarmStart();
             for (std::size_t f = b * kBlockFrames; f < std::min(frames, (b + 1) * kBlockFrames); ++f) {
@@ -190,8 +203,7 @@ ClipBounds computeClipBounds(const CharacterEvaluation& evaluation, const FrameE
     // working set so that the certificate's "shell inside the sphere" stays true. A grown sphere may have
     // moved off frames certified before, so the round repeats until nothing changes.
     PosedFrame frame = probe.makeFrame();
-    Scratch scratch;
-    scratch.reserve(frame.positions.size() / 3);
+    Scratch scratch(kShellBins + 1);
     const auto recertify = [&](std::span<const float> xyz, std::size_t f, ShellStore& store, Sphere& sphere,
                                std::vector<float>& points) {
         const std::size_t before = points.size();
