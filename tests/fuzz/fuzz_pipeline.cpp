@@ -3,7 +3,8 @@
 // the optimized export serialised to memory, and that output read back. RigScope refusing its own output
 // is a defect too (the "scenes":[null] class).
 
-#include "core/bounds/skinned_bounds.h"
+#include "core/evaluation/frame_evaluator.h"
+#include "core/io/gltf_writer.h"
 #include "core/io/character_import.h"
 #include "core/mapping/bone_mapping.h"
 #include "core/optimize/keyframe_optimizer.h"
@@ -32,9 +33,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         (void)mapBones(*character, MappingAlgorithm::Meep, 0);
     }
     {
-        SkinnedBoundsEvaluator evaluator(*character);
+        const CharacterEvaluation evaluation(*character);
+        FrameEvaluator evaluator(evaluation);
+        PosedFrame frame = evaluator.makeFrame();
         const Clip* clip = character->clips.empty() ? nullptr : &character->clips[0];
-        (void)evaluator.evaluate(clip, clip ? 0.5f * clip->duration() : 0.0f);
+        (void)evaluator.evaluate(clip, clip ? 0.5f * clip->duration() : 0.0f, frame);
     }
 
     OptimizeOptions options;
@@ -46,7 +49,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     Result<GltfDocument> optimized = buildOptimizedDocument(*document, *character);
     if (!optimized)
         return 0; // an unsupported extension, refused by design
-    Result<std::string> written = serializeGltfDocument(*optimized, true);
+    Result<std::string> written = io::serializeGltfModel(*optimized->model, true, fuzz::inputPath("glb"));
     if (!written)
         fuzz::defect("cannot serialise the optimized document: " + written.error().toString());
     const std::vector<unsigned char> again(written->begin(), written->end());
