@@ -388,9 +388,11 @@ void ViewportWidget::paintGL()
     QElapsedTimer clock;
     clock.start();
     ++m_paints;
-    // glFinish makes the measured time the real drawing time (the driver may otherwise defer it to the swap).
+    // With timing on, glFinish makes the measured time the real drawing time (the driver may otherwise defer
+    // it to the swap); off by default, because waiting for the GPU every frame stalls the GUI thread.
     const auto measure = qScopeGuard([&] {
-        glFinish();
+        if (m_paintTiming)
+            glFinish();
         m_paintNs += clock.nsecsElapsed();
     });
     glClearColor(kBackground.r, kBackground.g, kBackground.b, 1.0f);

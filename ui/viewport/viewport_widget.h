@@ -58,6 +58,8 @@ public:
     // Total time spent in paintGL since the widget was made, in nanoseconds (for the stall measurements:
     // software OpenGL's drawing is the machine's cost, reported apart from ours), and the paints counted.
     qint64 paintNanoseconds() const { return m_paintNs; }
+    // Waits for the GPU at the end of every paint so that paintNanoseconds() is the drawing time (benchmarks).
+    void setPaintTimingEnabled(bool enabled) { m_paintTiming = enabled; }
     int paintCount() const { return m_paints; }
 
     // False until initializeGL ran; the reason when the GL context or a shader failed (shown in the view).
@@ -137,6 +139,7 @@ private:
     std::vector<float> m_tintScratch;
 
     qint64 m_paintNs = 0;
+    bool m_paintTiming = false;
     int m_paints = 0;
     QPoint m_lastMouse;
     QPoint m_pressPosition;

@@ -65,6 +65,7 @@ int main(int argc, char** argv)
     runFor(500);
 
     ui::StallDetector detector;
+    window.viewport()->setPaintTimingEnabled(true);
     detector.setExcludedTime([&] { return window.viewport()->paintNanoseconds(); });
     ui::AnimationController& animation = window.animation();
     const Phase phases[] = {
