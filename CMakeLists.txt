@@ -58,6 +58,7 @@ add_subdirectory(core)
 if(EXISTS ${CMAKE_SOURCE_DIR}/resources/CMakeLists.txt)
   add_subdirectory(resources) # the sample generator (off by default: the .glb is committed)
 endif()
+add_subdirectory(app/common)
 add_subdirectory(app/cli)
 
 if(RIGSCOPE_BUILD_GUI)

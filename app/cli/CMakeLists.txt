@@ -6,6 +6,7 @@ target_link_libraries(rigscope-cli PRIVATE rigscope_core rigscope_warnings Threa
 target_compile_definitions(rigscope-cli PRIVATE
   RIGSCOPE_VERSION="${PROJECT_VERSION}"
   RIGSCOPE_DATA_DIR_FROM_BIN="${RIGSCOPE_DATA_DIR_FROM_BIN}")
+rigscope_use_large_pages(rigscope-cli) # app/common/large_page_allocation.cpp
 set_target_properties(rigscope-cli PROPERTIES AUTOMOC OFF)
 # The build tree finds the sample beside the executable (see core/common/bundled_sample.h).
 configure_file(${RIGSCOPE_SAMPLE_CHARACTER} ${CMAKE_CURRENT_BINARY_DIR}/rigscope_sample.glb COPYONLY)

@@ -6,6 +6,7 @@ target_link_libraries(rigscope PRIVATE rigscope_ui rigscope_warnings)
 target_compile_definitions(rigscope PRIVATE
   RIGSCOPE_VERSION="${PROJECT_VERSION}"
   RIGSCOPE_DATA_DIR_FROM_BIN="${RIGSCOPE_DATA_DIR_FROM_BIN}")
+rigscope_use_large_pages(rigscope) # app/common/large_page_allocation.cpp
 set_target_properties(rigscope PROPERTIES AUTOMOC ON)
 configure_file(${RIGSCOPE_SAMPLE_CHARACTER} ${CMAKE_CURRENT_BINARY_DIR}/rigscope_sample.glb COPYONLY)
 install(TARGETS rigscope RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT gui)

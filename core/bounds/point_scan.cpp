@@ -96,6 +96,26 @@ __attribute__((target("avx2,fma"))) void blockMaximaAvx2(const float* p, std::si
     }
 }
 
+// collectBeyond over whole groups of eight points; returns capacity + 1 on overflow.
+__attribute__((target("avx2,fma"))) std::size_t collectBeyondAvx2(const float* p, std::size_t groups, const float* c,
+                                                                  float threshold, float* out, std::size_t capacity)
+{
+    const __m256 cx = _mm256_set1_ps(c[0]), cy = _mm256_set1_ps(c[1]), cz = _mm256_set1_ps(c[2]);
+    const __m256 t = _mm256_set1_ps(threshold);
+    std::size_t stored = 0;
+    for (std::size_t g = 0; g < groups; ++g) {
+        const float* q = p + 24 * g;
+        // deinterleave8 keeps the points in order, so bit k of the mask is point k of the group.
+        unsigned mask = unsigned(_mm256_movemask_ps(_mm256_cmp_ps(distance2x8(q, cx, cy, cz), t, _CMP_GT_OQ)));
+        for (; mask != 0; mask &= mask - 1) {
+            if (stored == capacity)
+                return capacity + 1;
+            std::copy_n(q + 3 * unsigned(__builtin_ctz(mask)), 3, out + 3 * stored++);
+        }
+    }
+    return stored;
+}
+
 bool hasAvx2()
 {
     static const bool supported = [] {
@@ -214,6 +234,31 @@ std::size_t countOutside(std::span<const float> xyz, const float* lo, const floa
         outside += std::size_t((x < lo[0]) | (x > hi[0]) | (y < lo[1]) | (y > hi[1]) | (z < lo[2]) | (z > hi[2]));
     }
     return outside;
+}
+
+std::size_t collectBeyond(std::span<const float> xyz, const float* cf, float threshold, float* out,
+                          std::size_t capacity)
+{
+    const std::size_t n = xyz.size() / 3;
+    const float* p = xyz.data();
+    std::size_t stored = 0, i = 0;
+#if RIGSCOPE_SCAN_X86
+    if (hasAvx2()) {
+        stored = collectBeyondAvx2(p, n / 8, cf, threshold, out, capacity);
+        if (stored > capacity)
+            return stored;
+        i = n / 8 * 8;
+    }
+#endif
+    for (; i < n; ++i) {
+        const float dx = p[3 * i] - cf[0], dy = p[3 * i + 1] - cf[1], dz = p[3 * i + 2] - cf[2];
+        if (dx * dx + dy * dy + dz * dz > threshold) {
+            if (stored == capacity)
+                return capacity + 1;
+            std::copy_n(p + 3 * i, 3, out + 3 * stored++);
+        }
+    }
+    return stored;
 }
 
 double farthestPoint(std::span<const float> xyz, const ScanCenter& center, std::uint32_t& index)

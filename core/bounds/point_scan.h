@@ -3,7 +3,7 @@
 // exactly (in double), while reading most points only in float. Points are processed in blocks; a block
 // whose largest float squared distance is below a threshold that provably keeps it inside is skipped, the
 // others are measured again in double. With AVX2 (chosen at run time) eight points are deinterleaved and
-// measured per step. Internal to core/bounds.
+// measured per step. Internal to core (the bounds and the clip bounds).
 
 #include <cstddef>
 #include <cstdint>
@@ -35,6 +35,12 @@ double farthestAbove(std::span<const float> xyz, const ScanCenter& center, float
 
 // Points with a coordinate below lo[k] or above hi[k] (an empty box, lo > hi, has every point outside).
 std::size_t countOutside(std::span<const float> xyz, const float* lo, const float* hi);
+
+// Copies to `out` (up to `capacity` points, xyz each) the points whose float squared distance from cf
+// exceeds `threshold`, in input order. Returns how many it copied, or capacity + 1 when more points lie
+// beyond the threshold than fit (then `out` holds the first `capacity` of them).
+std::size_t collectBeyond(std::span<const float> xyz, const float* cf, float threshold, float* out,
+                          std::size_t capacity);
 
 // The exactly farthest point from c (squared distance, -1 for no points).
 double farthestPoint(std::span<const float> xyz, const ScanCenter& center, std::uint32_t& index);

@@ -1,9 +1,12 @@
 #include "core/evaluation/clip_bounds.h"
 
+#include "core/bounds/point_scan.h"
+
 #include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <thread>
 
 namespace rigscope {
@@ -19,10 +22,24 @@ constexpr std::size_t kMinShellPerFrame = 16;
 // millionth keeps "every unstored point is within rho" true in exact arithmetic.
 constexpr double kDistanceSlack = 1e-6;
 
+// A std::vector of floats that resize() leaves uninitialised: the shells are written before they are read,
+// and zeroing megabytes of them first would only cost page faults.
+template <typename T> struct UninitialisedAllocator : std::allocator<T> {
+    template <typename U> struct rebind {
+        using other = UninitialisedAllocator<U>;
+    };
+    template <typename U> void construct(U* p) noexcept { ::new (static_cast<void*>(p)) U; }
+    template <typename U, typename... Args> void construct(U* p, Args&&... args)
+    {
+        ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
+    }
+};
+using PointBuffer = std::vector<float, UninitialisedAllocator<float>>;
+
 // The shells of one point set (the selected meshes, or the whole character) over every frame.
 struct ShellStore {
     std::size_t perFrame = 0;
-    std::vector<float> points;        // frame f's shell at [3 * perFrame * f, ...)
+    PointBuffer points;               // frame f's shell at [3 * perFrame * f, ...) until compactShells()
     std::vector<std::uint32_t> count; // per frame
     std::vector<double> rho;          // per frame: every point not in the shell is within rho of the centre
     std::vector<glm::vec3> center;    // per frame: the frame's own sphere centre
@@ -30,23 +47,29 @@ struct ShellStore {
     void resize(std::size_t frames, std::size_t shell)
     {
         perFrame = shell;
-        points.assign(3 * shell * frames, 0.0f);
+        points.resize(3 * shell * frames); // not zeroed: only the first count[f] points of a frame are read
         count.assign(frames, 0);
         rho.assign(frames, 0.0);
         center.assign(frames, glm::vec3(0.0f));
     }
-    std::span<const float> all() const { return points; }
 };
 
 constexpr std::size_t kShellBins = 64;
 using Scratch = std::vector<std::uint32_t>; // kShellBins + 1 histogram bins
+// Above this many points the histogram is taken over one group of 8 points in every kSampleStride groups.
+constexpr std::size_t kExactHistogramPoints = 16384;
+constexpr std::size_t kSampleStride = 16;
 
-// Stores the points of `xyz` farthest from `sphere`'s centre (at most store.perFrame) as frame f's shell.
-// Two streaming passes and no sort: a histogram of the squared distances (bins linear in d^2 between
-// kShellStart^2 r^2 and r^2) picks the lowest threshold that keeps at most perFrame points, then the points
-// beyond it are copied. Rounding at a bin edge only moves the threshold: whatever it is, every point not
-// stored is within it (rho), which is all the certificate needs.
-void collectShell(std::span<const float> xyz, const Sphere& sphere, std::size_t f, ShellStore& store, Scratch& bins)
+// Writes to `out` the points of `xyz` farthest from `sphere`'s centre (at most store.perFrame) as frame f's
+// shell, and records its size, rho and centre in `store`.
+// A histogram of the squared distances (bins linear in d^2 between kShellStart^2 r^2 and r^2) picks the
+// lowest threshold expected to keep the shell within its budget, then one vectorised pass copies the points
+// beyond it. On large frames the histogram is a 1/16 sample, so the threshold aims at half the budget.
+// Neither the sampling nor rounding at a bin edge can make the result wrong: whatever the threshold, every
+// point not stored is within it (rho), which is all the certificate needs; a shell that overflows
+// certifies nothing, and its frame is skinned again at certification.
+void collectShell(std::span<const float> xyz, const Sphere& sphere, std::size_t f, ShellStore& store, float* out,
+                  Scratch& bins)
 {
     if (sphere.isEmpty()) {
         // No points: nothing to certify (rho = -infinity passes any test).
@@ -55,42 +78,34 @@ void collectShell(std::span<const float> xyz, const Sphere& sphere, std::size_t 
         store.center[f] = sphere.center;
         return;
     }
-    const float cx = sphere.center.x, cy = sphere.center.y, cz = sphere.center.z;
+    const float c[3] = {sphere.center.x, sphere.center.y, sphere.center.z};
     const float r2 = sphere.radius * sphere.radius;
     const float low = kShellStart * kShellStart * r2;
     const float binWidth = (r2 - low) / float(kShellBins);
     const float perBin = binWidth > 0.0f ? 1.0f / binWidth : 0.0f;
     const std::size_t n = xyz.size() / 3;
+    const bool sampled = n > kExactHistogramPoints;
+    const std::size_t groupStep = sampled ? 8 * kSampleStride : 1, groupSize = sampled ? 8 : 1;
     std::uint32_t* counts = bins.data();
     std::fill(counts, counts + kShellBins + 1, 0u);
-    for (std::size_t i = 0; i < n; ++i) {
-        const float dx = xyz[3 * i] - cx, dy = xyz[3 * i + 1] - cy, dz = xyz[3 * i + 2] - cz;
-        const float d2 = dx * dx + dy * dy + dz * dz;
-        if (d2 > low)
-            ++counts[std::min<std::size_t>(kShellBins, std::size_t((d2 - low) * perBin))];
-    }
-    // From the outermost bin inwards, as far as the budget allows.
-    std::size_t kept = 0, bin = kShellBins + 1;
-    while (bin > 0 && kept + counts[bin - 1] <= store.perFrame)
-        kept += counts[--bin];
-    const float threshold = low + float(bin) * binWidth;
-    float* out = store.points.data() + 3 * store.perFrame * f;
-    std::uint32_t stored = 0;
-    bool overflow = false;
-    for (std::size_t i = 0; i < n; ++i) {
-        const float dx = xyz[3 * i] - cx, dy = xyz[3 * i + 1] - cy, dz = xyz[3 * i + 2] - cz;
-        if (dx * dx + dy * dy + dz * dz > threshold) {
-            if (stored == store.perFrame) {
-                overflow = true; // rounding at the bin edge let in more than the bins counted
-                break;
-            }
-            std::copy_n(xyz.data() + 3 * i, 3, out + 3 * stored);
-            ++stored;
+    for (std::size_t first = 0; first < n; first += groupStep) {
+        for (std::size_t i = first; i < std::min(n, first + groupSize); ++i) {
+            const float dx = xyz[3 * i] - c[0], dy = xyz[3 * i + 1] - c[1], dz = xyz[3 * i + 2] - c[2];
+            const float d2 = dx * dx + dy * dy + dz * dz;
+            if (d2 > low)
+                ++counts[std::min<std::size_t>(kShellBins, std::size_t((d2 - low) * perBin))];
         }
     }
-    store.count[f] = stored;
-    // A shell that could not hold every point beyond the threshold certifies nothing: the frame is skinned
-    // again at certification (rho = infinity fails every test), so the result stays exact.
+    // From the outermost bin inwards, as far as the (sampled) budget allows.
+    const std::size_t budget = sampled ? store.perFrame / (2 * kSampleStride) : store.perFrame;
+    std::size_t kept = 0, bin = kShellBins + 1;
+    while (bin > 0 && kept + counts[bin - 1] <= budget)
+        kept += counts[--bin];
+    // Never above r^2: with the outer bins over budget, the shell is the points outside the sphere itself.
+    const float threshold = std::min(low + float(bin) * binWidth, r2);
+    const std::size_t stored = detail::collectBeyond(xyz, c, threshold, out, store.perFrame);
+    const bool overflow = stored > store.perFrame;
+    store.count[f] = std::uint32_t(std::min(stored, store.perFrame));
     store.rho[f] =
         overflow ? std::numeric_limits<double>::infinity() : std::sqrt(double(threshold)) * (1.0 + kDistanceSlack);
     store.center[f] = sphere.center;
@@ -105,7 +120,7 @@ bool certified(const ShellStore& store, std::size_t f, const Sphere& clip)
 }
 
 // Appends to `points` every point of xyz outside `sphere` (in double, from its float centre). True if any.
-bool appendOutside(std::span<const float> xyz, const Sphere& sphere, std::vector<float>& points)
+bool appendOutside(std::span<const float> xyz, const Sphere& sphere, PointBuffer& points)
 {
     const glm::dvec3 c(sphere.center);
     const double r2 = double(sphere.radius) * double(sphere.radius);
@@ -120,14 +135,20 @@ bool appendOutside(std::span<const float> xyz, const Sphere& sphere, std::vector
     return any;
 }
 
-// The packed shells of every frame: the first working set of the clip sphere.
-std::vector<float> packShells(const ShellStore& store)
+// Packs every frame's shell to the front of the store, in frame order: the first working set of the clip
+// sphere, without copying it anywhere else (on 600 frames that is megabytes).
+PointBuffer compactShells(ShellStore& store)
 {
-    std::vector<float> points;
+    std::size_t packed = 0;
     for (std::size_t f = 0; f < store.count.size(); ++f) {
-        const float* begin = store.points.data() + 3 * store.perFrame * f;
-        points.insert(points.end(), begin, begin + 3 * store.count[f]);
+        const std::size_t begin = 3 * store.perFrame * f, size = 3 * std::size_t(store.count[f]);
+        if (begin != packed)
+            std::copy_n(store.points.begin() + std::ptrdiff_t(begin), size,
+                        store.points.begin() + std::ptrdiff_t(packed)); // packed <= begin: a forward move
+        packed += size;
     }
+    PointBuffer points = std::move(store.points);
+    points.resize(packed); // keeps the capacity: shells re-collected later are appended without reallocating
     return points;
 }
 
@@ -168,9 +189,11 @@ ClipBounds computeClipBounds(const CharacterEvaluation& evaluation, const FrameE
                 result.frames[f] = bounds;
                 if (!bounds.finite)
                     continue;
-                collectShell(frame.selectedPositions(), bounds.sphere, f, selected, scratch);
+                collectShell(frame.selectedPositions(), bounds.sphere, f, selected,
+                             selected.points.data() + 3 * selected.perFrame * f, scratch);
                 if (separateCharacter)
-                    collectShell(frame.characterPositions(), bounds.character.sphere, f, character, scratch);
+                    collectShell(frame.characterPositions(), bounds.character.sphere, f, character,
+                                 character.points.data() + 3 * character.perFrame * f, scratch);
             }
         }
     };
@@ -192,8 +215,8 @@ ClipBounds computeClipBounds(const CharacterEvaluation& evaluation, const FrameE
         return result;
     }
 
-    std::vector<float> selectedPoints = packShells(selected);
-    std::vector<float> characterPoints = separateCharacter ? packShells(character) : std::vector<float>{};
+    PointBuffer selectedPoints = compactShells(selected);
+    PointBuffer characterPoints = separateCharacter ? compactShells(character) : PointBuffer{};
     result.sphere = computeMinimalSphere(selectedPoints);
     result.character.sphere = separateCharacter ? computeMinimalSphere(characterPoints) : result.sphere;
 
@@ -205,13 +228,14 @@ ClipBounds computeClipBounds(const CharacterEvaluation& evaluation, const FrameE
     PosedFrame frame = probe.makeFrame();
     Scratch scratch(kShellBins + 1);
     const auto recertify = [&](std::span<const float> xyz, std::size_t f, ShellStore& store, Sphere& sphere,
-                               std::vector<float>& points) {
+                               PointBuffer& points) {
         const std::size_t before = points.size();
         appendOutside(xyz, sphere, points);
-        collectShell(xyz, sphere, f, store, scratch);
-        const float* stored = store.points.data() + 3 * store.perFrame * f;
-        points.insert(points.end(), stored, stored + 3 * store.count[f]);
-        const bool grew = points.size() - before > 3 * store.count[f];
+        const std::size_t outside = points.size() - before;
+        points.resize(points.size() + 3 * store.perFrame); // the new shell is written in place at the end
+        collectShell(xyz, sphere, f, store, points.data() + before + outside, scratch);
+        points.resize(before + outside + 3 * store.count[f]);
+        const bool grew = outside > 0;
         if (grew)
             sphere = computeMinimalSphere(points);
         return grew;

@@ -17,7 +17,9 @@
 
 #include <tiny_gltf.h>
 
+#include <memory>
 #include <new>
+#include <span>
 #include <sstream>
 
 namespace rigscope {
@@ -39,7 +41,14 @@ std::vector<std::string> splitLines(const std::string& text)
     return lines;
 }
 
-Result<std::vector<unsigned char>> readModelFile(const std::string& path, const ReadOptions& options)
+// A file's bytes, left uninitialised before the read: zeroing them first would touch every page twice.
+struct FileBytes {
+    std::unique_ptr<unsigned char[]> data;
+    std::size_t size = 0;
+    std::span<const unsigned char> span() const { return {data.get(), size}; }
+};
+
+Result<FileBytes> readModelFile(const std::string& path, const ReadOptions& options)
 {
     const QFileInfo info(QString::fromStdString(path));
     if (path.find('\0') != std::string::npos)
@@ -59,8 +68,9 @@ Result<std::vector<unsigned char>> readModelFile(const std::string& path, const 
     QFile file(info.filePath());
     if (!file.open(QIODevice::ReadOnly))
         return fileError(path, {}, "cannot open: " + file.errorString().toStdString());
-    std::vector<unsigned char> bytes(std::size_t(info.size()));
-    if (file.read(reinterpret_cast<char*>(bytes.data()), qint64(bytes.size())) != qint64(bytes.size()))
+    FileBytes bytes{std::unique_ptr<unsigned char[]>(new unsigned char[std::size_t(info.size())]),
+                    std::size_t(info.size())};
+    if (file.read(reinterpret_cast<char*>(bytes.data.get()), qint64(bytes.size)) != qint64(bytes.size))
         return fileError(path, {}, "cannot read: " + file.errorString().toStdString());
     return bytes;
 }
@@ -80,7 +90,7 @@ bool startsLikeJson(const unsigned char* data, std::size_t size)
     return false;
 }
 
-Result<GltfDocument> parse(const std::string& path, const std::vector<unsigned char>& bytes, const ReadOptions& options)
+Result<GltfDocument> parse(const std::string& path, std::span<const unsigned char> bytes, const ReadOptions& options)
 {
     const bool binary = io::hasGlbMagic(bytes.data(), bytes.size());
     std::string_view json;
@@ -155,10 +165,10 @@ Result<GltfDocument> parse(const std::string& path, const std::vector<unsigned c
 Result<GltfDocument> readGltfDocument(const std::string& path, const ReadOptions& options)
 {
     try {
-        Result<std::vector<unsigned char>> bytes = readModelFile(path, options);
+        Result<FileBytes> bytes = readModelFile(path, options);
         if (!bytes)
             return bytes.error();
-        return parse(path, *bytes, options);
+        return parse(path, bytes->span(), options);
     } catch (const std::bad_alloc&) {
         return fileError(path, {}, "out of memory");
     } catch (const std::exception& e) {

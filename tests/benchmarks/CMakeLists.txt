@@ -7,6 +7,7 @@ function(rigscope_add_benchmark)
   target_compile_definitions(${B_NAME} PRIVATE RIGSCOPE_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
                              RIGSCOPE_SAMPLE="${RIGSCOPE_SAMPLE_CHARACTER}")
   set_target_properties(${B_NAME} PROPERTIES AUTOMOC OFF)
+  rigscope_use_large_pages(${B_NAME}) # measure what the executables run
 endfunction()
 
 foreach(dir mapping skinning bounds optimize io tools gui)

@@ -4,3 +4,4 @@ set_target_properties(rigscope_sphere_checks PROPERTIES AUTOMOC OFF)
 
 rigscope_add_test(NAME test_bounds_sphere SOURCES test_bounding_sphere.cpp LIBS rigscope_sphere_checks)
 rigscope_add_test(NAME test_bounds_aabb SOURCES test_aabb.cpp)
+rigscope_add_test(NAME test_bounds_point_scan SOURCES test_point_scan.cpp)

@@ -4,12 +4,12 @@
 
 namespace rigscope::test {
 
-Character evaluationCharacter(int meshes, std::uint32_t seed)
+Character evaluationCharacter(int meshes, std::uint32_t seed, int vertices)
 {
     RandomRigOptions options;
     options.seed = seed;
     options.meshCount = meshes;
-    options.vertexCount = 700;
+    options.vertexCount = vertices;
     options.jointCount = 12;
     return makeRandomCharacter(options);
 }

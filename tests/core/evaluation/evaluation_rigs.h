@@ -8,8 +8,8 @@
 
 namespace rigscope::test {
 
-// A random rig of `meshes` skinned meshes of 700 vertices each (12 joints, one clip).
-Character evaluationCharacter(int meshes, std::uint32_t seed = 5);
+// A random rig of `meshes` skinned meshes of `vertices` vertices each (12 joints, one clip).
+Character evaluationCharacter(int meshes, std::uint32_t seed = 5, int vertices = 700);
 
 // Adds an unskinned box of 8 corners (half-size `half`, offset `offset` in the node's space) on a new node
 // under `parent` (-1: a scene root, carried by no joint). Returns the new node's index.

@@ -64,11 +64,16 @@ private Q_SLOTS:
         QTest::addColumn<int>("seed");
         QTest::addColumn<int>("samples");
         QTest::addColumn<bool>("rigid");
-        QTest::newRow("1 mesh, 25 frames") << 1 << 8 << 25 << false;
-        QTest::newRow("2 meshes, 60 frames") << 2 << 9 << 60 << false;
-        QTest::newRow("with a carried rigid box") << 2 << 10 << 40 << true;
-        QTest::newRow("3 frames") << 1 << 12 << 3 << true;
-        QTest::newRow("one frame") << 1 << 13 << 1 << false;
+        QTest::addColumn<int>("vertices");
+        QTest::newRow("1 mesh, 25 frames") << 1 << 8 << 25 << false << 700;
+        QTest::newRow("2 meshes, 60 frames") << 2 << 9 << 60 << false << 700;
+        QTest::newRow("with a carried rigid box") << 2 << 10 << 40 << true << 700;
+        QTest::newRow("3 frames") << 1 << 12 << 3 << true << 700;
+        QTest::newRow("one frame") << 1 << 13 << 1 << false << 700;
+        // Above 16,384 points a frame's shell threshold comes from a sampled histogram.
+        QTest::newRow("sampled shells, 2 x 20,001 vertices") << 2 << 14 << 30 << true << 20001;
+        // 2,500 frames leave 1,600 shell points per frame.
+        QTest::newRow("2,500 frames") << 1 << 15 << 2500 << false << 700;
     }
     void exactAgainstBruteForce()
     {
@@ -76,7 +81,8 @@ private Q_SLOTS:
         QFETCH(int, seed);
         QFETCH(int, samples);
         QFETCH(bool, rigid);
-        Character character = test::evaluationCharacter(meshes, std::uint32_t(seed));
+        QFETCH(int, vertices);
+        Character character = test::evaluationCharacter(meshes, std::uint32_t(seed), vertices);
         if (rigid)
             test::addRigidBox(character, character.skins[0].joints[3], glm::vec3(0.0f, 0.0f, 30.0f), 2.0f);
         const CharacterEvaluation evaluation(character);
