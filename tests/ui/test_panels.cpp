@@ -68,6 +68,12 @@ void TestPanels::algorithmComboRemaps()
     const int meep = box->findData(int(MappingAlgorithm::Meep));
     box->setCurrentIndex(meep);
     Q_EMIT box->activated(meep);
+    // The mapper runs on a worker: nothing changes until its result arrives, and the box waits for it.
+    QVERIFY(panel.isRemapping());
+    QVERIFY(!box->isEnabled());
+    QCOMPARE(doc.undoStack()->count(), 0);
+    QTRY_VERIFY(!panel.isRemapping());
+    QVERIFY(box->isEnabled());
     QCOMPARE(doc.undoStack()->count(), 1);
     QCOMPARE(doc.mapping().algorithm, MappingAlgorithm::Meep);
     // Undo puts the combo back.
@@ -76,7 +82,15 @@ void TestPanels::algorithmComboRemaps()
     QCOMPARE(box->currentData().toInt(), int(MappingAlgorithm::Smart));
     // Choosing the current algorithm is not an edit.
     Q_EMIT box->activated(box->currentIndex());
+    QVERIFY(!panel.isRemapping());
     QCOMPARE(doc.undoStack()->index(), 0);
+    // A result that arrives after another character replaced the mapped one is dropped.
+    box->setCurrentIndex(meep);
+    Q_EMIT box->activated(meep);
+    doc.setCharacter(test::makeUiTestRig(), QStringLiteral("other.glb"));
+    QTRY_VERIFY(!panel.isRemapping());
+    QCOMPARE(doc.undoStack()->count(), 0);
+    QCOMPARE(doc.mapping().algorithm, MappingAlgorithm::Smart);
 }
 
 void TestPanels::controllerPlaysAClip()

@@ -7,9 +7,14 @@
 namespace rigscope::ui {
 
 RemapBones::RemapBones(CharacterDocument& document, MappingAlgorithm algorithm, QUndoCommand* parent)
+    : RemapBones(document, algorithm, mapBones(document.character(), algorithm, document.mapping().skin), parent)
+{
+}
+
+RemapBones::RemapBones(CharacterDocument& document, MappingAlgorithm algorithm, BoneMapping fresh, QUndoCommand* parent)
     : QUndoCommand(parent), m_document(document), m_before(document.mapping())
 {
-    m_after = keepHandEdits(m_before, mapBones(document.character(), algorithm, m_before.skin));
+    m_after = keepHandEdits(m_before, std::move(fresh));
     setText(QCoreApplication::translate("RemapBones", "Re-map bones (%1)").arg(QLatin1String(toString(algorithm))));
 }
 

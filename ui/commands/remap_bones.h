@@ -14,8 +14,12 @@ class CharacterDocument;
 
 class RemapBones final : public QUndoCommand {
 public:
-    // Runs the mapper now; `document` must outlive the command.
+    // Runs the mapper now, on the calling thread (tests, small rigs); `document` must outlive the command.
     RemapBones(CharacterDocument& document, MappingAlgorithm algorithm, QUndoCommand* parent = nullptr);
+    // Takes `fresh`, the mapper's result computed elsewhere (the panel runs it on a worker thread) for the
+    // document's current character; hand edits are merged in against the mapping as it is now.
+    RemapBones(CharacterDocument& document, MappingAlgorithm algorithm, BoneMapping fresh,
+               QUndoCommand* parent = nullptr);
 
     void redo() override;
     void undo() override;

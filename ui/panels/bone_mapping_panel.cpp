@@ -13,6 +13,8 @@
 #include "ui/widgets/body_diagram.h"
 
 #include <QAction>
+#include <QFutureWatcher>
+#include <QtConcurrent/QtConcurrentRun>
 #include <QCheckBox>
 #include <QComboBox>
 #include <QHBoxLayout>
@@ -140,7 +142,7 @@ BoneMappingPanel::BoneMappingPanel(CharacterDocument& document, QWidget* parent)
         const auto algorithm = static_cast<MappingAlgorithm>(m_algorithm->currentData().toInt());
         if (!m_document.hasCharacter() || algorithm == m_document.mapping().algorithm)
             return;
-        m_document.undoStack()->push(new RemapBones(m_document, algorithm));
+        remapInBackground(algorithm);
     });
     connect(m_mirror, &QPushButton::clicked, this, &BoneMappingPanel::mirrorMapping);
     connect(m_filterText, &QLineEdit::textChanged, this, [this](const QString& text) {
@@ -205,6 +207,28 @@ void BoneMappingPanel::clearJointType(int joint)
     if (!now.type && now.setByHand)
         return;
     m_document.undoStack()->push(new AssignBoneType(m_document, joint, std::nullopt));
+}
+
+void BoneMappingPanel::remapInBackground(MappingAlgorithm algorithm)
+{
+    if (!m_document.hasCharacter() || m_remapping)
+        return;
+    // The worker holds the opened character by shared pointer: it stays alive even if another file
+    // replaces it meanwhile, and the pointer tells the result's character apart from the current one.
+    const OpenedCharacterPtr opened = m_document.opened();
+    const int skin = m_document.mapping().skin;
+    m_remapping = true;
+    m_algorithm->setEnabled(false);
+    auto* watcher = new QFutureWatcher<BoneMapping>(this);
+    connect(watcher, &QFutureWatcher<BoneMapping>::finished, this, [this, watcher, opened, algorithm] {
+        watcher->deleteLater();
+        m_remapping = false;
+        if (m_document.opened() == opened)
+            m_document.undoStack()->push(new RemapBones(m_document, algorithm, watcher->result()));
+        syncFromDocument(); // the box shows the algorithm of the mapping in force
+    });
+    watcher->setFuture(
+        QtConcurrent::run([opened, algorithm, skin] { return mapBones(opened->character, algorithm, skin); }));
 }
 
 void BoneMappingPanel::mirrorMapping()

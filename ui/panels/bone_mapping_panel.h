@@ -7,6 +7,8 @@
 // context menu per bone (Revert to Auto, Clear Type); the findings as they stand after every edit, and the
 // body diagram. Its selection is the document's selected joint, both ways.
 
+#include "core/mapping/bone_mapping.h"
+
 #include <QWidget>
 
 class QAction;
@@ -56,6 +58,10 @@ public:
     void clearJointType(int joint);
     // Swaps left and right types over the whole mapping (MirrorBoneMapping).
     void mirrorMapping();
+    // Maps the skin again with `algorithm` on a worker thread, then pushes RemapBones with the result. The
+    // algorithm box is disabled meanwhile; a result for a character that was replaced is dropped.
+    void remapInBackground(MappingAlgorithm algorithm);
+    bool isRemapping() const { return m_remapping; }
 
 private:
     void syncFromDocument();
@@ -81,6 +87,7 @@ private:
     BodyDiagram* m_body;
     QHBoxLayout* m_buttons;
     bool m_followingDocument = false; // the tree follows the document's selection: do not echo it back
+    bool m_remapping = false;
 };
 
 } // namespace rigscope::ui
