@@ -1,7 +1,8 @@
 // How long the GUI thread stops answering while an artist works: drives a real MainWindow through
 // opening a file, playing, scrubbing, switching clips and switching the reduction mode, with a 4 ms
-// heartbeat timer (ui/diagnostics/stall_detector.h) measuring the longest gap. Time spent painting the
-// viewport (software OpenGL under xvfb: the machine's cost, not ours) is excluded and reported apart.
+// heartbeat timer (ui/diagnostics/stall_detector.h) measuring the longest gap. Time spent painting (the
+// widgets and the viewport, which under xvfb is software OpenGL: the machine's cost, not ours) is excluded
+// and reported apart, with the viewport's own GL drawing (paintGL up to glFinish) in its own column.
 //
 //   xvfb-run -a -s "-screen 0 1600x1000x24" bench_gui_stalls FILE.glb
 // (make a 446k-vertex FILE with tests/benchmarks/tools/make_big_character)
@@ -38,6 +39,53 @@ void runFor(int milliseconds, const std::function<void(int)>& step = {})
     }
 }
 
+// Painting of every kind, timed where Qt delivers it: the window's backing-store flush (UpdateRequest, which
+// paints the widgets and composites the viewport's framebuffer into the window) and any paint event sent
+// outside one. Nested deliveries count once. Under software OpenGL this is the machine's drawing cost.
+class PaintTimingApplication final : public QApplication {
+public:
+    using QApplication::QApplication;
+    bool notify(QObject* receiver, QEvent* event) override
+    {
+        if (m_depth > 0)
+            return QApplication::notify(receiver, event);
+        const bool paint = event->type() == QEvent::UpdateRequest || event->type() == QEvent::Paint;
+        // Read before delivery: a DeferredDelete event destroys its receiver.
+        const char* className = receiver->metaObject()->className();
+        const int type = int(event->type());
+        ++m_depth;
+        QElapsedTimer clock;
+        clock.start();
+        const bool handled = QApplication::notify(receiver, event);
+        const qint64 ns = clock.nsecsElapsed();
+        --m_depth;
+        if (paint) {
+            m_paintNs += ns;
+        } else if (ns > m_longestNs) {
+            // The longest other event says where a stall comes from: its type and its receiver's class.
+            m_longestNs = ns;
+            m_longest = QStringLiteral("%1 to %2").arg(type).arg(QLatin1String(className));
+        }
+        return handled;
+    }
+    qint64 paintNanoseconds() const { return m_paintNs; }
+    // The longest event delivery other than painting since the last call, as "ms (event type to class)".
+    QString takeLongestEvent()
+    {
+        const QString text =
+            QStringLiteral("%1 ms (event %2)").arg(double(m_longestNs) / 1e6, 0, 'f', 1).arg(m_longest);
+        m_longestNs = 0;
+        m_longest.clear();
+        return text;
+    }
+
+private:
+    int m_depth = 0;
+    qint64 m_paintNs = 0;
+    qint64 m_longestNs = 0;
+    QString m_longest;
+};
+
 struct Phase {
     const char* name;
     std::function<void()> run;
@@ -52,7 +100,7 @@ int main(int argc, char** argv)
     format.setProfile(QSurfaceFormat::CoreProfile);
     format.setDepthBufferSize(24);
     QSurfaceFormat::setDefaultFormat(format);
-    QApplication app(argc, argv);
+    PaintTimingApplication app(argc, argv);
     QCoreApplication::setOrganizationName(QStringLiteral("RigScopeBenchmarks"));
     if (argc != 2) {
         std::fputs("usage: bench_gui_stalls FILE.glb\n", stderr);
@@ -66,7 +114,7 @@ int main(int argc, char** argv)
 
     ui::StallDetector detector;
     window.viewport()->setPaintTimingEnabled(true);
-    detector.setExcludedTime([&] { return window.viewport()->paintNanoseconds(); });
+    detector.setExcludedTime([&] { return app.paintNanoseconds(); });
     ui::AnimationController& animation = window.animation();
     const Phase phases[] = {
         {"open",
@@ -105,16 +153,20 @@ int main(int argc, char** argv)
                  }
          }},
     };
-    std::printf("%-16s %14s %14s %12s %12s %8s\n", "phase", "stall ms", "raw gap ms", "paint ms", "max paint",
-                "paints");
+    std::printf("%-16s %10s %11s %10s %10s %10s %7s\n", "phase", "stall ms", "raw gap ms", "paint ms", "max paint",
+                "GL ms", "paints");
+    app.takeLongestEvent();
     for (const Phase& phase : phases) {
         const int paintsBefore = window.viewport()->paintCount();
+        const qint64 glBefore = window.viewport()->paintNanoseconds();
         detector.start();
         phase.run();
         detector.stop();
         const ui::StallReport& r = detector.report();
-        std::printf("%-16s %14.1f %14.1f %12.1f %12.1f %8d\n", phase.name, r.longestStallMs, r.longestRawGapMs,
-                    r.excludedMs, r.longestExcludedMs, window.viewport()->paintCount() - paintsBefore);
+        std::printf("%-16s %10.1f %11.1f %10.1f %10.1f %10.1f %7d\n", phase.name, r.longestStallMs, r.longestRawGapMs,
+                    r.excludedMs, r.longestExcludedMs, double(window.viewport()->paintNanoseconds() - glBefore) / 1e6,
+                    window.viewport()->paintCount() - paintsBefore);
+        std::printf("    longest other event: %s\n", qPrintable(app.takeLongestEvent()));
     }
     return 0;
 }
