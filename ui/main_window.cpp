@@ -88,9 +88,11 @@ MainWindow::MainWindow(std::unique_ptr<UserInteraction> interaction, QWidget* pa
     connect(m_cancelOpen, &QToolButton::clicked, this, &MainWindow::cancelOpening);
     connect(m_loader, &DocumentLoader::progress, this,
             [this](const QString& path, int stage, int stages, const QString& what) {
-                m_openProgress->setRange(0, stages);
-                m_openProgress->setValue(stage - 1);
-                m_statusLabel->setText(tr("Opening %1: %2…").arg(QFileInfo(path).fileName(), what));
+                // The bar stays in its busy mode and the stage is written out: QProgressBar::setValue repaints
+                // synchronously, which with the viewport in the window cost 75-400 ms of the GUI thread per
+                // stage under software OpenGL (measured with tests/benchmarks/gui/bench_gui_stalls).
+                m_statusLabel->setText(
+                    tr("Opening %1: %2 (step %3 of %4)…").arg(QFileInfo(path).fileName(), what).arg(stage).arg(stages));
             });
     const auto idle = [this] {
         m_openProgress->setVisible(false);
@@ -175,6 +177,8 @@ void MainWindow::createActions()
     });
     open->setShortcut(QKeySequence::Open);
     m_recentMenu = file->addMenu(tr("Open &Recent"));
+    m_settingsWriter.setMaxThreadCount(1);
+    m_recentFiles = QSettings().value(QLatin1String(kRecentFilesKey)).toStringList();
     connect(m_recentMenu, &QMenu::aboutToShow, this, &MainWindow::rebuildRecentMenu);
     rebuildRecentMenu();
     file->addSeparator();
@@ -270,7 +274,7 @@ bool MainWindow::openFile(const QString& path)
     if (!confirmDropEdits())
         return false;
     m_statusLabel->setText(tr("Opening %1…").arg(QFileInfo(path).fileName()));
-    m_openProgress->setRange(0, 0); // busy until the first stage reports
+    m_openProgress->setRange(0, 0); // busy until the file is open (the status text names the stage)
     m_openProgress->setVisible(true);
     m_cancelOpen->setVisible(true);
     m_loader->open(path);
@@ -451,27 +455,40 @@ void MainWindow::dropEvent(QDropEvent* event)
 void MainWindow::rebuildRecentMenu()
 {
     m_recentMenu->clear();
-    const QStringList files = QSettings().value(QLatin1String(kRecentFilesKey)).toStringList();
-    for (const QString& path : files) {
+    for (const QString& path : m_recentFiles) {
         QAction* action = m_recentMenu->addAction(QFileInfo(path).fileName(), this, [this, path] { openFile(path); });
         action->setToolTip(path);
         action->setStatusTip(path);
     }
     m_recentMenu->addSeparator();
-    QAction* clear =
-        m_recentMenu->addAction(tr("Clear List"), this, [] { QSettings().remove(QLatin1String(kRecentFilesKey)); });
-    clear->setEnabled(!files.isEmpty());
+    QAction* clear = m_recentMenu->addAction(tr("Clear List"), this, [this] {
+        m_recentFiles.clear();
+        writeRecentFiles(m_recentFiles);
+    });
+    clear->setEnabled(!m_recentFiles.isEmpty());
 }
 
 void MainWindow::addRecentFile(const QString& path)
 {
-    QSettings settings;
-    QStringList files = settings.value(QLatin1String(kRecentFilesKey)).toStringList();
-    files.removeAll(path);
-    files.prepend(path);
-    while (files.size() > kMaxRecentFiles)
-        files.removeLast();
-    settings.setValue(QLatin1String(kRecentFilesKey), files);
+    m_recentFiles.removeAll(path);
+    m_recentFiles.prepend(path);
+    while (m_recentFiles.size() > kMaxRecentFiles)
+        m_recentFiles.removeLast();
+    writeRecentFiles(m_recentFiles);
+}
+
+void MainWindow::writeRecentFiles(const QStringList& files)
+{
+    // A QSettings object writes its file (and fsyncs it) when destroyed: 13-150 ms on a busy disk, measured
+    // on the GUI thread at every open. One writer thread keeps the writes in order; the pool's destructor
+    // waits for the last one, so nothing is lost at exit.
+    m_settingsWriter.start([files] {
+        QSettings settings;
+        if (files.isEmpty())
+            settings.remove(QLatin1String(kRecentFilesKey));
+        else
+            settings.setValue(QLatin1String(kRecentFilesKey), files);
+    });
 }
 
 void MainWindow::updateTitle()

@@ -17,6 +17,8 @@
 #include "ui/document/user_interaction.h"
 
 #include <QMainWindow>
+#include <QStringList>
+#include <QThreadPool>
 
 #include <memory>
 
@@ -85,6 +87,7 @@ private:
     void createDocks();
     void rebuildRecentMenu();
     void addRecentFile(const QString& path);
+    void writeRecentFiles(const QStringList& files);
     void updateTitle();
     void showAbout();
     void restoreLayout();
@@ -105,6 +108,8 @@ private:
     DocumentLoader* m_loader = nullptr;
     QProgressBar* m_openProgress = nullptr;
     QToolButton* m_cancelOpen = nullptr;
+    QStringList m_recentFiles;    // the Open Recent list; QSettings holds its saved copy
+    QThreadPool m_settingsWriter; // saves it in order, off the GUI thread (a QSettings sync is an fsync)
 };
 
 } // namespace rigscope::ui

@@ -258,15 +258,30 @@ void TestDocument::closeIsGuarded()
 
 void TestDocument::recentFilesRemembered()
 {
-    MainWindow window(std::make_unique<test::FakeUserInteraction>());
-    QVERIFY(window.openFileAndWait(m_tiny));
-    const QStringList recent = QSettings().value(QStringLiteral("recentFiles")).toStringList();
-    QCOMPARE(recent.size(), 1);
-    QCOMPARE(QFileInfo(recent[0]).fileName(), QStringLiteral("tiny.gltf"));
-    // Opening it again does not duplicate it; a failed open is not remembered.
-    QVERIFY(window.openFileAndWait(m_tiny));
-    QVERIFY(!window.openFileAndWait(m_dir.filePath(QStringLiteral("missing.glb"))));
+    {
+        MainWindow window(std::make_unique<test::FakeUserInteraction>());
+        QVERIFY(window.openFileAndWait(m_tiny));
+        // Saved by a writer thread, off the GUI thread.
+        QTRY_COMPARE(QSettings().value(QStringLiteral("recentFiles")).toStringList().size(), 1);
+        const QStringList recent = QSettings().value(QStringLiteral("recentFiles")).toStringList();
+        QCOMPARE(QFileInfo(recent[0]).fileName(), QStringLiteral("tiny.gltf"));
+        // Opening it again does not duplicate it; a failed open is not remembered.
+        QVERIFY(window.openFileAndWait(m_tiny));
+        QVERIFY(!window.openFileAndWait(m_dir.filePath(QStringLiteral("missing.glb"))));
+    }
+    // The window waits for its last write when it closes: the saved list is final.
     QCOMPARE(QSettings().value(QStringLiteral("recentFiles")).toStringList().size(), 1);
+    // A new window starts from the saved list: opening another file puts it in front of the first.
+    const QString second = m_dir.filePath(QStringLiteral("second.gltf"));
+    QVERIFY(test::writeFile(second, kTinyGltf));
+    {
+        MainWindow next(std::make_unique<test::FakeUserInteraction>());
+        QVERIFY(next.openFileAndWait(second));
+    }
+    const QStringList both = QSettings().value(QStringLiteral("recentFiles")).toStringList();
+    QCOMPARE(both.size(), 2);
+    QCOMPARE(QFileInfo(both[0]).fileName(), QStringLiteral("second.gltf"));
+    QCOMPARE(QFileInfo(both[1]).fileName(), QStringLiteral("tiny.gltf"));
 }
 
 void TestDocument::malformedProfileIsReported()

@@ -40,30 +40,33 @@ void runFor(int milliseconds, const std::function<void(int)>& step = {})
 }
 
 // Painting of every kind, timed where Qt delivers it: the window's backing-store flush (UpdateRequest, which
-// paints the widgets and composites the viewport's framebuffer into the window) and any paint event sent
-// outside one. Nested deliveries count once. Under software OpenGL this is the machine's drawing cost.
+// paints the widgets and composites the viewport's framebuffer into the window) and paint events, also when
+// sent synchronously inside another event (QWidget::repaint). Nested paints count once. Under software
+// OpenGL this is the machine's drawing cost. The longest other event (its paint time taken out) names where
+// a stall comes from: its type and its receiver's class.
 class PaintTimingApplication final : public QApplication {
 public:
     using QApplication::QApplication;
     bool notify(QObject* receiver, QEvent* event) override
     {
-        if (m_depth > 0)
-            return QApplication::notify(receiver, event);
         const bool paint = event->type() == QEvent::UpdateRequest || event->type() == QEvent::Paint;
+        if (paint ? m_paintDepth > 0 : m_depth > 0 || m_paintDepth > 0)
+            return QApplication::notify(receiver, event);
         // Read before delivery: a DeferredDelete event destroys its receiver.
         const char* className = receiver->metaObject()->className();
         const int type = int(event->type());
-        ++m_depth;
+        int& depth = paint ? m_paintDepth : m_depth;
+        const qint64 paintBefore = m_paintNs;
+        ++depth;
         QElapsedTimer clock;
         clock.start();
         const bool handled = QApplication::notify(receiver, event);
         const qint64 ns = clock.nsecsElapsed();
-        --m_depth;
+        --depth;
         if (paint) {
             m_paintNs += ns;
-        } else if (ns > m_longestNs) {
-            // The longest other event says where a stall comes from: its type and its receiver's class.
-            m_longestNs = ns;
+        } else if (ns - (m_paintNs - paintBefore) > m_longestNs) {
+            m_longestNs = ns - (m_paintNs - paintBefore);
             m_longest = QStringLiteral("%1 to %2").arg(type).arg(QLatin1String(className));
         }
         return handled;
@@ -81,6 +84,7 @@ public:
 
 private:
     int m_depth = 0;
+    int m_paintDepth = 0;
     qint64 m_paintNs = 0;
     qint64 m_longestNs = 0;
     QString m_longest;
