@@ -106,9 +106,42 @@ SkeletonStructure analyseStructure(const SkeletonView& view)
                 std::max(s.fullReach[j], s.fullReach[c] + glm::length(view.restWorld[c] - view.restWorld[j]));
         }
     }
+    // Helper layers that mirror the deform chain (Rigify's ORG-/MCH- bones, constraint and IK copies such as
+    // knee.copy.L) stand on the same joints as the deform bones but carry no weights. A copy is not assigned when
+    // a weighted bone stands at its place as its child (the deform bone hangs from its mirror) or as its sibling (the
+    // copy chain runs beside the deform chain): without names the copy chain, which may hold more bones, would
+    // otherwise be taken for the limb. Rigs without weights cannot tell them apart and keep every bone.
+    glm::vec3 low(0.0f);
+    glm::vec3 high(0.0f);
+    for (std::size_t i = 0; i < s.order.size(); ++i) {
+        const glm::vec3& p = view.restWorld[static_cast<std::size_t>(s.order[i])];
+        low = i == 0 ? p : glm::min(low, p);
+        high = i == 0 ? p : glm::max(high, p);
+    }
+    const float coincident = 0.005f * glm::length(high - low);
+    std::vector<std::uint8_t> mirror(n, 0);
+    if (view.hasWeights) {
+        auto deformsHere = [&](int other, std::size_t j) {
+            const auto o = static_cast<std::size_t>(other);
+            return o != j && view.weighted[o] && !s.evidence[o].helper &&
+                   glm::length(view.restWorld[o] - view.restWorld[j]) <= coincident;
+        };
+        for (int joint : s.order) {
+            const auto j = static_cast<std::size_t>(joint);
+            if (view.weighted[j])
+                continue;
+            const int p = view.parent[j];
+            const auto here = [&](int c) { return deformsHere(c, j); };
+            mirror[j] = std::any_of(s.children[j].begin(), s.children[j].end(), here) ||
+                        (p >= 0 && std::any_of(s.children[static_cast<std::size_t>(p)].begin(),
+                                               s.children[static_cast<std::size_t>(p)].end(), here));
+        }
+    }
+
+    // Eligible: reached, not a helper by name, not a mirror, and weighted or above a weighted bone.
     s.eligible.assign(n, 0);
     for (std::size_t j = 0; j < n; ++j)
-        s.eligible[j] = reached[j] && weightedBelow[j] && !s.evidence[j].helper;
+        s.eligible[j] = reached[j] && weightedBelow[j] && !s.evidence[j].helper && !mirror[j];
 
     s.parent.assign(n, -1);
     s.reduced.assign(n, {});
@@ -121,23 +154,33 @@ SkeletonStructure analyseStructure(const SkeletonView& view)
         while (up >= 0 && !s.eligible[static_cast<std::size_t>(up)])
             up = view.parent[static_cast<std::size_t>(up)];
         s.parent[u] = up;
-        if (up >= 0) {
+        if (up >= 0)
             s.reduced[static_cast<std::size_t>(up)].push_back(j);
-            s.depth[u] = s.depth[static_cast<std::size_t>(up)] + 1;
+    }
+    // Depths and subtree measures in the reduced tree's own breadth-first order.
+    std::vector<int> reducedOrder;
+    for (int j : s.order) {
+        if (s.eligible[static_cast<std::size_t>(j)] && s.parent[static_cast<std::size_t>(j)] < 0)
+            reducedOrder.push_back(j);
+    }
+    for (std::size_t i = 0; i < reducedOrder.size(); ++i) {
+        const int j = reducedOrder[i];
+        for (int child : s.reduced[static_cast<std::size_t>(j)]) {
+            s.depth[static_cast<std::size_t>(child)] = s.depth[static_cast<std::size_t>(j)] + 1;
+            reducedOrder.push_back(child);
         }
     }
 
     s.size.assign(n, 0);
     s.reach.assign(n, 0.0f);
     s.extreme.resize(n);
-    glm::vec3 low(0.0f);
-    glm::vec3 high(0.0f);
+    for (std::size_t j = 0; j < n; ++j)
+        s.extreme[j] = static_cast<int>(j);
+    low = glm::vec3(0.0f);
+    high = glm::vec3(0.0f);
     bool any = false;
-    for (auto it = s.order.rbegin(); it != s.order.rend(); ++it) {
+    for (auto it = reducedOrder.rbegin(); it != reducedOrder.rend(); ++it) {
         const auto j = static_cast<std::size_t>(*it);
-        s.extreme[j] = *it;
-        if (!s.eligible[j])
-            continue;
         s.size[j] += 1;
         for (int child : s.reduced[j]) {
             const auto c = static_cast<std::size_t>(child);

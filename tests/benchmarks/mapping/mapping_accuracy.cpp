@@ -30,6 +30,8 @@ int main(int argc, char** argv)
         }
     }
     MappingScore smartNamed, smartAnon, meepNamed, meepAnon, tier2Named, tier2Anon;
+    // The held-out rigs (`heldout yes`) again on their own: conventions written after the mapper was tuned.
+    MappingScore heldSmartNamed, heldSmartAnon, heldMeepNamed, heldMeepAnon, heldTier2Named, heldTier2Anon;
     std::printf("%-34s %6s %9s %9s %9s %9s %9s %9s\n", "rig", "bones", "smart P", "smart R", "meep P", "meep R",
                 "tier2 P", "tier2 R");
     int failures = 0;
@@ -52,6 +54,11 @@ int main(int argc, char** argv)
             (rig.anonymous ? tier2Anon : tier2Named) += t;
             (rig.anonymous ? smartAnon : smartNamed) += s;
             (rig.anonymous ? meepAnon : meepNamed) += m;
+            if (rig.heldOut) {
+                (rig.anonymous ? heldTier2Anon : heldTier2Named) += t;
+                (rig.anonymous ? heldSmartAnon : heldSmartNamed) += s;
+                (rig.anonymous ? heldMeepAnon : heldMeepNamed) += m;
+            }
             if (rig.anonymous && variantCount > 2 && !showErrors)
                 continue; // many variants: totals only
             std::printf("%-34s %6zu %9.3f %9.3f %9.3f %9.3f %9.3f %9.3f\n", rig.key.c_str(), rig.truth.size(),
@@ -75,5 +82,11 @@ int main(int argc, char** argv)
                 tier2Named.recall());
     std::printf("%-34s %9.3f %9.3f %9.3f %9.3f %9.3f %9.3f\n", "anonymous rigs", smartAnon.precision(),
                 smartAnon.recall(), meepAnon.precision(), meepAnon.recall(), tier2Anon.precision(), tier2Anon.recall());
+    std::printf("%-34s %9.3f %9.3f %9.3f %9.3f %9.3f %9.3f\n", "held-out rigs, named", heldSmartNamed.precision(),
+                heldSmartNamed.recall(), heldMeepNamed.precision(), heldMeepNamed.recall(), heldTier2Named.precision(),
+                heldTier2Named.recall());
+    std::printf("%-34s %9.3f %9.3f %9.3f %9.3f %9.3f %9.3f\n", "held-out rigs, anonymous", heldSmartAnon.precision(),
+                heldSmartAnon.recall(), heldMeepAnon.precision(), heldMeepAnon.recall(), heldTier2Anon.precision(),
+                heldTier2Anon.recall());
     return failures == 0 ? 0 : 3;
 }

@@ -56,6 +56,10 @@ Result<BenchmarkRig> loadBenchmarkRig(const std::string& path)
             rig.convention = line.mid(11).toStdString();
             continue;
         }
+        if (line.startsWith(QLatin1String("heldout "))) {
+            rig.heldOut = line.mid(8) == QLatin1String("yes");
+            continue;
+        }
         if (line.startsWith(QLatin1String("weights "))) {
             weights = line.mid(8) == QLatin1String("yes");
             continue;
@@ -156,6 +160,7 @@ BenchmarkRig anonymised(const BenchmarkRig& rig, unsigned seed)
     out.key = rig.key + (seed % 2 ? "-anon-joint" : "-anon-bone");
     out.convention = rig.convention + " (anonymised)";
     out.anonymous = true;
+    out.heldOut = rig.heldOut;
     Character& c = out.character;
     c.meshes = in.meshes;
     c.nodes.resize(count);

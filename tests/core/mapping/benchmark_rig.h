@@ -17,7 +17,8 @@ struct BenchmarkRig {
     std::string key;        // file name without .rig
     std::string convention; // what the rig reproduces
     bool anonymous = false;
-    Character character; // one skin (skins[0]); one skinned mesh with a vertex per weighted joint
+    bool heldOut = false; // `heldout yes`: written after the mapper was tuned, reported apart by the benchmark
+    Character character;  // one skin (skins[0]); one skinned mesh with a vertex per weighted joint
     std::vector<std::optional<HumanoidBoneType>> truth;    // per skin joint
     std::vector<std::optional<HumanBone>> secondTierTruth; // per skin joint: fingers, eyes, jaw (tier 2 only)
     std::vector<std::string> originalNames;                // per skin joint: the name before anonymising

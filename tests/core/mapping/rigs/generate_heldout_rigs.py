@@ -435,16 +435,202 @@ def chinese_names():
     return r
 
 
+# ---- held out of the tuning (issue 11): each rig failed before the mapper learnt what it shows ----------
+
+def bone_codes():
+    r = Rig("bone_codes", "Hand-made rig with coded limb names (Bn_017...) and an English centre chain (Hips, Spine, "
+            "Chest, Neck, Head): names decide the centre, structure must decide the limbs", 1.72, "T", "yup+z")
+    codes = iter(range(1, 200))
+    code = lambda: "Bn_%03d" % next(codes)
+    r.add("Armature_Root", None, r.v(0, 0, 0), "-", False)
+    r.add("Hips", "Armature_Root", r.v(0, 0.53, 0), "hips")
+    r.add("Spine", "Hips", r.v(0, 0.6, 0), "spine")
+    r.add("Spine1", "Spine", r.v(0, 0.67, 0))
+    r.add("Chest", "Spine1", r.v(0, 0.745, 0), "chest")
+    r.add("Neck", "Chest", r.v(0, 0.835, 0), "neck")
+    r.add("Head", "Neck", r.v(0, 0.89, 0.01), "head")
+    for s, L, side in SIDES:
+        c = r.add(code(), "Chest", r.v(s * 0.02, 0.8, 0.0), "shoulder-" + side)
+        u = r.add(code(), c, r.arm_point(s, 0), "upper-arm-" + side)
+        f = r.add(code(), u, r.arm_point(s, 0.165), "forearm-" + side)
+        h = r.add(code(), f, r.arm_point(s, 0.315), "hand-" + side)
+        r.fingers(s, h, lambda fi, k: code())
+    for s, L, side in SIDES:
+        t = r.add(code(), "Hips", r.leg_point(s, "socket"), "thigh-" + side)
+        k = r.add(code(), t, r.leg_point(s, "knee"), "shin-" + side)
+        a = r.add(code(), k, r.leg_point(s, "ankle"), "foot-" + side)
+        b = r.add(code(), a, r.leg_point(s, "ball"), "toe-" + side)
+        r.add(code(), b, r.leg_point(s, "toe_end"), "-", False)
+    return r
+
+
+def portuguese_mixed():
+    r = Rig("portuguese_mixed", "Portuguese limb names (ombro, braco, antebraco, mao, coxa, canela, pe, dedao; .E/.D "
+            "sides the vocabulary does not know) under an English centre chain (pelvis, spine, neck, head)", 1.68, "A",
+            "zup-y")
+    r.add("pelvis", None, r.v(0, 0.53, 0), "hips")
+    r.add("spine", "pelvis", r.v(0, 0.6, 0), "spine")
+    r.add("spine.001", "spine", r.v(0, 0.745, 0), "chest")
+    r.add("neck", "spine.001", r.v(0, 0.835, 0), "neck")
+    r.add("head", "neck", r.v(0, 0.89, 0.01), "head")
+    for s, L, side in SIDES:
+        x = ".E" if s > 0 else ".D"
+        r.add("ombro" + x, "spine.001", r.v(s * 0.02, 0.8, 0.0), "shoulder-" + side)
+        r.add("braco" + x, "ombro" + x, r.arm_point(s, 0), "upper-arm-" + side)
+        r.add("antebraco" + x, "braco" + x, r.arm_point(s, 0.165), "forearm-" + side)
+        r.add("mao" + x, "antebraco" + x, r.arm_point(s, 0.315), "hand-" + side)
+        fn = {"thumb": "polegar", "index": "indicador", "middle": "medio", "ring": "anelar", "pinky": "minimo"}
+        r.fingers(s, "mao" + x, lambda f, k: "%s.%d%s" % (fn[f], k, x))
+        r.add("coxa" + x, "pelvis", r.leg_point(s, "socket"), "thigh-" + side)
+        r.add("canela" + x, "coxa" + x, r.leg_point(s, "knee"), "shin-" + side)
+        r.add("pe" + x, "canela" + x, r.leg_point(s, "ankle"), "foot-" + side)
+        r.add("dedao" + x, "pe" + x, r.leg_point(s, "ball"), "toe-" + side)
+    return r
+
+
+def wrist_hands():
+    r = Rig("wrist_hands", "Game rig whose hand bone is named after the wrist (wrist_l, Wrist.R) and hangs from a forearm "
+            "twist bone, with a carpal bone the fingers hang from", 1.8, "A", "yup+z")
+    r.add("root", None, r.v(0, 0, 0), "-", False)
+    r.add("pelvis", "root", r.v(0, 0.53, 0), "hips")
+    r.add("spine_01", "pelvis", r.v(0, 0.6, 0), "spine")
+    r.add("spine_02", "spine_01", r.v(0, 0.745, 0), "chest")
+    r.add("neck", "spine_02", r.v(0, 0.835, 0), "neck")
+    r.add("head", "neck", r.v(0, 0.89, 0.01), "head")
+    for s, L, side in SIDES:
+        l = "_l" if s > 0 else ".R"
+        wrist = "wrist_l" if s > 0 else "Wrist.R"
+        r.add("clavicle" + l, "spine_02", r.v(s * 0.02, 0.8, 0.0), "shoulder-" + side)
+        r.add("upperarm" + l, "clavicle" + l, r.arm_point(s, 0), "upper-arm-" + side)
+        r.add("forearm" + l, "upperarm" + l, r.arm_point(s, 0.165), "forearm-" + side)
+        r.add("forearm_twist" + l, "forearm" + l, r.arm_point(s, 0.24))
+        r.add(wrist, "forearm_twist" + l, r.arm_point(s, 0.315), "hand-" + side)
+        r.add("carpal" + l, wrist, r.arm_point(s, 0.33))
+        r.fingers(s, "carpal" + l, lambda f, k: "%s_%02d%s" % (f, k, l))
+        r.add("thigh" + l, "pelvis", r.leg_point(s, "socket"), "thigh-" + side)
+        r.add("calf" + l, "thigh" + l, r.leg_point(s, "knee"), "shin-" + side)
+        r.add("foot" + l, "calf" + l, r.leg_point(s, "ankle"), "foot-" + side)
+        r.add("ball" + l, "foot" + l, r.leg_point(s, "ball"), "toe-" + side)
+    return r
+
+
+def rigify_layers():
+    r = Rig("rigify_layers", "Blender Rigify export with its layers kept: each DEF- deform bone (weighted) hangs from its "
+            "ORG- bone at the same joint, the next ORG- bone from it; MCH- IK copies of the limbs beside them "
+            "(unweighted)", 1.75, "A", "zup-y")
+    r.add("root", None, r.v(0, 0, 0), "-", False)
+    r.add("MCH-torso.parent", "root", r.v(0, 0.53, 0), "-", False)
+    r.add("torso", "MCH-torso.parent", r.v(0, 0.53, 0), "-", False)
+    prev = "torso"
+    for i, (y, gt) in enumerate(((0.53, "hips"), (0.6, "spine"), (0.745, "chest"), (0.835, "neck"), (0.89, "head"))):
+        x = ".%03d" % i if i else ""
+        org = r.add("ORG-spine" + x, prev, r.v(0, y, 0), "-", False)
+        prev = r.add("DEF-spine" + x, org, r.v(0, y, 0), gt)
+    for s, L, side in SIDES:
+        x = "." + L
+        prev = "DEF-spine.002"
+        for part, along, gt in (("shoulder", None, "shoulder-"), ("upper_arm", 0, "upper-arm-"),
+                                ("forearm", 0.165, "forearm-"), ("hand", 0.315, "hand-")):
+            p = r.v(s * 0.02, 0.8, 0.0) if along is None else r.arm_point(s, along)
+            org = r.add("ORG-" + part + x, prev, p, "-", False)
+            prev = r.add("DEF-" + part + x, org, p, gt + side)
+        mch = "DEF-shoulder" + x
+        for part, along in (("upper_arm_ik", 0), ("forearm_ik", 0.165), ("hand_ik", 0.315)):
+            mch = r.add("MCH-" + part + x, mch, r.arm_point(s, along), "-", False)
+        fn = {"thumb": "thumb", "index": "f_index", "middle": "f_middle", "ring": "f_ring", "pinky": "f_pinky"}
+        r.fingers(s, "DEF-hand" + x, lambda f, k: "DEF-%s.%02d%s" % (fn[f], k, x))
+        prev = "DEF-spine"
+        for part, point, gt in (("thigh", "socket", "thigh-"), ("shin", "knee", "shin-"), ("foot", "ankle", "foot-"),
+                                ("toe", "ball", "toe-")):
+            org = r.add("ORG-" + part + x, prev, r.leg_point(s, point), "-", False)
+            prev = r.add("DEF-" + part + x, org, r.leg_point(s, point), gt + side)
+        mch = "DEF-spine"
+        for part, point in (("thigh_ik", "socket"), ("shin_ik", "knee"), ("foot_ik", "ankle"), ("toe_ik", "ball")):
+            mch = r.add("MCH-" + part + x, mch, r.leg_point(s, point), "-", False)
+        r.add("MCH-heel" + x, "DEF-foot" + x, r.leg_point(s, "heel"), "-", False)
+    return r
+
+
+def copy_siblings():
+    r = Rig("copy_siblings", "Blender-made VRM whose limbs carry constraint copies beside the deform chain: thigh.L has "
+            "knee.L (weighted) and knee.copy.L (unweighted) at the same joint, the copies go on to the ankle and toe, "
+            "and a weighted shoe bone hangs from foot.copy.L", 1.6, "T", "yup-z")
+    r.add("Root", None, r.v(0, 0, 0), "-", False)
+    r.add("hips", "Root", r.v(0, 0.53, 0), "hips")
+    r.add("spine", "hips", r.v(0, 0.6, 0), "spine")
+    r.add("chest", "spine", r.v(0, 0.745, 0), "chest")
+    r.add("neck", "chest", r.v(0, 0.835, 0), "neck")
+    r.add("head", "neck", r.v(0, 0.89, 0.01), "head")
+    for s, L, side in SIDES:
+        x = "." + L
+        r.add("shoulder" + x, "chest", r.v(s * 0.02, 0.8, 0.0), "shoulder-" + side)
+        r.add("upper_arm" + x, "shoulder" + x, r.arm_point(s, 0), "upper-arm-" + side)
+        r.add("lower_arm" + x, "upper_arm" + x, r.arm_point(s, 0.165), "forearm-" + side)
+        r.add("lower_arm.copy" + x, "upper_arm" + x, r.arm_point(s, 0.165), "-", False)
+        r.add("hand.copy" + x, "lower_arm.copy" + x, r.arm_point(s, 0.315), "-", False)
+        r.add("hand" + x, "lower_arm" + x, r.arm_point(s, 0.315), "hand-" + side)
+        fn = {"thumb": "thumb", "index": "index", "middle": "middle", "ring": "ring", "pinky": "little"}
+        r.fingers(s, "hand" + x, lambda f, k: "%s_%d%s" % (fn[f], k, x))
+        r.add("thigh" + x, "hips", r.leg_point(s, "socket"), "thigh-" + side)
+        r.add("knee" + x, "thigh" + x, r.leg_point(s, "knee"), "shin-" + side)
+        r.add("foot" + x, "knee" + x, r.leg_point(s, "ankle"), "foot-" + side)
+        r.add("toe" + x, "foot" + x, r.leg_point(s, "ball"), "toe-" + side)
+        r.add("knee.copy" + x, "thigh" + x, r.leg_point(s, "knee"), "-", False)
+        r.add("foot.copy" + x, "knee.copy" + x, r.leg_point(s, "ankle"), "-", False)
+        r.add("toe.copy" + x, "foot.copy" + x, r.leg_point(s, "ball"), "-", False)
+        r.add("heel.copy" + x, "foot.copy" + x, r.leg_point(s, "heel"), "-", False)
+        r.add("shoe_tip" + x, "toe.copy" + x, r.leg_point(s, "toe_end"), "-", True)
+    return r
+
+
+def vrm_copies():
+    r = Rig("vrm_copies", "Blender-made VRM whose legs and arms carry constraint copies (knee.copy.L, foot.copy.L) "
+            "between the deform bones: the copies stand on the joints and carry no weights", 1.6, "T", "yup-z")
+    r.add("Root", None, r.v(0, 0, 0), "-", False)
+    r.add("hips", "Root", r.v(0, 0.53, 0), "hips")
+    r.add("spine", "hips", r.v(0, 0.6, 0), "spine")
+    r.add("chest", "spine", r.v(0, 0.745, 0), "chest")
+    r.add("neck", "chest", r.v(0, 0.835, 0), "neck")
+    r.add("head", "neck", r.v(0, 0.89, 0.01), "head")
+    for s, L, side in SIDES:
+        x = "." + L
+        r.add("shoulder" + x, "chest", r.v(s * 0.02, 0.8, 0.0), "shoulder-" + side)
+        r.add("upper_arm" + x, "shoulder" + x, r.arm_point(s, 0), "upper-arm-" + side)
+        r.add("elbow.copy" + x, "upper_arm" + x, r.arm_point(s, 0.165), "-", False)
+        r.add("lower_arm" + x, "elbow.copy" + x, r.arm_point(s, 0.165), "forearm-" + side)
+        r.add("hand.copy" + x, "lower_arm" + x, r.arm_point(s, 0.315), "-", False)
+        r.add("hand" + x, "hand.copy" + x, r.arm_point(s, 0.315), "hand-" + side)
+        fn = {"thumb": "thumb", "index": "index", "middle": "middle", "ring": "ring", "pinky": "little"}
+        r.fingers(s, "hand" + x, lambda f, k: "%s_%d%s" % (fn[f], k, x))
+        r.add("thigh" + x, "hips", r.leg_point(s, "socket"), "thigh-" + side)
+        r.add("knee.copy" + x, "thigh" + x, r.leg_point(s, "knee"), "-", False)
+        r.add("knee" + x, "knee.copy" + x, r.leg_point(s, "knee"), "shin-" + side)
+        r.add("foot.copy" + x, "knee" + x, r.leg_point(s, "ankle"), "-", False)
+        r.add("foot" + x, "foot.copy" + x, r.leg_point(s, "ankle"), "foot-" + side)
+        r.add("toe.copy" + x, "foot" + x, r.leg_point(s, "ball"), "-", False)
+        r.add("toe" + x, "toe.copy" + x, r.leg_point(s, "ball"), "toe-" + side)
+        # The IK targets the copies follow, beside the deform chain, at the ankle and ahead of the knee.
+        r.add("foot_ik" + x, "Root", r.leg_point(s, "ankle"), "-", False)
+        r.add("knee_target" + x, "Root", r.lerp(r.leg_point(s, "knee"), r.v(s * 0.1, 0.28, 0.4), 0.5), "-", False)
+    return r
+
+
+HELD_OUT = [bone_codes, portuguese_mixed, wrist_hands, rigify_layers, vrm_copies, copy_siblings]
+
+
 ALL = [roblox_r15, second_life, xsens_mvn, arkit_body, openxr_meta_body, metahuman, daz_genesis9, cat_rig,
        spanish_rig, azure_kinect, source2_citizen, chinese_names]
 
 if __name__ == "__main__":
-    for make in ALL:
+    for make in ALL + HELD_OUT:
         rig = make()
         rig.write()
         path = os.path.join(HERE, rig.key + ".rig")
         with open(path, encoding="utf-8") as f:
             text = f.read().replace("# Generated by generate_rigs.py", "# Generated by generate_heldout_rigs.py", 1)
+        if make in HELD_OUT:
+            # The benchmark reports these apart: rigs the mapper was not tuned on when they were written.
+            text = text.replace("\nweights ", "\nheldout yes\nweights ", 1)
         with open(path, "w", encoding="utf-8") as f:
             f.write(text)
         print("wrote", rig.key, len(rig.bones), "bones")

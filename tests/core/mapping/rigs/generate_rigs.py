@@ -7,6 +7,7 @@ The .rig files are committed; the test and the benchmark only read them.
 
 .rig format (UTF-8, one record per line, '#' starts a comment line):
     convention <free text>
+    heldout yes             (optional: a held-out rig, reported apart by the benchmark)
     weights yes|no          (no: the rig has no skinned mesh, like a BVH import)
     bone<TAB>name<TAB>parent or -<TAB>tx ty tz<TAB>ground-truth type or -<TAB>w|u
 The ground-truth type is one of the 55 (the 21 seed types, or a second-tier bone: finger phalanges, eyes, jaw).
