@@ -2,14 +2,11 @@
 
 #include "core/io/gltf_document.h"
 #include "core/profile/mapping_extras.h"
-#include "core/profile/mapping_profile.h"
-#include "core/profile/profile_json.h"
 #include "ui/animation/animation_controller.h"
-#include "ui/commands/apply_mapping_profile.h"
 #include "ui/dialogs/shortcuts_dialog.h"
 #include "ui/document/character_document.h"
 #include "ui/document/document_loader.h"
-#include "ui/document/profile_preview.h"
+#include "ui/document/mapping_transfer.h"
 #include "ui/document/user_interaction.h"
 #include "ui/help/user_guide.h"
 #include "ui/panels/animation_panel.h"
@@ -67,6 +64,7 @@ MainWindow::MainWindow(std::unique_ptr<UserInteraction> interaction, QWidget* pa
     if (!m_interaction)
         m_interaction = std::make_unique<DialogUserInteraction>(this);
     m_document = new CharacterDocument(this);
+    m_transfer = std::make_unique<MappingTransfer>(*m_document, *m_interaction);
     m_animation = new AnimationController(*m_document, this);
     m_viewport = new ViewportWidget(*m_document, *m_animation, this);
     setCentralWidget(m_viewport);
@@ -178,27 +176,26 @@ void MainWindow::createActions()
     connect(m_recentMenu, &QMenu::aboutToShow, this, &MainWindow::rebuildRecentMenu);
     rebuildRecentMenu();
     file->addSeparator();
-    QAction* importProfile = file->addAction(tr("&Import Mapping Profile…"), this, &MainWindow::importMappingProfile);
-    QAction* exportProfile = file->addAction(tr("&Export Mapping Profile…"), this, &MainWindow::exportMappingProfile);
+    // One pair for every mapping format (profile, VRM 1.0 / 0.x, Unity, Godot, glTF extras): the file type decides.
+    QAction* importProfile = file->addAction(tr("&Import Mapping From…"), this, &MainWindow::importMappingFrom);
+    QAction* exportProfile = file->addAction(tr("&Export Mapping As…"), this, &MainWindow::exportMappingAs);
     exportProfile->setShortcut(QKeySequence::Save);
-    QAction* extras = file->addAction(tr("Write Mapping as glTF &Extras…"), this, &MainWindow::writeExtras);
     QAction* optimized =
         file->addAction(tr("Write &Optimized File…"), m_optimizePanel, &OptimizePanel::writeOptimizedFile);
     file->addSeparator();
     QAction* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
     quit->setShortcut(QKeySequence::Quit);
     // Mapping actions need a skin; writing an optimized file needs clips.
-    for (QAction* action : {importProfile, exportProfile, extras, optimized})
+    for (QAction* action : {importProfile, exportProfile, optimized})
         action->setEnabled(false);
     connect(m_document, &CharacterDocument::characterChanged, this, [=, this] {
         const bool hasSkin = m_document->jointCount() > 0;
-        for (QAction* action : {importProfile, exportProfile, extras})
+        for (QAction* action : {importProfile, exportProfile})
             action->setEnabled(hasSkin);
         optimized->setEnabled(!m_document->character().clips.empty());
     });
-    m_mappingPanel->addActionButton(importProfile, tr("Import profile…"));
-    m_mappingPanel->addActionButton(exportProfile, tr("Export profile…"));
-    m_mappingPanel->addActionButton(extras, tr("Write extras…"));
+    m_mappingPanel->addActionButton(importProfile, tr("Import…"));
+    m_mappingPanel->addActionButton(exportProfile, tr("Export…"));
 
     QMenu* edit = menuBar()->addMenu(tr("&Edit"));
     QAction* undo = m_document->undoStack()->createUndoAction(this, tr("&Undo"));
@@ -334,56 +331,31 @@ bool MainWindow::confirmDropEdits()
 
 bool MainWindow::exportMappingProfile()
 {
-    if (m_document->jointCount() == 0)
-        return false;
-    const QFileInfo source(m_document->filePath());
-    const QString suggestion = source.dir().filePath(source.completeBaseName() + QStringLiteral(".mapping.json"));
-    const QString path =
-        m_interaction->askSaveFileName(tr("Export mapping profile"), suggestion, tr("Mapping profiles (*.json)"));
-    if (path.isEmpty())
-        return false;
-    const MappingProfile profile =
-        makeMappingProfile(m_document->character(), m_document->mapping(), source.fileName().toStdString());
-    const Result<void> written = rigscope::exportMappingProfile(profile, path.toStdString());
-    if (!written.ok()) {
-        m_interaction->showError(tr("Could not export the mapping profile"), oneLine(written.error()));
-        return false;
-    }
-    m_document->markSaved();
-    m_statusLabel->setText(tr("Mapping profile written to %1").arg(QFileInfo(path).fileName()));
-    return true;
+    const TransferOutcome outcome = m_transfer->exportAs(MappingFormat::Profile);
+    if (!outcome.status.isEmpty())
+        m_statusLabel->setText(outcome.status);
+    return outcome.done;
 }
 
 bool MainWindow::importMappingProfile()
 {
-    if (m_document->jointCount() == 0)
-        return false;
-    const QString path =
-        m_interaction->askOpenFileName(tr("Import mapping profile"), QFileInfo(m_document->filePath()).absolutePath(),
-                                       tr("Mapping profiles (*.json);;All files (*)"));
-    if (path.isEmpty())
-        return false;
-    const Result<MappingProfile> profile = rigscope::importMappingProfile(path.toStdString());
-    if (!profile.ok()) {
-        m_interaction->showError(tr("Could not import the mapping profile"), oneLine(profile.error()));
-        return false;
-    }
-    // The command computes the result without applying it: the artist sees it first, and Apply pushes it
-    // as one undoable step; Cancel drops it and the mapping stays as it was.
-    const QString name = QFileInfo(path).fileName();
-    auto command = std::make_unique<ApplyMappingProfile>(*m_document, *profile, name);
-    const ProfileApplyReport report = command->report();
-    if (!m_interaction->confirmProfileApply(describeProfileApply(report, *profile, *m_document, name))) {
-        m_statusLabel->setText(tr("Profile %1 not applied").arg(name));
-        return false;
-    }
-    m_document->undoStack()->push(command.release());
-    m_statusLabel->setText(tr("Profile %1: %2 bones applied, %3 unmatched, %4 conflicts (see Findings)")
-                               .arg(name)
-                               .arg(report.applied.size())
-                               .arg(report.unmatched.size())
-                               .arg(report.conflicts.size()));
-    return true;
+    return importMappingFrom();
+}
+
+bool MainWindow::exportMappingAs()
+{
+    const TransferOutcome outcome = m_transfer->exportAs();
+    if (!outcome.status.isEmpty())
+        m_statusLabel->setText(outcome.status);
+    return outcome.done;
+}
+
+bool MainWindow::importMappingFrom()
+{
+    const TransferOutcome outcome = m_transfer->importFrom();
+    if (!outcome.status.isEmpty())
+        m_statusLabel->setText(outcome.status);
+    return outcome.done;
 }
 
 bool MainWindow::writeExtras()

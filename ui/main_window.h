@@ -34,6 +34,7 @@ class BoneMappingPanel;
 class BoundsPanel;
 class CharacterDocument;
 class DocumentLoader;
+class MappingTransfer;
 class OptimizePanel;
 class ViewportWidget;
 
@@ -68,8 +69,13 @@ public Q_SLOTS:
     bool confirmDropEdits();
     // Asks for a file name and exports the mapping profile there. True when written.
     bool exportMappingProfile();
+    // Import Mapping From… (any format; see importMappingFrom).
     bool importMappingProfile();
     bool writeExtras();
+    // File > Export Mapping As…: a file and its type among the six formats (ui/document/mapping_transfer.h).
+    bool exportMappingAs();
+    // File > Import Mapping From…: any format, previewed, applied as one undo step. True when applied.
+    bool importMappingFrom();
 
 Q_SIGNALS:
     void fileOpened(const QString& path);
@@ -103,6 +109,7 @@ private:
     QMenu* m_viewMenu = nullptr;
     QLabel* m_statusLabel = nullptr;
     DocumentLoader* m_loader = nullptr;
+    std::unique_ptr<MappingTransfer> m_transfer;
     QProgressBar* m_openProgress = nullptr;
     QToolButton* m_cancelOpen = nullptr;
 };

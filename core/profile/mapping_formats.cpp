@@ -4,10 +4,13 @@
 #include "core/profile/engine_mappings.h"
 #include "core/profile/profile_json.h"
 
+#include <algorithm>
+
 #include <QFile>
 #include <QFileInfo>
 
 #include "core/io/atomic_write.h"
+#include "core/profile/mapping_extras.h"
 
 namespace rigscope {
 
@@ -16,6 +19,44 @@ namespace {
 Result<void> writeText(const QByteArray& bytes, const std::string& path)
 {
     return writeFileAtomically(path, std::string_view(bytes.constData(), std::size_t(bytes.size())));
+}
+
+// The boneType extras of the first skin's joints, keyed by the joints' names as profileFromVrm keys the humanoid.
+Result<ImportedMapping> fromBoneTypeExtras(const GltfDocument& document, const Character& character,
+                                           const std::string& path)
+{
+    const char* none = "a glTF file without a VRM humanoid (VRMC_vrm or VRM) or boneType extras: no mapping to read";
+    if (character.skins.empty())
+        return Error{path, "skins", none};
+    Result<std::vector<std::optional<HumanBone>>> extras = readHumanBoneExtras(document, 0);
+    if (!extras)
+        return extras.error();
+    ImportedMapping out;
+    out.format = MappingFormat::GltfExtras;
+    out.profile.version = 1;
+    const std::size_t slash = path.find_last_of("/\\");
+    out.profile.rig.file = slash == std::string::npos ? path : path.substr(slash + 1);
+    const std::vector<std::string> names = jointNames(character, 0);
+    out.profile.rig.jointCount = int(names.size());
+    out.profile.rig.jointNamesHash = jointNamesHash(names);
+    for (std::size_t j = 0; j < extras->size() && j < names.size(); ++j) {
+        const std::optional<HumanBone>& bone = (*extras)[j];
+        const bool taken = std::any_of(out.profile.bones.begin(), out.profile.bones.end(),
+                                       [&](const ProfileBone& b) { return b.name == names[j]; });
+        if (!bone || names[j].empty() || taken)
+            continue;
+        ProfileBone entry;
+        entry.name = names[j];
+        entry.type = seedType(*bone);
+        if (!entry.type) {
+            entry.secondTier = *bone;
+            out.profile.version = 2;
+        }
+        out.profile.bones.push_back(std::move(entry));
+    }
+    if (out.profile.bones.empty())
+        return Error{path, "nodes", none};
+    return out;
 }
 
 Result<ImportedMapping> fromGltf(const std::string& path)
@@ -34,7 +75,7 @@ Result<ImportedMapping> fromGltf(const std::string& path)
     if (!humanoid)
         return humanoid.error();
     if (!*humanoid)
-        return Error{path, "extensions", "a glTF file without a VRM humanoid (VRMC_vrm or VRM): no mapping to read"};
+        return fromBoneTypeExtras(*document, *character, path);
     ImportedMapping out;
     out.format = (*humanoid)->version == VrmVersion::V1 ? MappingFormat::Vrm1 : MappingFormat::Vrm0;
     out.profile = profileFromVrm(**humanoid, *character, path);
@@ -51,6 +92,7 @@ const char* toString(MappingFormat format)
     case MappingFormat::Vrm0: return "VRM 0.x";
     case MappingFormat::UnityHumanTemplate: return "Unity HumanTemplate";
     case MappingFormat::GodotBoneMap: return "Godot BoneMap";
+    case MappingFormat::GltfExtras: return "glTF boneType extras";
     }
     return "?";
 }
@@ -89,6 +131,10 @@ Result<std::vector<std::string>> exportMapping(MappingFormat format, const GltfD
             return written.error();
         findings.push_back("Godot BoneMap: joint names written as Godot names imported nodes ('.', ':', '@', '/', "
                            "'\"', '%' become '_')");
+        return findings;
+    case MappingFormat::GltfExtras:
+        if (Result<void> written = writeMappingExtras(document, mapping, path); !written)
+            return written.error();
         return findings;
     }
     return findings;

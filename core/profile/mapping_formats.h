@@ -1,7 +1,8 @@
 #pragma once
-// Every format a mapping travels in, behind two calls (for File > Export mapping as... / Import mapping from...
+// Every format a mapping travels in, behind two calls (for File > Export Mapping As... / Import Mapping From...
 // and rigscope-cli map): our profile JSON, VRM 1.0 / 0.x (a copy of the model with the humanoid extension),
-// Unity HumanTemplate (.ht) and Godot BoneMap (.tres). Formats are documented in core/profile/FORMATS.md.
+// Unity HumanTemplate (.ht), Godot BoneMap (.tres) and a copy of the model with boneType node extras. Formats
+// are documented in core/profile/FORMATS.md.
 
 #include "core/common/result.h"
 #include "core/io/gltf_document.h"
@@ -15,8 +16,10 @@
 
 namespace rigscope {
 
-enum class MappingFormat : std::uint8_t { Profile, Vrm1, Vrm0, UnityHumanTemplate, GodotBoneMap };
-const char* toString(MappingFormat format); // "RigScope profile", "VRM 1.0", "VRM 0.x", "Unity HumanTemplate", ...
+enum class MappingFormat : std::uint8_t { Profile, Vrm1, Vrm0, UnityHumanTemplate, GodotBoneMap, GltfExtras };
+inline constexpr int kMappingFormatCount = 6;
+// "RigScope profile", "VRM 1.0", "VRM 0.x", "Unity HumanTemplate", "Godot BoneMap", "glTF boneType extras"
+const char* toString(MappingFormat format);
 
 struct MappingExportOptions {
     VrmMeta vrm;           // VRM only; empty fields take documented defaults (with a finding)
@@ -37,7 +40,8 @@ struct ImportedMapping {
 };
 
 // Reads a mapping from any supported file, told apart by content, not by name: a glTF/VRM file (binary magic
-// "glTF", or JSON with "asset") whose VRM humanoid block is the mapping; our profile JSON (a "format" member);
+// "glTF", or JSON with "asset") whose VRM humanoid block is the mapping, or, without one, the boneType extras of
+// its first skin's joints (format GltfExtras); our profile JSON (a "format" member);
 // a Unity HumanTemplate ("HumanTemplate:" in YAML); a Godot BoneMap ("[gd_resource type=\"BoneMap\""). Anything
 // else, and every malformed file, is a one-line Error naming the file.
 Result<ImportedMapping> importMappingFile(const std::string& path);

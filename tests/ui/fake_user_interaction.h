@@ -5,6 +5,7 @@
 #include "ui/document/profile_preview.h"
 #include "ui/document/user_interaction.h"
 
+#include <optional>
 #include <vector>
 
 #include <QStringList>
@@ -21,10 +22,14 @@ public:
     QStringList errors;       // messages
     QStringList saveTitles;
     bool applyProfileAnswer = true;
-    std::vector<ui::ProfilePreview> previews; // what confirmProfileApply was shown
-    QStringList messages;                     // showMessage texts
-    QStringList opened;                       // openLocalFile paths
-    bool openFileAnswer = true;               // what openLocalFile returns
+    std::vector<ui::ProfilePreview> previews;         // what confirmProfileApply was shown
+    QStringList messages;                             // showMessage texts
+    QStringList opened;                               // openLocalFile paths
+    bool openFileAnswer = true;                       // what openLocalFile returns
+    QString saveTypeAnswer;                           // the file type askSaveFileNameAndType picks (empty: none)
+    QStringList saveFilters;                          // the file types it offered
+    std::optional<VrmMeta> vrmMetaAnswer = VrmMeta{}; // what askVrmMeta returns (nullopt: cancelled)
+    int vrmMetaAsked = 0;
 
     ui::UnsavedEditsChoice askUnsavedEdits(const QString& fileName) override
     {
@@ -48,6 +53,19 @@ public:
     {
         opened << path;
         return openFileAnswer;
+    }
+    QString askSaveFileNameAndType(const QString& title, const QString& suggestion, const QString& filter,
+                                   QString* selectedFilter) override
+    {
+        saveFilters << filter;
+        if (!saveTypeAnswer.isEmpty() && selectedFilter)
+            *selectedFilter = saveTypeAnswer;
+        return askSaveFileName(title, suggestion, filter);
+    }
+    std::optional<VrmMeta> askVrmMeta(const VrmMeta&) override
+    {
+        ++vrmMetaAsked;
+        return vrmMetaAnswer;
     }
 };
 

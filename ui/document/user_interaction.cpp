@@ -1,6 +1,7 @@
 #include "ui/document/user_interaction.h"
 
 #include "ui/dialogs/profile_preview_dialog.h"
+#include "ui/dialogs/vrm_meta_dialog.h"
 
 #include <QDesktopServices>
 #include <QUrl>
@@ -53,6 +54,20 @@ void DialogUserInteraction::showMessage(const QString& title, const QString& mes
 bool DialogUserInteraction::openLocalFile(const QString& path)
 {
     return QDesktopServices::openUrl(QUrl::fromLocalFile(path));
+}
+
+QString DialogUserInteraction::askSaveFileNameAndType(const QString& title, const QString& suggestion,
+                                                      const QString& filter, QString* selectedFilter)
+{
+    return QFileDialog::getSaveFileName(m_parent, title, suggestion, filter, selectedFilter);
+}
+
+std::optional<VrmMeta> DialogUserInteraction::askVrmMeta(const VrmMeta& proposed)
+{
+    VrmMetaDialog dialog(proposed, m_parent);
+    if (dialog.exec() != QDialog::Accepted)
+        return std::nullopt;
+    return dialog.meta();
 }
 
 } // namespace rigscope::ui

@@ -2,7 +2,11 @@
 // The questions the application asks the user (unsaved edits, errors, file names), behind an interface
 // so that tests can answer them without a blocking modal dialog. DialogUserInteraction is the real one.
 
+#include "core/profile/vrm_humanoid.h"
+
 #include <QString>
+
+#include <optional>
 
 class QWidget;
 
@@ -31,6 +35,17 @@ public:
     virtual void showMessage(const QString& title, const QString& message) = 0;
     // Opens a local file with the desktop's viewer (the user guide); false when nothing could open it.
     virtual bool openLocalFile(const QString& path) = 0;
+    // A file to write and the file type chosen among `filter`'s (";;"-separated) into `selectedFilter` (left as it
+    // came when the dialog has no choice of its own); empty when the user cancelled. By default askSaveFileName.
+    virtual QString askSaveFileNameAndType(const QString& title, const QString& suggestion, const QString& filter,
+                                           QString* selectedFilter)
+    {
+        (void)selectedFilter;
+        return askSaveFileName(title, suggestion, filter);
+    }
+    // The VRM meta fields to write (`proposed` holds the defaults the fields show); nullopt when the user cancelled.
+    // By default `proposed` as it is.
+    virtual std::optional<VrmMeta> askVrmMeta(const VrmMeta& proposed) { return proposed; }
 };
 
 // QMessageBox / QFileDialog, parented to `parent` (which must outlive this object).
@@ -45,6 +60,9 @@ public:
     bool confirmProfileApply(const ProfilePreview& preview) override;
     void showMessage(const QString& title, const QString& message) override;
     bool openLocalFile(const QString& path) override;
+    QString askSaveFileNameAndType(const QString& title, const QString& suggestion, const QString& filter,
+                                   QString* selectedFilter) override;
+    std::optional<VrmMeta> askVrmMeta(const VrmMeta& proposed) override;
 
 private:
     QWidget* m_parent;
