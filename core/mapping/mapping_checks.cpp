@@ -111,6 +111,22 @@ std::string missingTypesFinding(const std::vector<HumanoidBoneType>& missing)
     return text;
 }
 
+std::string secondTierCoverageFinding(const BoneMapping& mapping)
+{
+    const std::vector<HumanBone> missing = mapping.missingSecondTier();
+    if (missing.empty())
+        return "second tier: all " + std::to_string(kSecondTierBoneCount) + " mapped";
+    if (int(missing.size()) == kSecondTierBoneCount)
+        return "second tier: none mapped (fingers, eyes, jaw, upper chest)";
+    std::string text = "second tier: " + std::to_string(kSecondTierBoneCount - int(missing.size())) + " of " +
+                       std::to_string(kSecondTierBoneCount) + " mapped; missing:";
+    for (HumanBone bone : missing) {
+        text += ' ';
+        text += toString(bone);
+    }
+    return text;
+}
+
 std::vector<std::string> findingsFor(const BoneMapping& mapping, const SkeletonView& view)
 {
     static constexpr std::string_view kMissingPrefix = "missing types:";

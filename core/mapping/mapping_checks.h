@@ -63,6 +63,10 @@ std::string missingTypesFinding(const BoneMapping& mapping);
 // The same line for a given list of types (in the order given); "" for an empty list.
 std::string missingTypesFinding(const std::vector<HumanoidBoneType>& missing);
 
+// The second tier's coverage in one line: "second tier: 30 of 34 mapped; missing: upper-chest jaw eye-left eye-right",
+// "second tier: all 34 mapped", or "second tier: none mapped (fingers, eyes, jaw, upper chest)". Never fails.
+std::string secondTierCoverageFinding(const BoneMapping& mapping);
+
 // The findings of `mapping` as it stands: its own findings (the mapper's or the profile's notes, which
 // describe how it was made) without their stale "missing types:" line, then the current missing types,
 // then one line per rule violation (describeViolation). Never fails; same preconditions as checkMappingRules.

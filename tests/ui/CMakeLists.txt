@@ -13,3 +13,4 @@ rigscope_add_test(NAME test_ui_viewport SOURCES test_viewport.cpp ui_test_rig.h 
 target_compile_definitions(test_ui_viewport PRIVATE RIGSCOPE_UI_TEST_OUTPUT="${CMAKE_CURRENT_BINARY_DIR}")
 rigscope_add_test(NAME test_ui_stall_detector SOURCES test_stall_detector.cpp GUI LIBS rigscope_ui)
 rigscope_add_test(NAME test_ui_mapping_transfer SOURCES test_mapping_transfer.cpp fake_user_interaction.h GUI LIBS rigscope_ui)
+rigscope_add_test(NAME test_ui_second_tier_table SOURCES test_second_tier_table.cpp ui_test_rig.h GUI LIBS rigscope_ui)

@@ -150,7 +150,7 @@ void TestBoneMappingModel::setDataRefusesBadEdits_data()
     QTest::newRow("display role") << int(BoneMappingModel::TypeColumn) << int(Qt::DisplayRole) << QVariant(0);
     QTest::newRow("below -1") << int(BoneMappingModel::TypeColumn) << int(Qt::EditRole) << QVariant(-2);
     QTest::newRow("past the last type") << int(BoneMappingModel::TypeColumn) << int(Qt::EditRole)
-                                        << QVariant(kHumanoidBoneTypeCount);
+                                        << QVariant(kHumanBoneCount);
     QTest::newRow("not a number") << int(BoneMappingModel::TypeColumn) << int(Qt::EditRole)
                                   << QVariant(QStringLiteral("hips"));
     QTest::newRow("null") << int(BoneMappingModel::TypeColumn) << int(Qt::EditRole) << QVariant();
@@ -205,11 +205,14 @@ void TestBoneMappingModel::findingsModel()
     QCOMPARE(model.rowCount(), 0);
     document.setCharacter(test::makeUiTestRig(), QStringLiteral("rig.glb"));
     const auto& findings = document.mapping().findings;
-    QCOMPARE(model.rowCount(), int(findings.size()));
+    // The mapper's findings, then the second tier's coverage (the rig breaks no rule: no violation lines).
+    QCOMPARE(model.rowCount(), int(findings.size()) + 1);
     // The rig has one arm and one leg: the mapper must say something is missing.
-    QVERIFY(model.rowCount() > 0);
-    for (int row = 0; row < model.rowCount(); ++row)
+    QVERIFY(!findings.empty());
+    for (int row = 0; row + 1 < model.rowCount(); ++row)
         QCOMPARE(model.index(row).data().toString(), QString::fromStdString(findings[std::size_t(row)]));
+    QCOMPARE(model.index(model.rowCount() - 1).data().toString(),
+             QStringLiteral("second tier: none mapped (fingers, eyes, jaw, upper chest)"));
     QVERIFY(!model.index(model.rowCount()).data().isValid());
 }
 

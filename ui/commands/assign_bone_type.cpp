@@ -6,12 +6,34 @@
 
 namespace rigscope::ui {
 
+namespace {
+
+BoneAssignment byHand(std::optional<HumanBone> bone)
+{
+    BoneAssignment after{std::nullopt, bone ? 1.0f : 0.0f, true};
+    after.setHuman(bone);
+    return after;
+}
+
+} // namespace
+
 AssignBoneType::AssignBoneType(CharacterDocument& document, int joint, std::optional<HumanoidBoneType> type,
                                QUndoCommand* parent)
-    : QUndoCommand(parent), m_document(document),
-      m_change(BoneReassignment::make(document.mapping(), joint, BoneAssignment{type, type ? 1.0f : 0.0f, true}))
+    : AssignBoneType(document, joint, type ? std::optional(toHumanBone(*type)) : std::nullopt, parent, 0)
 {
-    const QString typeText = type ? QString::fromLatin1(toString(*type).data(), qsizetype(toString(*type).size()))
+}
+
+AssignBoneType::AssignBoneType(CharacterDocument& document, int joint, HumanBone bone, QUndoCommand* parent)
+    : AssignBoneType(document, joint, std::optional(bone), parent, 0)
+{
+}
+
+AssignBoneType::AssignBoneType(CharacterDocument& document, int joint, std::optional<HumanBone> bone,
+                               QUndoCommand* parent, int)
+    : QUndoCommand(parent), m_document(document),
+      m_change(BoneReassignment::make(document.mapping(), joint, byHand(bone)))
+{
+    const QString typeText = bone ? QString::fromLatin1(toString(*bone).data(), qsizetype(toString(*bone).size()))
                                   : QCoreApplication::translate("AssignBoneType", "none");
     // A type moving between bones names both, so the Edit menu says what undo will give back.
     if (m_change.displacedJoint >= 0)

@@ -21,6 +21,8 @@ public:
     // `document` must outlive the command (it owns the undo stack the command goes on).
     AssignBoneType(CharacterDocument& document, int joint, std::optional<HumanoidBoneType> type,
                    QUndoCommand* parent = nullptr);
+    // The same with a bone of either tier (a second-tier bone: fingers, eyes, jaw, upper chest).
+    AssignBoneType(CharacterDocument& document, int joint, HumanBone bone, QUndoCommand* parent = nullptr);
 
     void redo() override;
     void undo() override;
@@ -30,6 +32,8 @@ public:
     int displacedJoint() const { return m_change.displacedJoint; }
 
 private:
+    AssignBoneType(CharacterDocument& document, int joint, std::optional<HumanBone> bone, QUndoCommand* parent, int);
+
     CharacterDocument& m_document;
     BoneReassignment m_change;
 };

@@ -10,8 +10,8 @@ BoneReassignment BoneReassignment::make(const BoneMapping& mapping, int joint, c
     change.joint = joint;
     change.before = mapping.bones.at(static_cast<std::size_t>(joint));
     change.after = after;
-    if (after.type) {
-        const int holder = mapping.jointOf(*after.type);
+    if (const std::optional<HumanBone> bone = after.human()) {
+        const int holder = mapping.jointOf(*bone);
         if (holder >= 0 && holder != joint) {
             change.displacedJoint = holder;
             change.displacedBefore = mapping.bones.at(static_cast<std::size_t>(holder));

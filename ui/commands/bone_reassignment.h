@@ -13,10 +13,10 @@ struct BoneReassignment {
     int joint = -1;
     BoneAssignment before;
     BoneAssignment after;
-    int displacedJoint = -1; // the bone that had after.type and loses it, or -1
+    int displacedJoint = -1; // the bone that had after's bone (either tier) and loses it, or -1
     BoneAssignment displacedBefore;
 
-    // `joint` of `mapping` takes `after`; the bone holding after.type (if another) is recorded as displaced.
+    // `joint` of `mapping` takes `after`; the bone holding after.human() (if another) is recorded as displaced.
     static BoneReassignment make(const BoneMapping& mapping, int joint, const BoneAssignment& after);
 
     void redo(CharacterDocument& document) const;

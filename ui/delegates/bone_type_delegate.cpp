@@ -1,6 +1,6 @@
 #include "ui/delegates/bone_type_delegate.h"
 
-#include "core/mapping/humanoid_bone_type.h"
+#include "core/mapping/human_bone.h"
 #include "ui/document/character_document.h"
 #include "ui/models/bone_mapping_model.h"
 
@@ -15,11 +15,11 @@ BoneTypeDelegate::BoneTypeDelegate(const CharacterDocument& document, QObject* p
 
 QString BoneTypeDelegate::itemText(int typeIndex, int joint) const
 {
-    if (typeIndex < 0 || typeIndex >= kHumanoidBoneTypeCount)
+    if (typeIndex < 0 || typeIndex >= kHumanBoneCount)
         return tr("none");
-    const HumanoidBoneType type = allHumanoidBoneTypes()[std::size_t(typeIndex)];
-    const QString name = QString::fromLatin1(toString(type).data(), qsizetype(toString(type).size()));
-    const int holder = m_document.mapping().jointOf(type);
+    const auto bone = static_cast<HumanBone>(typeIndex);
+    const QString name = QString::fromLatin1(toString(bone).data(), qsizetype(toString(bone).size()));
+    const int holder = m_document.mapping().jointOf(bone);
     if (holder < 0 || holder == joint)
         return name;
     return tr("%1 — taken by %2").arg(name, BoneMappingModel::withoutNamespace(m_document.jointName(holder)));
@@ -30,16 +30,22 @@ QWidget* BoneTypeDelegate::createEditor(QWidget* parent, const QStyleOptionViewI
     const int joint = index.data(BoneMappingModel::JointRole).toInt();
     auto* combo = new QComboBox(parent);
     combo->addItem(itemText(-1, joint), -1);
-    for (HumanoidBoneType type : allHumanoidBoneTypes()) {
-        combo->addItem(itemText(toIndex(type), joint), toIndex(type));
-        const int holder = m_document.mapping().jointOf(type);
+    // The seed's 21 first, as they always were; then, after a separator, the 34 of the second tier (upper chest,
+    // jaw, eyes, fingers) in the full set's order.
+    for (int bone = 0; bone < kHumanBoneCount; ++bone) {
+        if (bone == kHumanoidBoneTypeCount)
+            combo->insertSeparator(combo->count());
+        combo->addItem(itemText(bone, joint), bone);
+        const int holder = m_document.mapping().jointOf(static_cast<HumanBone>(bone));
         if (holder >= 0 && holder != joint) {
             QFont font = combo->font();
             font.setItalic(true);
             combo->setItemData(combo->count() - 1, font, Qt::FontRole);
         }
+        if (bone >= kHumanoidBoneTypeCount)
+            combo->setItemData(combo->count() - 1, tr("Second tier: fingers, eyes, jaw, upper chest"), Qt::ToolTipRole);
     }
-    combo->setMaxVisibleItems(kHumanoidBoneTypeCount + 1);
+    combo->setMaxVisibleItems(kHumanoidBoneTypeCount + 2);
     // Commit on pick rather than on focus-out, so one pick is one undo step and the view updates at once.
     connect(combo, &QComboBox::activated, this, [this, combo] {
         auto* self = const_cast<BoneTypeDelegate*>(this);

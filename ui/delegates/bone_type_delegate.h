@@ -1,6 +1,7 @@
 #pragma once
-// Edits a bone's type with a combo box of "none" and the 21 humanoid types in canonical order. The combo
-// stores -1 (none) or toIndex(type) as item data; the choice is committed as soon as it is picked, and
+// Edits a bone's type with a combo box of "none", the 21 humanoid types in canonical order and, after a separator,
+// the 34 second-tier bones (upper chest, jaw, eyes, fingers). The combo stores -1 (none) or toIndex(HumanBone) (the
+// 21 keep their seed index) as item data; the choice is committed as soon as it is picked, and
 // the model turns it into an undo command. A type another bone has is shown as taken, with that bone's
 // name ("foot-left — taken by LeftToeBase", in italics): picking it moves the type, which the undo text
 // then says too.

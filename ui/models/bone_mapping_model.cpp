@@ -14,12 +14,18 @@ namespace rigscope::ui {
 
 namespace {
 
-QString typeName(const std::optional<HumanoidBoneType>& type)
+QString typeName(const std::optional<HumanBone>& bone)
 {
-    if (!type)
+    if (!bone)
         return QStringLiteral("none");
-    const std::string_view text = toString(*type);
+    const std::string_view text = toString(*bone);
     return QString::fromLatin1(text.data(), qsizetype(text.size()));
+}
+
+int typeIndexOf(const BoneAssignment& bone)
+{
+    const std::optional<HumanBone> human = bone.human();
+    return human ? toIndex(*human) : -1;
 }
 
 } // namespace
@@ -138,7 +144,7 @@ QVariant BoneMappingModel::data(const QModelIndex& index, int role) const
     switch (role) {
     case JointRole: return joint;
     case ConfidenceRole: return bone.confidence;
-    case TypeRole: return bone.type ? toIndex(*bone.type) : -1;
+    case TypeRole: return typeIndexOf(bone);
     case ByHandRole: return bone.setByHand;
     case ViolationRole: return !m_review.violationsOf(joint).isEmpty();
     case FullNameRole: return m_document.jointName(joint);
@@ -160,14 +166,14 @@ QVariant BoneMappingModel::data(const QModelIndex& index, int role) const
     }
     case TypeColumn:
         if (role == Qt::DisplayRole)
-            return typeName(bone.type);
+            return typeName(bone.human());
         if (role == Qt::EditRole)
-            return bone.type ? toIndex(*bone.type) : -1;
+            return typeIndexOf(bone);
         if (role == Qt::ToolTipRole) {
             const QStringList violations = m_review.violationsOf(joint);
             return violations.isEmpty() ? tr("Double-click to choose the type") : violations.join(QLatin1Char('\n'));
         }
-        if (role == Qt::ForegroundRole && !bone.type)
+        if (role == Qt::ForegroundRole && !bone.human())
             return QBrush(palette.color(QPalette::Disabled, QPalette::Text));
         break;
     case ConfidenceColumn:
@@ -176,14 +182,14 @@ QVariant BoneMappingModel::data(const QModelIndex& index, int role) const
         if (role == Qt::DisplayRole && bone.setByHand)
             return tr("hand");
         if (role == Qt::DisplayRole)
-            return bone.type ? QString::number(double(bone.confidence), 'f', 2) : QString();
+            return bone.human() ? QString::number(double(bone.confidence), 'f', 2) : QString();
         if (role == Qt::TextAlignmentRole)
             return QVariant::fromValue(Qt::Alignment(Qt::AlignRight | Qt::AlignVCenter));
-        if (role == Qt::ForegroundRole && bone.type && !bone.setByHand && bone.confidence < kLowMappingConfidence)
+        if (role == Qt::ForegroundRole && bone.human() && !bone.setByHand && bone.confidence < kLowMappingConfidence)
             return QBrush(QColor(0xd0, 0x70, 0x00)); // amber: a guess to look at
         if (role == Qt::ToolTipRole && bone.setByHand)
             return tr("Set by hand (right-click: Revert to Auto)");
-        if (role == Qt::ToolTipRole && bone.type)
+        if (role == Qt::ToolTipRole && bone.human())
             return bone.confidence < kLowMappingConfidence ? tr("Low confidence: check this bone")
                                                            : tr("Mapper confidence");
         break;
@@ -206,14 +212,15 @@ bool BoneMappingModel::setData(const QModelIndex& index, const QVariant& value, 
         return false;
     bool isInt = false;
     const int typeIndex = value.toInt(&isInt);
-    if (!isInt || typeIndex < -1 || typeIndex >= kHumanoidBoneTypeCount)
+    if (!isInt || typeIndex < -1 || typeIndex >= kHumanBoneCount)
         return false;
-    const std::optional<HumanoidBoneType> type =
-        typeIndex < 0 ? std::nullopt : std::optional(allHumanoidBoneTypes()[std::size_t(typeIndex)]);
     const BoneAssignment& current = m_document.mapping().bones[std::size_t(joint)];
-    if (current.type == type && current.setByHand)
+    if (typeIndexOf(current) == typeIndex && current.setByHand)
         return true; // nothing would change: no empty undo step
-    m_document.undoStack()->push(new AssignBoneType(m_document, joint, type));
+    if (typeIndex < 0)
+        m_document.undoStack()->push(new AssignBoneType(m_document, joint, std::nullopt));
+    else
+        m_document.undoStack()->push(new AssignBoneType(m_document, joint, static_cast<HumanBone>(typeIndex)));
     return true;
 }
 

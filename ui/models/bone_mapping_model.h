@@ -28,7 +28,7 @@ public:
     enum Role {
         JointRole = Qt::UserRole + 1, // int: joint index into the skin
         ConfidenceRole,               // float in [0, 1] (readable on any column)
-        TypeRole,                     // int: -1 for none or toIndex(type) (any column)
+        TypeRole,                     // int: -1 for none or toIndex(HumanBone), either tier (any column)
         ByHandRole,                   // bool: set by the artist (any column)
         ViolationRole,                // bool: the bone breaks a side or hierarchy rule (any column)
         FullNameRole,                 // QString: the node name with its namespace (any column)
@@ -45,7 +45,8 @@ public:
     int rowCount(const QModelIndex& parent = {}) const override;
     int columnCount(const QModelIndex& parent = {}) const override;
     QVariant data(const QModelIndex& index, int role = Qt::DisplayRole) const override;
-    // Type column, EditRole: an int, -1 for none or toIndex(HumanoidBoneType). Pushes AssignBoneType.
+    // Type column, EditRole: an int, -1 for none or toIndex(HumanBone): the seed's 21 keep their
+    // toIndex(HumanoidBoneType) values, the 34 second-tier bones follow. Pushes AssignBoneType.
     bool setData(const QModelIndex& index, const QVariant& value, int role = Qt::EditRole) override;
     Qt::ItemFlags flags(const QModelIndex& index) const override;
     QVariant headerData(int section, Qt::Orientation orientation, int role = Qt::DisplayRole) const override;

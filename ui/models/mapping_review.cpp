@@ -36,6 +36,9 @@ void MappingReview::review()
                 << QString::fromStdString(describeViolation(violation, m_view));
         for (const std::string& line : findingsFor(mapping, m_view))
             m_findings << QString::fromStdString(line);
+        // Both tiers' coverage: the second tier's line goes before the violation lines, which stay last.
+        m_findings.insert(m_findings.size() - qsizetype(m_violations.size()),
+                          QString::fromStdString(secondTierCoverageFinding(mapping)));
     }
     Q_EMIT reviewed();
 }
@@ -45,6 +48,19 @@ QStringList MappingReview::violationsOf(int joint) const
     if (joint < 0 || joint >= static_cast<int>(m_violationsOfJoint.size()))
         return {};
     return m_violationsOfJoint[std::size_t(joint)];
+}
+
+TypeStatus MappingReview::status(HumanBone bone) const
+{
+    if (const std::optional<HumanoidBoneType> type = seedType(bone))
+        return status(*type);
+    // Second-tier bones have no side or hierarchy rules of their own (core/mapping/mapping_checks.h checks the 21).
+    const BoneMapping& mapping = m_document.mapping();
+    const int joint = mapping.jointOf(bone);
+    if (joint < 0)
+        return TypeStatus::Missing;
+    return mapping.bones[std::size_t(joint)].confidence < kLowMappingConfidence ? TypeStatus::LowConfidence
+                                                                                : TypeStatus::Mapped;
 }
 
 TypeStatus MappingReview::status(HumanoidBoneType type) const
@@ -65,7 +81,7 @@ int MappingReview::mapperAnswerCount() const
 {
     int count = 0;
     for (const BoneAssignment& bone : m_document.mapping().bones)
-        count += bone.type && !bone.setByHand ? 1 : 0;
+        count += bone.type && !bone.setByHand ? 1 : 0; // the seed's 21: what the banner's rules are about
     return count;
 }
 

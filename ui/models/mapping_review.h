@@ -38,11 +38,14 @@ public:
     // Names and joint tree of the mapped skin (empty without a skin).
     const SkeletonView& skeleton() const { return m_view; }
     const std::vector<MappingViolation>& violations() const { return m_violations; }
-    // findingsFor(mapping): the mapper's or profile's notes, current missing types, one line per violation.
+    // findingsFor(mapping): the mapper's or profile's notes, current missing types, the second tier's coverage
+    // (secondTierCoverageFinding), one line per violation (last).
     const QStringList& findings() const { return m_findings; }
     // The violation lines of one joint (empty when it breaks no rule or is out of range).
     QStringList violationsOf(int joint) const;
     TypeStatus status(HumanoidBoneType type) const;
+    // Either tier; a second-tier bone is Mapped, LowConfidence or Missing (the rules cover the 21).
+    TypeStatus status(HumanBone bone) const;
     // Bones the mapper (not the artist) assigned, and how many of those break a rule.
     int mapperAnswerCount() const;
     int mapperViolationCount() const;

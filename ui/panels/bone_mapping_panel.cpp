@@ -11,6 +11,7 @@
 #include "ui/models/findings_model.h"
 #include "ui/models/mapping_review.h"
 #include "ui/widgets/body_diagram.h"
+#include "ui/widgets/second_tier_coverage.h"
 
 #include <QAction>
 #include <QCheckBox>
@@ -106,6 +107,7 @@ BoneMappingPanel::BoneMappingPanel(CharacterDocument& document, QWidget* parent)
     m_findings->setWordWrap(true);
     m_findings->setEditTriggers(QAbstractItemView::NoEditTriggers);
     m_body = new BodyDiagram(document, *m_review, this);
+    m_secondTier = new SecondTierCoverage(*m_review, this);
 
     auto* top = new QHBoxLayout;
     top->addWidget(new QLabel(tr("Algorithm:"), this));
@@ -119,6 +121,7 @@ BoneMappingPanel::BoneMappingPanel(CharacterDocument& document, QWidget* parent)
     auto* findingsLayout = new QVBoxLayout(findingsBox);
     findingsLayout->setContentsMargins(0, 0, 0, 0);
     findingsLayout->addWidget(m_missing);
+    findingsLayout->addWidget(m_secondTier);
     findingsLayout->addWidget(m_findings);
     auto* tabs = new QTabWidget(this);
     tabs->addTab(findingsBox, tr("Findings"));

@@ -27,6 +27,7 @@ class BoneMappingModel;
 class CharacterDocument;
 class FindingsModel;
 class MappingReview;
+class SecondTierCoverage;
 
 class BoneMappingPanel final : public QWidget {
     Q_OBJECT
@@ -47,6 +48,8 @@ public:
     // The banner shown while the seed-compatible (meep) mapper is selected; hidden otherwise.
     QLabel* seedBanner() const { return m_banner; }
     QLabel* missingLabel() const { return m_missing; }
+    // The second tier's coverage (fingers, eyes, jaw, upper chest) under the first's, collapsed by default.
+    SecondTierCoverage* secondTierCoverage() const { return m_secondTier; }
     // A compact button for one of the owner's actions (profile import/export, extras), following the
     // action's enabled state; `shortText` replaces the menu text, which is too long for the panel.
     void addActionButton(QAction* action, const QString& shortText);
@@ -79,6 +82,7 @@ private:
     QPushButton* m_mirror;
     QListView* m_findings;
     BodyDiagram* m_body;
+    SecondTierCoverage* m_secondTier;
     QHBoxLayout* m_buttons;
     bool m_followingDocument = false; // the tree follows the document's selection: do not echo it back
 };

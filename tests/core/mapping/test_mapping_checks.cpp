@@ -110,6 +110,7 @@ private Q_SLOTS:
     void isJointBelowRejectsBadIndices();
     void mapperViolationsSkipHandEdits();
     void missingTypesLine();
+    void secondTierCoverageLine();
     void findingsReplaceTheStaleMissingLine();
     void candidatesForAMissingType();
     void candidatesSkipTheOtherSideAndHandEdits();
@@ -224,6 +225,27 @@ void TestMappingChecks::missingTypesLine()
     QCOMPARE(missingTypesFinding(edited({QStringLiteral("15="), QStringLiteral("20=")})),
              std::string("missing types: foot-left toe-right"));
     QCOMPARE(missingTypesFinding(std::vector<T>{}), std::string());
+}
+
+void TestMappingChecks::secondTierCoverageLine()
+{
+    BoneMapping mapping = makeMapping();
+    QCOMPARE(secondTierCoverageFinding(mapping),
+             std::string("second tier: none mapped (fingers, eyes, jaw, upper chest)"));
+    // Every second-tier bone but two, on bones of their own (the 21 stay where they are).
+    mapping.bones.resize(mapping.bones.size() + kSecondTierBoneCount);
+    for (int k = 0; k < kSecondTierBoneCount; ++k) {
+        const auto bone = static_cast<HumanBone>(kHumanoidBoneTypeCount + k);
+        if (bone != HumanBone::Jaw && bone != HumanBone::LittleDistalRight)
+            mapping.bones[mapping.bones.size() - kSecondTierBoneCount + std::size_t(k)].setHuman(bone);
+    }
+    QCOMPARE(secondTierCoverageFinding(mapping),
+             std::string("second tier: 32 of 34 mapped; missing: jaw little-distal-right"));
+    mapping.bones.back().setHuman(HumanBone::LittleDistalRight);
+    mapping.bones[mapping.bones.size() - kSecondTierBoneCount + 1].setHuman(HumanBone::Jaw);
+    QCOMPARE(secondTierCoverageFinding(mapping), std::string("second tier: all 34 mapped"));
+    QCOMPARE(secondTierCoverageFinding(BoneMapping{}),
+             std::string("second tier: none mapped (fingers, eyes, jaw, upper chest)"));
 }
 
 void TestMappingChecks::findingsReplaceTheStaleMissingLine()
