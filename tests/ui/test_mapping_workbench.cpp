@@ -201,7 +201,9 @@ void TestMappingWorkbench::staleFindingsAreRecomputed()
     QVERIFY(missingLine().contains(QLatin1String(" foot-left")));
     w.document.undoStack()->undo();
     QVERIFY(!missingLine().contains(QLatin1String("foot-left")));
-    QCOMPARE(rows(w.findings).size(), int(w.document.mapping().findings.size()));
+    // The mapper's findings and the second tier's coverage line, nothing stale.
+    QCOMPARE(rows(w.findings).size(), int(w.document.mapping().findings.size()) + 1);
+    QVERIFY(rows(w.findings).back().startsWith(QLatin1String("second tier: ")));
 }
 
 void TestMappingWorkbench::absurdEditIsFlagged()
