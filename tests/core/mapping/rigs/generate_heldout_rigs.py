@@ -437,6 +437,13 @@ def chinese_names():
 
 # ---- held out of the tuning (issue 11): each rig failed before the mapper learnt what it shows ----------
 
+def centre_chain(r, root, names):
+    """A root bone (unweighted; None for none) and the five centre bones hips, spine, chest, neck, head."""
+    parent = r.add(root, None, r.v(0, 0, 0), "-", False) if root else None
+    for name, y, z, gt in zip(names, (0.53, 0.6, 0.745, 0.835, 0.89), (0, 0, 0, 0, 0.01),
+                              ("hips", "spine", "chest", "neck", "head")):
+        parent = r.add(name, parent, r.v(0, y, z), gt)
+
 def bone_codes():
     r = Rig("bone_codes", "Hand-made rig with coded limb names (Bn_017...) and an English centre chain (Hips, Spine, "
             "Chest, Neck, Head): names decide the centre, structure must decide the limbs", 1.72, "T", "yup+z")
@@ -468,11 +475,7 @@ def portuguese_mixed():
     r = Rig("portuguese_mixed", "Portuguese limb names (ombro, braco, antebraco, mao, coxa, canela, pe, dedao; .E/.D "
             "sides the vocabulary does not know) under an English centre chain (pelvis, spine, neck, head)", 1.68, "A",
             "zup-y")
-    r.add("pelvis", None, r.v(0, 0.53, 0), "hips")
-    r.add("spine", "pelvis", r.v(0, 0.6, 0), "spine")
-    r.add("spine.001", "spine", r.v(0, 0.745, 0), "chest")
-    r.add("neck", "spine.001", r.v(0, 0.835, 0), "neck")
-    r.add("head", "neck", r.v(0, 0.89, 0.01), "head")
+    centre_chain(r, None, ("pelvis", "spine", "spine.001", "neck", "head"))
     for s, L, side in SIDES:
         x = ".E" if s > 0 else ".D"
         r.add("ombro" + x, "spine.001", r.v(s * 0.02, 0.8, 0.0), "shoulder-" + side)
@@ -491,12 +494,7 @@ def portuguese_mixed():
 def wrist_hands():
     r = Rig("wrist_hands", "Game rig whose hand bone is named after the wrist (wrist_l, Wrist.R) and hangs from a forearm "
             "twist bone, with a carpal bone the fingers hang from", 1.8, "A", "yup+z")
-    r.add("root", None, r.v(0, 0, 0), "-", False)
-    r.add("pelvis", "root", r.v(0, 0.53, 0), "hips")
-    r.add("spine_01", "pelvis", r.v(0, 0.6, 0), "spine")
-    r.add("spine_02", "spine_01", r.v(0, 0.745, 0), "chest")
-    r.add("neck", "spine_02", r.v(0, 0.835, 0), "neck")
-    r.add("head", "neck", r.v(0, 0.89, 0.01), "head")
+    centre_chain(r, "root", ("pelvis", "spine_01", "spine_02", "neck", "head"))
     for s, L, side in SIDES:
         l = "_l" if s > 0 else ".R"
         wrist = "wrist_l" if s > 0 else "Wrist.R"
@@ -555,12 +553,7 @@ def copy_siblings():
     r = Rig("copy_siblings", "Blender-made VRM whose limbs carry constraint copies beside the deform chain: thigh.L has "
             "knee.L (weighted) and knee.copy.L (unweighted) at the same joint, the copies go on to the ankle and toe, "
             "and a weighted shoe bone hangs from foot.copy.L", 1.6, "T", "yup-z")
-    r.add("Root", None, r.v(0, 0, 0), "-", False)
-    r.add("hips", "Root", r.v(0, 0.53, 0), "hips")
-    r.add("spine", "hips", r.v(0, 0.6, 0), "spine")
-    r.add("chest", "spine", r.v(0, 0.745, 0), "chest")
-    r.add("neck", "chest", r.v(0, 0.835, 0), "neck")
-    r.add("head", "neck", r.v(0, 0.89, 0.01), "head")
+    centre_chain(r, "Root", ("hips", "spine", "chest", "neck", "head"))
     for s, L, side in SIDES:
         x = "." + L
         r.add("shoulder" + x, "chest", r.v(s * 0.02, 0.8, 0.0), "shoulder-" + side)
@@ -586,12 +579,7 @@ def copy_siblings():
 def vrm_copies():
     r = Rig("vrm_copies", "Blender-made VRM whose legs and arms carry constraint copies (knee.copy.L, foot.copy.L) "
             "between the deform bones: the copies stand on the joints and carry no weights", 1.6, "T", "yup-z")
-    r.add("Root", None, r.v(0, 0, 0), "-", False)
-    r.add("hips", "Root", r.v(0, 0.53, 0), "hips")
-    r.add("spine", "hips", r.v(0, 0.6, 0), "spine")
-    r.add("chest", "spine", r.v(0, 0.745, 0), "chest")
-    r.add("neck", "chest", r.v(0, 0.835, 0), "neck")
-    r.add("head", "neck", r.v(0, 0.89, 0.01), "head")
+    centre_chain(r, "Root", ("hips", "spine", "chest", "neck", "head"))
     for s, L, side in SIDES:
         x = "." + L
         r.add("shoulder" + x, "chest", r.v(s * 0.02, 0.8, 0.0), "shoulder-" + side)
