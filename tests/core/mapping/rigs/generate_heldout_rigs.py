@@ -552,7 +552,7 @@ def rigify_layers():
 def copy_siblings():
     r = Rig("copy_siblings", "Blender-made VRM whose limbs carry constraint copies beside the deform chain: thigh.L has "
             "knee.L (weighted) and knee.copy.L (unweighted) at the same joint, the copies go on to the ankle and toe, "
-            "and a weighted shoe bone hangs from foot.copy.L", 1.6, "T", "yup-z")
+            "and a weighted shoe bone hangs from toe.copy.L", 1.6, "T", "yup-z")
     centre_chain(r, "Root", ("hips", "spine", "chest", "neck", "head"))
     for s, L, side in SIDES:
         x = "." + L
@@ -572,7 +572,7 @@ def copy_siblings():
         r.add("foot.copy" + x, "knee.copy" + x, r.leg_point(s, "ankle"), "-", False)
         r.add("toe.copy" + x, "foot.copy" + x, r.leg_point(s, "ball"), "-", False)
         r.add("heel.copy" + x, "foot.copy" + x, r.leg_point(s, "heel"), "-", False)
-        r.add("shoe_tip" + x, "toe.copy" + x, r.leg_point(s, "toe_end"), "-", True)
+        r.add("shoe" + x, "toe.copy" + x, r.leg_point(s, "toe_end"), "-", True)
     return r
 
 
