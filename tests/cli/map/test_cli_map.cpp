@@ -483,6 +483,23 @@ private Q_SLOTS:
         QCOMPARE(document->model->meshes.size(), original->model->meshes.size());
     }
 
+    // A copy with boneType extras is a mapping source for --profile; a glTF with neither a VRM humanoid nor extras
+    // is refused in one line.
+    void extrasCopyIsAProfile()
+    {
+        const QString out = QDir(m_dir.path()).filePath(QStringLiteral("as_profile.glb"));
+        const CliRun written =
+            runCli({QStringLiteral("map"), m_rig, QStringLiteral("--write-extras"), out, QStringLiteral("--json")});
+        QCOMPARE(written.exitCode, 0);
+        const CliRun mapped =
+            runCli({QStringLiteral("map"), m_rig, QStringLiteral("--profile"), out, QStringLiteral("--json")});
+        QCOMPARE(mapped.exitCode, 0);
+        QCOMPARE(typesOf(parseJson(mapped)), typesOf(parseJson(written)));
+        const CliRun refused = runCli({QStringLiteral("map"), m_rig, QStringLiteral("--profile"), m_rig});
+        QCOMPARE(refused.exitCode, 3);
+        verifyOneErrorLine(refused, QStringLiteral("without a VRM humanoid (VRMC_vrm or VRM) or boneType extras"));
+    }
+
     void soldierProfileOntoXbot()
     {
         RIGSCOPE_REQUIRE_ASSET(soldier, "Soldier.glb");
