@@ -9,8 +9,11 @@
 #include "ui/document/character_document.h"
 #include "ui/document/mapping_transfer.h"
 #include "ui/main_window.h"
+#include "ui/panels/bone_mapping_panel.h"
 
+#include <QAction>
 #include <QFileInfo>
+#include <QPushButton>
 #include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QTest>
@@ -60,6 +63,7 @@ private Q_SLOTS:
     void everyFormatRoundTrips_data();
     void everyFormatRoundTrips();
     void fileTypeOrSuffixNamesTheFormat();
+    void oneImportAndOneExportAction();
     void vrmRefusalIsShown();
     void cancelledVrmMetaWritesNothing();
     void malformedImportIsShown_data();
@@ -133,6 +137,36 @@ void TestMappingTransfer::fileTypeOrSuffixNamesTheFormat()
     QCOMPARE(MappingTransfer::formatOf(QString(), QStringLiteral("a.gltf")), std::optional(MappingFormat::GltfExtras));
     QCOMPARE(MappingTransfer::formatOf(QString(), QStringLiteral("a.txt")), std::optional<MappingFormat>());
     QCOMPARE(MappingTransfer::exportFilter().split(QStringLiteral(";;")).size(), kMappingFormatCount);
+}
+
+// The pair replaces the profile import/export and extras actions; the panel's buttons trigger it.
+void TestMappingTransfer::oneImportAndOneExportAction()
+{
+    SampleWindow sample = openSample();
+    QVERIFY(sample.window);
+    QStringList texts;
+    QAction* exportAs = nullptr;
+    for (QAction* action : sample.window->findChildren<QAction*>()) {
+        const QString text = action->text().remove(QLatin1Char('&'));
+        texts << text;
+        if (text == QStringLiteral("Export Mapping As…"))
+            exportAs = action;
+    }
+    QVERIFY(exportAs);
+    QCOMPARE(exportAs->shortcut(), QKeySequence(QKeySequence::Save));
+    QCOMPARE(texts.count(QStringLiteral("Import Mapping From…")), 1);
+    for (const char* gone : {"Export Mapping Profile…", "Import Mapping Profile…", "Write Mapping as glTF Extras…"})
+        QVERIFY2(!texts.contains(QString::fromUtf8(gone)), gone);
+    QPushButton* button = nullptr;
+    for (QPushButton* candidate : sample.window->boneMappingPanel()->findChildren<QPushButton*>())
+        if (candidate->text() == QStringLiteral("Export…"))
+            button = candidate;
+    QVERIFY(button);
+    QVERIFY(button->isEnabled());
+    sample.asked->saveAnswer.clear(); // the dialog is cancelled: asked once, nothing written
+    button->click();
+    QCOMPARE(sample.asked->saveFilters.size(), 1);
+    QCOMPARE(sample.asked->saveFilters.front(), MappingTransfer::exportFilter());
 }
 
 void TestMappingTransfer::vrmRefusalIsShown()
