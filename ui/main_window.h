@@ -7,8 +7,8 @@
 // button, opening another file cancels the first, and the document changes only when a file has opened
 // whole.
 //
-// Saving: the mapping is the only thing the user edits, so "Save" exports it as a mapping profile (.json;
-// see core/profile). The unsaved-edits guard (quit, open another file) offers Save / Discard / Cancel
+// Saving: the mapping is the only thing the user edits, so Save (Ctrl+S) is File > Export Mapping As… (every
+// mapping format, a RigScope profile .json preselected; see ui/document/mapping_transfer.h). The unsaved-edits guard (quit, open another file) offers Save / Discard / Cancel
 // whenever the mapping was edited since the file was opened or last saved. A file that fails to open is
 // reported in a message box naming the file, and the current character stays open.
 //
