@@ -7,8 +7,8 @@
 // button, opening another file cancels the first, and the document changes only when a file has opened
 // whole.
 //
-// Saving: the mapping is the only thing the user edits, so "Save" exports it as a mapping profile (.json;
-// see core/profile). The unsaved-edits guard (quit, open another file) offers Save / Discard / Cancel
+// Saving: the mapping is the only thing the user edits, so Save (Ctrl+S) is File > Export Mapping As… (every
+// mapping format, a RigScope profile .json preselected; see ui/document/mapping_transfer.h). The unsaved-edits guard (quit, open another file) offers Save / Discard / Cancel
 // whenever the mapping was edited since the file was opened or last saved. A file that fails to open is
 // reported in a message box naming the file, and the current character stays open.
 //
@@ -36,6 +36,7 @@ class BoneMappingPanel;
 class BoundsPanel;
 class CharacterDocument;
 class DocumentLoader;
+class MappingTransfer;
 class OptimizePanel;
 class ViewportWidget;
 
@@ -70,8 +71,13 @@ public Q_SLOTS:
     bool confirmDropEdits();
     // Asks for a file name and exports the mapping profile there. True when written.
     bool exportMappingProfile();
+    // Import Mapping From… (any format; see importMappingFrom).
     bool importMappingProfile();
     bool writeExtras();
+    // File > Export Mapping As…: a file and its type among the six formats (ui/document/mapping_transfer.h).
+    bool exportMappingAs();
+    // File > Import Mapping From…: any format, previewed, applied as one undo step. True when applied.
+    bool importMappingFrom();
 
 Q_SIGNALS:
     void fileOpened(const QString& path);
@@ -106,6 +112,7 @@ private:
     QMenu* m_viewMenu = nullptr;
     QLabel* m_statusLabel = nullptr;
     DocumentLoader* m_loader = nullptr;
+    std::unique_ptr<MappingTransfer> m_transfer;
     QProgressBar* m_openProgress = nullptr;
     QToolButton* m_cancelOpen = nullptr;
     QStringList m_recentFiles;    // the Open Recent list; QSettings holds its saved copy
