@@ -12,8 +12,8 @@
 
 namespace rigscope::io {
 
-// `bytes` as tinygltf wrote them: JSON text, or a GLB whose JSON chunk is rewritten (and re-padded with
-// spaces, the BIN chunk moved along, the header length updated). Returned unchanged when no top-level
+// `bytes` as tinygltf wrote them: JSON text, or a GLB whose JSON chunk is rewritten (core/io/serialized_json.h:
+// re-padded, the BIN chunk moved along). Returned unchanged when no top-level
 // element is null. An Error only when the bytes are not what tinygltf writes (a caller mistake upstream).
 Result<std::string> restoreEmptyObjects(std::string bytes, bool binary);
 

@@ -5,6 +5,7 @@
 
 #include "core/io/gltf_document.h"
 #include "core/io/image_passthrough.h"
+#include "core/io/serialized_json.h"
 
 #include <QDir>
 #include <QFileInfo>
@@ -311,7 +312,12 @@ Result<std::string> serializeGltfModel(const tinygltf::Model& model, bool binary
         Result<std::string> restored = restoreEmptyObjects(stream.str(), binary);
         if (!restored)
             return Error{file, restored.error().place, restored.error().message};
-        return restored;
+        Result<std::string> compact = rewriteSerializedJson(
+            std::move(*restored), binary,
+            [](std::string_view json) -> std::optional<std::string> { return compactJsonNumbers(json); });
+        if (!compact)
+            return Error{file, compact.error().place, compact.error().message};
+        return compact;
     } catch (const std::bad_alloc&) {
         return Error{file, {}, "out of memory while serialising"};
     } catch (const std::exception& e) {

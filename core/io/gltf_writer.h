@@ -43,8 +43,9 @@ Result<void> compactGltfModel(tinygltf::Model& model, const std::string& file);
 std::size_t mergeIdenticalAccessors(tinygltf::Model& model);
 
 // The bytes of the file `model` would be written as: GLB (buffer 0 in the BIN chunk, whatever its uri)
-// when `binary`, else compact JSON with buffers embedded as data URIs. Images are written as read
-// (core/io/image_passthrough.h). Errors (out of memory, tinygltf refusing) name `file`.
+// when `binary`, else compact JSON with buffers embedded as data URIs; numbers in their shortest spelling
+// (core/io/serialized_json.h). Images are written as read (core/io/image_passthrough.h). Errors (out of memory,
+// tinygltf refusing) name `file`.
 Result<std::string> serializeGltfModel(const tinygltf::Model& model, bool binary, const std::string& file);
 
 // True when `path` ends in .glb (any case): the format serializeGltfModel should be asked for.

@@ -4,6 +4,7 @@
 
 #include "core/io/gltf_document.h"
 #include "core/io/gltf_writer.h"
+#include "core/io/serialized_json.h"
 
 #include <QFile>
 #include <QFileInfo>
@@ -11,6 +12,11 @@
 #include <QTest>
 
 #include <tiny_gltf.h>
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <cstring>
 
 using namespace rigscope;
 using namespace rigscope::test;
@@ -57,6 +63,10 @@ private Q_SLOTS:
     void compactRefusesUnknownExtensions();
     void compactRejectsViewPastItsBuffer();
     void serialisedSizeIsTheWrittenSize();
+    void numbersAreWrittenShort_data();
+    void numbersAreWrittenShort();
+    void shortNumbersParseToTheSameDoubles();
+    void serialisedNumbersAreShort();
 };
 
 void TestIoWriter::documentCopiesAreIndependent()
@@ -150,6 +160,82 @@ void TestIoWriter::serialisedSizeIsTheWrittenSize()
     QCOMPARE(io::gltfFileBytesOnDisk(*doc->model, in.toStdString()), std::uint64_t(QFileInfo(in).size()));
     QCOMPARE(io::gltfFileBytesOnDisk(*doc->model, dir.filePath(QStringLiteral("absent.glb")).toStdString()),
              std::uint64_t(0));
+}
+
+void TestIoWriter::numbersAreWrittenShort_data()
+{
+    QTest::addColumn<QString>("json");
+    QTest::addColumn<QString>("expected");
+    QTest::newRow("whole double") << "[2.0,-1.0,0.0,-0.0]"
+                                  << "[2,-1,0,-0]";
+    QTest::newRow("trailing zeros") << "[2.50,0.1000]"
+                                    << "[2.5,0.1]";
+    QTest::newRow("negative exponent") << "[6.891789183782748e-08]"
+                                       << "[6.891789183782748e-8]";
+    QTest::newRow("plus exponent") << "[1e+05,1.5E+20]"
+                                   << "[1e5,1.5e20]";
+    QTest::newRow("zero exponent") << "[1.5e-00,3e+0,7E0]"
+                                   << "[1.5,3,7]";
+    QTest::newRow("whole double with exponent") << "[1.0e-05]"
+                                                << "[1e-5]";
+    QTest::newRow("integers kept") << "[0,10,100,-20,1e10]"
+                                   << "[0,10,100,-20,1e10]";
+    QTest::newRow("strings kept") << R"({"name":"v1.0e+05","uri":"a\"2.0\"b","x":1.0})"
+                                  << R"({"name":"v1.0e+05","uri":"a\"2.0\"b","x":1})";
+    QTest::newRow("unterminated string") << R"(["2.0)"
+                                         << R"(["2.0)";
+    QTest::newRow("dangling exponent") << "[1e,2.0e+]"
+                                       << "[1e,2e+]";
+}
+
+void TestIoWriter::numbersAreWrittenShort()
+{
+    QFETCH(QString, json);
+    QFETCH(QString, expected);
+    QCOMPARE(QString::fromStdString(io::compactJsonNumbers(json.toStdString())), expected);
+}
+
+void TestIoWriter::shortNumbersParseToTheSameDoubles()
+{
+    // Doubles as nlohmann::json (tinygltf) spells them, across magnitudes: parsing the short spelling must
+    // give the same bits.
+    std::uint64_t seed = 88172645463325252ull;
+    for (int i = 0; i < 20000; ++i) {
+        seed ^= seed << 13;
+        seed ^= seed >> 7;
+        seed ^= seed << 17;
+        double value = 0;
+        const std::uint64_t bits = (seed & 0x800FFFFFFFFFFFFFull) | (std::uint64_t(0x300 + (seed >> 40) % 0x200) << 52);
+        std::memcpy(&value, &bits, sizeof value);
+        if (i % 3 == 0)
+            value = std::round(value);
+        const std::string written = nlohmann::json(value).dump();
+        const std::string shortened = io::compactJsonNumbers(written);
+        QVERIFY2(shortened.size() <= written.size(), written.c_str());
+        QCOMPARE(std::strtod(shortened.c_str(), nullptr), value);
+    }
+}
+
+void TestIoWriter::serialisedNumbersAreShort()
+{
+    tinygltf::Model m = modelWithGarbage();
+    tinygltf::Node node;
+    node.translation = {2.0, 0.5, 1e-8};
+    node.scale = {1.0, 1.0, 2.0};
+    m.nodes.push_back(node);
+    for (const bool binary : {true, false}) {
+        const Result<std::string> bytes = io::serializeGltfModel(m, binary, "out.glb");
+        QVERIFY(bytes.ok());
+        QVERIFY2(bytes->find(R"("translation":[2,0.5,1e-8])") != std::string::npos, bytes->c_str());
+        QVERIFY(bytes->find(R"("scale":[1,1,2])") != std::string::npos);
+        if (binary) {
+            std::uint32_t total = 0, json = 0;
+            std::memcpy(&total, bytes->data() + 8, 4);
+            std::memcpy(&json, bytes->data() + 12, 4);
+            QCOMPARE(std::size_t(total), bytes->size());
+            QCOMPARE(json % 4, std::uint32_t(0));
+        }
+    }
 }
 
 QTEST_GUILESS_MAIN(TestIoWriter)

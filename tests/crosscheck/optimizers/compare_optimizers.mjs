@@ -6,7 +6,10 @@
 //   node compare_optimizers.mjs --cli PATH (--assets DIR | --file F.glb) [--gltfpack] [--table]
 //
 // Checks: rigscope's file is no larger than gltf-transform's, with no larger measured error per path
-// (translation, rotation, scale, weights), on every character. gltfpack rows are reported, not checked
+// (translation, rotation, scale, weights), on every character; where gltf-transform's file no longer holds
+// data that rigscope keeps (its writer omits node rotations and scales within 1e-5 of identity, and
+// extensions it has no handler for, such as KHR_materials_specular), those JSON bytes are added to its size
+// for the check (glb_byte_diff.mjs counts them) and reported in the table. gltfpack rows are reported, not checked
 // (gltfpack also re-encodes meshes, so its file sizes are not comparable as they stand).
 // Exit 0 all hold, 1 a check failed, 2 bad usage, 77 skip (no characters).
 
@@ -22,6 +25,7 @@ import { dedup, resample } from '@gltf-transform/functions';
 import { assetFiles, Checker, parseArgs, requireCli, runCliJson, skip } from '../common.mjs';
 import { curveErrors } from '../curve_error.mjs';
 import { readGlb } from '../glb.mjs';
+import { droppedJsonBytes, readChunks } from './glb_byte_diff.mjs';
 
 const ASSETS = ['Soldier.glb', 'Xbot.glb', 'RobotExpressive.glb', 'Fox.glb'];
 const PATHS = ['translation', 'rotation', 'scale', 'weights'];
@@ -64,10 +68,13 @@ async function compareFile(cli, file, dir, checker, rows, withGltfpack) {
     const ours = join(dir, `${tag}.rigscope.glb`);
     const json = rigscope(cli, file, ours, theirErrors, false);
     const ourErrors = curveErrors(input, readGlb(ours));
-    rows.push({ file: tag, tool: 'gltf-transform resample(1e-4)+dedup()', bytes: size(theirs), errors: theirErrors });
-    rows.push({ file: tag, tool: 'rigscope lossy (same error)', bytes: size(ours), errors: ourErrors });
+    const dropped = droppedJsonBytes(readChunks(ours), readChunks(theirs));
+    rows.push({ file: tag, tool: 'gltf-transform resample(1e-4)+dedup()', bytes: size(theirs), errors: theirErrors,
+        dropped: dropped.bytes ? `${dropped.bytes} (${dropped.what.join(', ')})` : '0' });
+    rows.push({ file: tag, tool: 'rigscope lossy (same error)', bytes: size(ours), errors: ourErrors, dropped: '0' });
     checker.check(json.fileBytesAfter === size(ours), `${tag}: JSON fileBytesAfter ${json.fileBytesAfter}, file ${size(ours)}`);
-    checker.check(size(ours) <= size(theirs), `${tag}: rigscope ${size(ours)} bytes > gltf-transform ${size(theirs)}`);
+    checker.check(size(ours) <= size(theirs) + dropped.bytes,
+        `${tag}: rigscope ${size(ours)} bytes > gltf-transform ${size(theirs)} + ${dropped.bytes} bytes it dropped`);
     for (const p of PATHS)
         checker.check(ourErrors[p] <= theirErrors[p] + SLACK,
             `${tag}: rigscope ${p} error ${ourErrors[p]} > gltf-transform's ${theirErrors[p]}`);
@@ -96,11 +103,12 @@ async function main() {
         rmSync(tmp, { recursive: true, force: true });
     }
     if (args.table) {
-        console.log('| file | tool | bytes | max error (t, r rad, s, w) |');
-        console.log('|---|---|---|---|');
-        for (const r of rows) console.log(`| ${r.file} | ${r.tool} | ${r.bytes} | ${fmt(r.errors)} |`);
+        console.log('| file | tool | bytes | max error (t, r rad, s, w) | JSON bytes of data dropped |');
+        console.log('|---|---|---|---|---|');
+        for (const r of rows) console.log(`| ${r.file} | ${r.tool} | ${r.bytes} | ${fmt(r.errors)} | ${r.dropped ?? ''} |`);
     } else {
-        for (const r of rows) console.log(`${r.file}: ${r.tool}: ${r.bytes} bytes, ${fmt(r.errors)}`);
+        for (const r of rows)
+            console.log(`${r.file}: ${r.tool}: ${r.bytes} bytes, ${fmt(r.errors)}${r.dropped ? `, dropped ${r.dropped}` : ''}`);
     }
     checker.finish();
 }
