@@ -19,6 +19,7 @@
 #include <condition_variable>
 #include <cstdio>
 #include <cstring>
+#include <malloc.h>
 #include <mutex>
 #include <new>
 #include <thread>
@@ -41,7 +42,8 @@ const char* const kBatchHelp =
 
 struct FileResult {
     int exitCode = ExitOk;
-    QByteArray out;
+    QByteArray out; // what the command printed; with --json, the file's JSON Lines line
+
     QByteArray err;
     bool done = false;
 };
@@ -127,10 +129,26 @@ FileResult runOne(const BatchCommand& command, const BatchFile& file)
     return result;
 }
 
+// Each file allocates its document and evaluation data (megabytes) and frees them at the end. By default
+// glibc serves such blocks with mmap and trims freed memory, so every file faulted all its pages in anew:
+// 37 % of a batch's CPU time was the kernel's page faults (perf), and faults and munmaps of threads of one
+// process contend on its address space, which two processes do not. Kept by the allocator, the pages of
+// one file are reused by the next on the same worker. The peak stays what the largest file needs per
+// worker (blocks are reused, not added to); the kernel gets the memory back when the batch exits.
+void keepFreedMemoryForTheNextFile()
+{
+    mallopt(M_MMAP_THRESHOLD, 32 << 20); // glibc's largest threshold (HEAP_MAX_SIZE / 2 on 64-bit)
+    mallopt(M_TRIM_THRESHOLD, 256 << 20);
+    // A worker's arena grows with mprotect, which blocks the other workers' page faults while it runs
+    // (318 calls of 133 us each over 40 files, strace -c); growing 16 MiB at a time makes that a few calls.
+    mallopt(M_TOP_PAD, 16 << 20);
+}
+
 // Runs every file on `jobs` threads and reports each result, in input order, as soon as it and all before
 // it are done. Returns the worst exit code.
 int runFiles(const BatchCommand& command, const QList<BatchFile>& files, int jobs, bool json)
 {
+    keepFreedMemoryForTheNextFile();
     std::vector<FileResult> results(std::size_t(files.size()));
     std::mutex mutex;
     std::condition_variable finished;
@@ -157,6 +175,10 @@ int runFiles(const BatchCommand& command, const QList<BatchFile>& files, int job
                 index = schedule[next++];
             }
             FileResult result = runOne(command, files[qsizetype(index)]);
+            // On the worker: parsing and compacting a file's JSON (337 kB for RobotExpressive's optimize) on
+            // the reporting thread serialised it behind the last file to finish.
+            if (json)
+                result.out = jsonLine(files[qsizetype(index)], result);
             result.done = true;
             {
                 const std::lock_guard lock(mutex);
@@ -188,9 +210,7 @@ int runFiles(const BatchCommand& command, const QList<BatchFile>& files, int job
         }
         for (const FileResult& result : ready) {
             bar.clear();
-            const BatchFile& file = files[qsizetype(reported)];
-            const QByteArray out = json ? jsonLine(file, result) : result.out;
-            std::fwrite(out.constData(), 1, std::size_t(out.size()), stdout);
+            std::fwrite(result.out.constData(), 1, std::size_t(result.out.size()), stdout);
             std::fflush(stdout);
             // A usage error is usually the same for every file (an option the command refuses): once is enough.
             const bool repeated = result.exitCode == ExitUsage && usageErrors.contains(result.err);
