@@ -1,8 +1,11 @@
 #include "tests/core/optimize/optimize_fixtures.h"
 
 #include "core/animation/pose.h"
+#include "core/io/character_import.h"
+#include "core/optimize/optimized_export.h"
 #include "core/optimize/track_error.h"
 
+#include <QFileInfo>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QProcess>
@@ -24,6 +27,44 @@ Channel makeChannel(AnimationPath path, Interpolation interpolation, int compone
     c.times = std::move(times);
     c.values = std::move(values);
     return c;
+}
+
+OptimizedRoundTrip optimizeWriteAndReimport(const QString& input, const OptimizeOptions& options, const QString& output)
+{
+    OptimizedRoundTrip r;
+    Result<GltfDocument> doc = readGltfDocument(input.toStdString());
+    if (!doc)
+        qFatal("%s", doc.error().toString().c_str());
+    r.source = *doc;
+    Result<Character> character = importCharacter(r.source);
+    if (!character)
+        qFatal("%s", character.error().toString().c_str());
+    r.original = *character;
+    r.optimized = *character;
+    KeyframeOptimizer optimizer(options);
+    r.stats = optimizer.optimizeCharacter(r.optimized, outputComponentBytes(r.source, r.optimized, options.quantize));
+    ExportSettings settings;
+    settings.quantize = options.quantize;
+    settings.binary = output.endsWith(QLatin1String(".glb"));
+    if (const Result<void> measured = measureExportBytes(r.source, r.optimized, r.stats, settings); !measured)
+        qFatal("%s", measured.error().toString().c_str());
+    ExportOptions exportOptions;
+    exportOptions.quantize = options.quantize;
+    if (const Result<void> written =
+            exportOptimizedDocument(r.source, r.optimized, output.toStdString(), exportOptions);
+        !written)
+        qFatal("%s", written.error().toString().c_str());
+    r.inputBytes = std::uint64_t(QFileInfo(input).size());
+    r.writtenBytes = std::uint64_t(QFileInfo(output).size());
+    Result<GltfDocument> again = readGltfDocument(output.toStdString());
+    if (!again)
+        qFatal("%s", again.error().toString().c_str());
+    r.written = *again;
+    Result<Character> reimported = importCharacter(r.written);
+    if (!reimported)
+        qFatal("%s", reimported.error().toString().c_str());
+    r.reimported = *reimported;
+    return r;
 }
 
 std::uint64_t ulpDistance(float a, float b)

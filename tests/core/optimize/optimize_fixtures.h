@@ -1,6 +1,8 @@
 #pragma once
 // Shared by the optimizer tests: building channels, comparing sampled curves, running the validator.
 
+#include "core/io/gltf_document.h"
+#include "core/optimize/keyframe_optimizer.h"
 #include "core/rig/character.h"
 
 #include <QString>
@@ -27,6 +29,23 @@ std::uint64_t maxUlpDifference(const Channel& a, const Channel& b, const std::ve
 // Largest trackValueError between the two channels sampled densely: keys plus `perSegment` points inside every
 // segment of `a`.
 double denseMaxError(const Channel& a, const Channel& b, int perSegment, double errorDistance = 0.0);
+
+// A file through the whole optimize path: read, import, reduce with `options`, measure the export's bytes
+// (measureExportBytes: stats carry the real per-track and file bytes), write `output` (.glb, else .gltf;
+// quantised when options.quantize), read it back and import it again. qFatal on any failure: the tests
+// using it are about the results, not about refusals.
+struct OptimizedRoundTrip {
+    GltfDocument source;
+    Character original;
+    Character optimized; // as reduced, before writing
+    FileStats stats;
+    GltfDocument written;
+    Character reimported;
+    std::uint64_t inputBytes = 0;   // size of `input` on disk
+    std::uint64_t writtenBytes = 0; // size of `output` on disk
+};
+OptimizedRoundTrip optimizeWriteAndReimport(const QString& input, const OptimizeOptions& options,
+                                            const QString& output);
 
 struct ValidatorReport {
     bool ran = false; // false: RIGSCOPE_GLTF_VALIDATOR unset (message says so) or node failed

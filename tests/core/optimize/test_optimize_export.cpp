@@ -156,14 +156,7 @@ bool writeFixture(const QString& path)
 // See test_optimize_lossless.cpp for why slerp/Hermite segments may differ in the last bits.
 constexpr std::uint64_t kLosslessUlps = 4;
 
-struct RoundTrip {
-    FileStats stats;
-    Character optimized;
-    Character original;
-    Character reimported;
-    GltfDocument source;
-    GltfDocument written;
-};
+using RoundTrip = test::OptimizedRoundTrip;
 
 // Every accessor and bufferView of the written model is referenced by something.
 void verifyNothingUnused(const tinygltf::Model& m)
@@ -261,38 +254,9 @@ private Q_SLOTS:
     void sampleShowsReductions();
 
 private:
-    RoundTrip roundTrip(const QString& input, const OptimizeOptions& options, const QString& output);
     QTemporaryDir m_dir;
     QString m_fixture;
 };
-
-RoundTrip TestOptimizeExport::roundTrip(const QString& input, const OptimizeOptions& options, const QString& output)
-{
-    RoundTrip r;
-    Result<GltfDocument> doc = readGltfDocument(input.toStdString());
-    if (!doc)
-        qFatal("%s", doc.error().toString().c_str());
-    r.source = *doc;
-    Result<Character> character = importCharacter(r.source);
-    if (!character)
-        qFatal("%s", character.error().toString().c_str());
-    r.original = *character;
-    r.optimized = *character;
-    KeyframeOptimizer optimizer(options);
-    r.stats = optimizer.optimizeCharacter(r.optimized, outputComponentBytes(r.source, r.original));
-    const Result<void> written = exportOptimizedDocument(r.source, r.optimized, output.toStdString());
-    if (!written)
-        qFatal("%s", written.error().toString().c_str());
-    Result<GltfDocument> again = readGltfDocument(output.toStdString());
-    if (!again)
-        qFatal("%s", again.error().toString().c_str());
-    r.written = *again;
-    Result<Character> reimported = importCharacter(r.written);
-    if (!reimported)
-        qFatal("%s", reimported.error().toString().c_str());
-    r.reimported = *reimported;
-    return r;
-}
 
 void TestOptimizeExport::initTestCase()
 {
@@ -317,7 +281,7 @@ void TestOptimizeExport::fixtureRoundTrip()
     QFETCH(double, tolerance);
     OptimizeOptions options{OptimizeMode(mode), OptimizeTolerances::fromLinear(std::max(tolerance, 0.0))};
     const QString out = m_dir.filePath(QStringLiteral("out_%1.glb").arg(QTest::currentDataTag()).replace(' ', '_'));
-    const RoundTrip r = roundTrip(m_fixture, options, out);
+    const RoundTrip r = test::optimizeWriteAndReimport(m_fixture, options, out);
     QVERIFY(r.stats.totals.keysAfter < r.stats.totals.keysBefore);
     verifyCurves(r, tolerance < 0 ? 0.0 : tolerance); // meep equals lossless on this fixture (no jumps)
     verifyNothingUnused(*r.written.model);
@@ -327,7 +291,7 @@ void TestOptimizeExport::fixtureRoundTrip()
 void TestOptimizeExport::keepsEverythingElse()
 {
     const QString out = m_dir.filePath(QStringLiteral("kept.glb"));
-    const RoundTrip r = roundTrip(m_fixture, {OptimizeMode::Lossless, {}}, out);
+    const RoundTrip r = test::optimizeWriteAndReimport(m_fixture, {OptimizeMode::Lossless, {}}, out);
     const tinygltf::Model& a = *r.source.model;
     const tinygltf::Model& b = *r.written.model;
     QCOMPARE(b.nodes.size(), a.nodes.size());
@@ -374,7 +338,8 @@ void TestOptimizeExport::keepsEverythingElse()
 void TestOptimizeExport::gltfOutput()
 {
     const QString out = m_dir.filePath(QStringLiteral("out.gltf"));
-    const RoundTrip r = roundTrip(m_fixture, {OptimizeMode::Lossy, OptimizeTolerances::fromLinear(1e-3)}, out);
+    const RoundTrip r =
+        test::optimizeWriteAndReimport(m_fixture, {OptimizeMode::Lossy, OptimizeTolerances::fromLinear(1e-3)}, out);
     verifyCurves(r, 1e-3);
     RIGSCOPE_VALIDATE_GLTF(out);
 }
@@ -463,7 +428,8 @@ void TestOptimizeExport::realFiles()
     }
     const QString out = m_dir.filePath(
         QStringLiteral("real_%1.glb").arg(QString::fromLatin1(QTest::currentDataTag())).replace(' ', '_'));
-    const RoundTrip r = roundTrip(path, {OptimizeMode(mode), OptimizeTolerances::fromLinear(tolerance)}, out);
+    const RoundTrip r =
+        test::optimizeWriteAndReimport(path, {OptimizeMode(mode), OptimizeTolerances::fromLinear(tolerance)}, out);
     verifyCurves(r, tolerance);
     verifyNothingUnused(*r.written.model);
     qInfo("%s: keys %llu -> %llu (%.1f%%), bytes %.1f%% saved, max error %.3g", qPrintable(file),

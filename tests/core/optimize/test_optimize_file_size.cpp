@@ -23,52 +23,6 @@ using namespace rigscope;
 
 namespace {
 
-struct Run {
-    FileStats stats;
-    Character original;
-    Character reimported;
-    GltfDocument written;
-    std::uint64_t writtenBytes = 0;
-    std::uint64_t inputBytes = 0;
-};
-
-Run optimizeAndWrite(const QString& input, const OptimizeOptions& options, const QString& output)
-{
-    Run r;
-    Result<GltfDocument> doc = readGltfDocument(input.toStdString());
-    if (!doc)
-        qFatal("%s", doc.error().toString().c_str());
-    Result<Character> character = importCharacter(*doc);
-    if (!character)
-        qFatal("%s", character.error().toString().c_str());
-    r.original = *character;
-    Character optimized = *character;
-    KeyframeOptimizer optimizer(options);
-    r.stats = optimizer.optimizeCharacter(optimized, outputComponentBytes(*doc, optimized, options.quantize));
-    ExportSettings settings;
-    settings.quantize = options.quantize;
-    settings.binary = output.endsWith(QLatin1String(".glb"));
-    const Result<void> measured = measureExportBytes(*doc, optimized, r.stats, settings);
-    if (!measured)
-        qFatal("%s", measured.error().toString().c_str());
-    ExportOptions exportOptions;
-    exportOptions.quantize = options.quantize;
-    const Result<void> written = exportOptimizedDocument(*doc, optimized, output.toStdString(), exportOptions);
-    if (!written)
-        qFatal("%s", written.error().toString().c_str());
-    r.writtenBytes = std::uint64_t(QFileInfo(output).size());
-    r.inputBytes = std::uint64_t(QFileInfo(input).size());
-    Result<GltfDocument> again = readGltfDocument(output.toStdString());
-    if (!again)
-        qFatal("%s", again.error().toString().c_str());
-    r.written = *again;
-    Result<Character> reimported = importCharacter(r.written);
-    if (!reimported)
-        qFatal("%s", reimported.error().toString().c_str());
-    r.reimported = *reimported;
-    return r;
-}
-
 // Distinct input accessors of the file's samplers.
 std::size_t timeAccessors(const tinygltf::Model& model)
 {
@@ -219,7 +173,7 @@ void TestOptimizeFileSize::sizeNeverGrows()
     options.quantize = quantize;
     const QString out =
         m_dir.filePath(QStringLiteral("%1.glb").arg(QString::fromLatin1(QTest::currentDataTag())).replace(' ', '_'));
-    const Run r = optimizeAndWrite(path, options, out);
+    const test::OptimizedRoundTrip r = test::optimizeWriteAndReimport(path, options, out);
 
     QVERIFY2(r.writtenBytes <= r.inputBytes,
              qPrintable(QStringLiteral("%1 -> %2 bytes").arg(r.inputBytes).arg(r.writtenBytes)));
@@ -268,7 +222,7 @@ void TestOptimizeFileSize::importSharesTimeArrays()
 void TestOptimizeFileSize::sharedTimeAccessorsAfterExport()
 {
     const QString out = m_dir.filePath(QStringLiteral("shared_lossless.glb"));
-    const Run r = optimizeAndWrite(m_shared, {OptimizeMode::Lossless, {}}, out);
+    const test::OptimizedRoundTrip r = test::optimizeWriteAndReimport(m_shared, {OptimizeMode::Lossless, {}}, out);
     // Removing one key per channel would cost 5 time arrays of 60 keys (and 4 more bytes of values per key
     // than it saves): every channel keeps the one shared array.
     QCOMPARE(timeAccessors(*r.written.model), std::size_t(1));
@@ -288,7 +242,8 @@ void TestOptimizeFileSize::sharedTimeAccessorsAfterExport()
         if (path.isEmpty())
             continue;
         const QString lossy = m_dir.filePath(QStringLiteral("shared_lossy_%1").arg(QLatin1String(name)));
-        const Run l = optimizeAndWrite(path, {OptimizeMode::Lossy, OptimizeTolerances::fromLinear(1e-3)}, lossy);
+        const test::OptimizedRoundTrip l =
+            test::optimizeWriteAndReimport(path, {OptimizeMode::Lossy, OptimizeTolerances::fromLinear(1e-3)}, lossy);
         std::set<std::vector<float>> distinct;
         for (const Clip& clip : l.reimported.clips)
             for (const Channel& channel : clip.channels)
@@ -322,7 +277,7 @@ void TestOptimizeFileSize::quantizedRotationsDecodeWithinReportedError()
     options.quantize = true;
     const QString out =
         m_dir.filePath(QStringLiteral("quantized_%1.glb").arg(QTest::currentDataTag()).replace(' ', '_'));
-    const Run r = optimizeAndWrite(path, options, out);
+    const test::OptimizedRoundTrip r = test::optimizeWriteAndReimport(path, options, out);
     int rotations = 0;
     for (std::size_t c = 0; c < r.original.clips.size(); ++c) {
         const tinygltf::Animation& animation = r.written.model->animations[c];
