@@ -61,7 +61,7 @@ endif()
 add_subdirectory(app/cli)
 
 if(RIGSCOPE_BUILD_GUI)
-  find_package(Qt6 6.4 REQUIRED COMPONENTS Gui Widgets OpenGL OpenGLWidgets Concurrent)
+  find_package(Qt6 6.4 REQUIRED COMPONENTS Gui Widgets OpenGL OpenGLWidgets Concurrent Charts)
   add_subdirectory(ui)
   add_subdirectory(app/gui)
 endif()

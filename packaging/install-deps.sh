@@ -8,7 +8,7 @@ if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
 $SUDO apt-get update -qq
 $SUDO apt-get install -y -qq --no-install-recommends \
   build-essential cmake ninja-build git ca-certificates \
-  qt6-base-dev qt6-base-dev-tools libqt6opengl6-dev libgl-dev libglx-mesa0 libgl1-mesa-dri \
+  qt6-base-dev qt6-base-dev-tools libqt6opengl6-dev qt6-charts-dev libgl-dev libglx-mesa0 libgl1-mesa-dri \
   libtinygltf-dev libglm-dev nlohmann-json3-dev libstb-dev \
   libbenchmark-dev \
   clang-14 libfuzzer-14-dev \

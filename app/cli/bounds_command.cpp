@@ -275,9 +275,7 @@ int runBounds(const QStringList& arguments)
             times.insert(times.end(), rate.begin(), rate.end());
         }
         if (times.empty())
-            times = clipKeyTimes(*clip);
-        if (times.empty())
-            times.push_back(0.0f); // a clip without keys poses the rest pose
+            times = boundsSampleTimes(clip);
         std::sort(times.begin(), times.end());
         times.erase(std::unique(times.begin(), times.end()), times.end());
     }

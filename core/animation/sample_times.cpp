@@ -16,6 +16,14 @@ std::vector<float> clipKeyTimes(const Clip& clip)
     return times;
 }
 
+std::vector<float> boundsSampleTimes(const Clip* clip)
+{
+    std::vector<float> times = clip ? clipKeyTimes(*clip) : std::vector<float>{};
+    if (times.empty())
+        times.push_back(0.0f); // a clip without keys poses the rest pose
+    return times;
+}
+
 std::vector<float> evenSampleTimes(float duration, int count)
 {
     assert(count >= 1);

@@ -164,6 +164,8 @@ ClipBounds computeClipBounds(const CharacterEvaluation& evaluation, const FrameE
         for (std::size_t b; (b = nextBlock.fetch_add(1)) < blocks;) {
             evaluator.resetWarmStart();
             for (std::size_t f = b * kBlockFrames; f < std::min(frames, (b + 1) * kBlockFrames); ++f) {
+                if (options.stop.stop_requested())
+                    return;
                 const FrameBounds& bounds = evaluator.evaluate(clip, times[f], frame);
                 result.frames[f] = bounds;
                 if (!bounds.finite)
@@ -182,6 +184,10 @@ ClipBounds computeClipBounds(const CharacterEvaluation& evaluation, const FrameE
             pool.emplace_back(work);
     }
 
+    if (options.stop.stop_requested()) {
+        result.cancelled = true;
+        return result;
+    }
     for (const FrameBounds& frame : result.frames) {
         result.box.extend(frame.box);
         result.character.box.extend(frame.character.box);
@@ -223,6 +229,10 @@ ClipBounds computeClipBounds(const CharacterEvaluation& evaluation, const FrameE
             const bool characterOk = !separateCharacter || certified(character, f, result.character.sphere);
             if (selectedOk && characterOk)
                 continue;
+            if (options.stop.stop_requested()) {
+                result.cancelled = true;
+                return result;
+            }
             probe.evaluate(clip, times[f], frame);
             ++result.reskinnedFrames;
             if (!selectedOk)

@@ -18,12 +18,14 @@
 #include "core/evaluation/frame_evaluator.h"
 
 #include <span>
+#include <stop_token>
 #include <vector>
 
 namespace rigscope {
 
 struct ClipBoundsOptions {
-    int threads = 0; // worker threads; 0: one per hardware thread
+    int threads = 0;      // worker threads; 0: one per hardware thread
+    std::stop_token stop; // checked between frames: once requested, the result is returned cancelled
 };
 
 struct ClipBounds {
@@ -34,9 +36,11 @@ struct ClipBounds {
     bool finite = true;              // false when some frame was not finite (then the spheres are unbounded)
     int reskinnedFrames = 0;         // frames skinned a second time to certify the spheres (statistics)
     int threads = 1;                 // worker threads used
+    bool cancelled = false;          // options.stop was requested: the other fields are incomplete, discard them
 };
 
-// Evaluates `times` of `clip` (null: the rest pose, one frame per time) and the clip bounds.
+// Evaluates `times` of `clip` (null: the rest pose, one frame per time) and the clip bounds. A stop request
+// ends the work within a frame per thread and gives a result with `cancelled` set.
 ClipBounds computeClipBounds(const CharacterEvaluation& evaluation, const FrameEvaluatorOptions& frameOptions,
                              const Clip* clip, std::span<const float> times, const ClipBoundsOptions& options = {});
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 namespace rigscope {
@@ -35,7 +36,30 @@ void toEye(const Sphere& sphere, const glm::mat4& view, glm::dvec3& center, doub
     radius = double(sphere.radius) * scale;
 }
 
+double equalAreaDiameter(double area)
+{
+    return 2.0 * std::sqrt(area / std::numbers::pi);
+}
+
 } // namespace
+
+double onAxisSphereDiameterPixels(double radius, double distance, double fovY, double viewportHeight)
+{
+    assert(radius >= 0.0 && distance >= 0.0 && fovY > 0.0 && fovY < std::numbers::pi);
+    if (distance <= radius)
+        return std::numeric_limits<double>::infinity();
+    // The tangent cone's half angle a has sin a = r / d; the outline's radius on the plane at unit distance
+    // is tan a = r / sqrt(d^2 - r^2), and that plane spans tan(fovY / 2) over half the viewport height.
+    const double planeRadius = radius / std::sqrt(distance * distance - radius * radius);
+    return 2.0 * planeRadius * (0.5 * viewportHeight) / std::tan(0.5 * fovY);
+}
+
+double onAxisDistanceForDiameter(double radius, double diameterPixels, double fovY, double viewportHeight)
+{
+    assert(radius >= 0.0 && diameterPixels > 0.0 && fovY > 0.0 && fovY < std::numbers::pi);
+    const double ratio = viewportHeight / (diameterPixels * std::tan(0.5 * fovY)); // = sqrt(d^2 - r^2) / r
+    return radius * std::sqrt(1.0 + ratio * ratio);
+}
 
 ScreenSize projectedSphereArea(const Sphere& sphere, const glm::mat4& view, const glm::mat4& projection,
                                const glm::vec2& viewportPixels, float near)
@@ -53,17 +77,19 @@ ScreenSize projectedSphereArea(const Sphere& sphere, const glm::mat4& view, cons
     const double scale = pixelsPerUnitArea(projection, viewportPixels);
     if (isOrthographic(projection)) {
         size.areaPixels = std::numbers::pi * r * r * scale;
+        size.diameterPixels = equalAreaDiameter(size.areaPixels);
         return size;
     }
     const double z2 = depth * depth, r2 = r * r;
     if (z2 <= r2 || depth <= 0.0) {
         // The tangent cone reaches the camera plane: the outline is a parabola or hyperbola, unbounded.
         size.reachesBehind = true;
-        size.areaPixels = std::numeric_limits<double>::infinity();
+        size.areaPixels = size.diameterPixels = std::numeric_limits<double>::infinity();
         return size;
     }
     const double l2 = glm::dot(c, c);
     size.areaPixels = std::numbers::pi * r2 * std::sqrt(l2 - r2) / std::pow(z2 - r2, 1.5) * scale;
+    size.diameterPixels = equalAreaDiameter(size.areaPixels);
     return size;
 }
 
@@ -86,9 +112,9 @@ bool AnimationLod::update(const ScreenSize& size)
     if (size.reachesBehind)
         ticking = true;
     else if (ticking)
-        ticking = size.areaPixels >= thresholdPixels;
+        ticking = size.diameterPixels >= thresholdPixels;
     else
-        ticking = size.areaPixels >= thresholdPixels * (1.0 + hysteresis);
+        ticking = size.diameterPixels >= restartPixels();
     return ticking;
 }
 

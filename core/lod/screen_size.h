@@ -14,9 +14,11 @@
 namespace rigscope {
 
 struct ScreenSize {
-    double areaPixels = 0.0;    // area of the projected sphere in pixels (the whole outline, also off screen)
-    bool reachesBehind = false; // the sphere reaches the camera plane or behind the near plane (perspective):
-                                // its outline is unbounded or clipped; it is always ticked
+    double areaPixels = 0.0;     // px^2: area of the projected outline (the whole outline, also off screen)
+    double diameterPixels = 0.0; // px: diameter of the circle of that area, 2 sqrt(area / pi); on the view axis
+                                 // (square pixels) the outline is a circle and this is its diameter
+    bool reachesBehind = false;  // the sphere reaches the camera plane or behind the near plane (perspective):
+                                 // its outline is unbounded or clipped; it is always ticked
 };
 
 // The exact projected area. Perspective: the outline of a sphere is the ellipse where its tangent cone
@@ -28,6 +30,16 @@ struct ScreenSize {
 ScreenSize projectedSphereArea(const Sphere& sphere, const glm::mat4& view, const glm::mat4& projection,
                                const glm::vec2& viewportPixels, float near);
 
+// A sphere of `radius` whose centre is `distance` ahead of a perspective camera on its view axis, with a
+// vertical field of view `fovY` (radians, in (0, pi)) over `viewportHeight` pixels (square pixels): the
+// diameter of its outline in px, 2 * r / sqrt(d^2 - r^2) * (H / 2) / tan(fovY / 2). Infinity when the
+// camera is inside or on the sphere (d <= r). radius >= 0, distance >= 0.
+double onAxisSphereDiameterPixels(double radius, double distance, double fovY, double viewportHeight);
+
+// The exact inverse: the distance at which that sphere's outline is `diameterPixels` (> 0) across,
+// r * sqrt(1 + (H / (D * tan(fovY / 2)))^2). Beyond it the sphere is smaller.
+double onAxisDistanceForDiameter(double radius, double diameterPixels, double fovY, double viewportHeight);
+
 // The engine approximation the exact area replaces: the sphere's screen radius taken as
 // max(P[0][0], P[1][1]) / 2 * r / max(1, distance) in screen fractions, its circle area times the viewport
 // width and height. On the view axis and far away it agrees with the exact area (for a square viewport);
@@ -35,16 +47,24 @@ ScreenSize projectedSphereArea(const Sphere& sphere, const glm::mat4& view, cons
 double circleApproximationArea(const Sphere& sphere, const glm::mat4& view, const glm::mat4& projection,
                                const glm::vec2& viewportPixels);
 
-// The tick decision, with hysteresis so a character hovering at the threshold does not flicker: a ticking
-// animation stops when its area drops below `thresholdPixels`, a stopped one restarts when the area reaches
-// thresholdPixels * (1 + hysteresis). A sphere that reaches behind the camera is always ticked.
+// The tick decision on the projected diameter, with hysteresis so a character hovering at the threshold
+// does not flicker: a ticking animation stops when its diameter drops below `thresholdPixels`, a stopped one
+// restarts when it reaches restartPixels() = thresholdPixels * (1 + hysteresis). A sphere that reaches
+// behind the camera is always ticked.
 struct AnimationLod {
-    double thresholdPixels = 32.0;
-    double hysteresis = 0.25; // fraction of the threshold, >= 0
-    bool ticking = true;      // the current decision (starts ticking)
+    double thresholdPixels = 32.0; // px (a diameter)
+    double hysteresis = 0.25;      // fraction of the threshold, >= 0
+    bool ticking = true;           // the current decision (starts ticking)
 
     // Updates and returns the decision for this frame.
     bool update(const ScreenSize& size);
+    double restartPixels() const { return thresholdPixels * (1.0 + hysteresis); } // px
+    // The camera distance (world units) beyond which a sphere of `radius` on the view axis stops being
+    // ticked: onAxisDistanceForDiameter at the threshold.
+    double stopDistance(double radius, double fovY, double viewportHeight) const
+    {
+        return onAxisDistanceForDiameter(radius, thresholdPixels, fovY, viewportHeight);
+    }
 };
 
 } // namespace rigscope

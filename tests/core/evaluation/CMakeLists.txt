@@ -8,3 +8,4 @@ rigscope_add_test(NAME test_evaluation_clip_bounds SOURCES test_clip_bounds.cpp
                   LIBS rigscope_sphere_checks rigscope_evaluation_rigs)
 rigscope_add_test(NAME test_evaluation_golden SOURCES test_evaluation_golden.cpp)
 rigscope_add_test(NAME test_evaluation_bind_pose_check SOURCES test_bind_pose_check.cpp LIBS rigscope_evaluation_rigs)
+rigscope_add_test(NAME test_evaluation_clip_series SOURCES test_clip_series.cpp LIBS rigscope_evaluation_rigs)

@@ -167,6 +167,32 @@ private Q_SLOTS:
         QVERIFY(!clip.sphere.isFinite());
     }
 
+    void stopRequestCancels()
+    {
+        const Character character = test::evaluationCharacter(1, 41);
+        const CharacterEvaluation evaluation(character);
+        const std::vector<float> times = evenSampleTimes(character.clips[0].duration(), 40);
+        std::stop_source source;
+        ClipBoundsOptions options;
+        options.stop = source.get_token();
+        QVERIFY(!computeClipBounds(evaluation, {}, &character.clips[0], times, options).cancelled);
+        source.request_stop();
+        for (int threads : {1, 3}) {
+            options.threads = threads;
+            QVERIFY(computeClipBounds(evaluation, {}, &character.clips[0], times, options).cancelled);
+        }
+    }
+
+    void boundsSampleTimesAreTheKeys()
+    {
+        // What the CLI and the GUI sample by default: every key time once, or time 0 without keys.
+        const Character character = test::evaluationCharacter(1, 42);
+        QCOMPARE(boundsSampleTimes(&character.clips[0]), clipKeyTimes(character.clips[0]));
+        QCOMPARE(boundsSampleTimes(nullptr), std::vector<float>{0.0f});
+        const Clip empty;
+        QCOMPARE(boundsSampleTimes(&empty), std::vector<float>{0.0f});
+    }
+
     void sampleCharacterSkinsFramesOnce()
     {
         const Result<Character> character = loadCharacter(test::samplePath().toStdString());

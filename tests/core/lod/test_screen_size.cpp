@@ -3,7 +3,7 @@
 
 #include "core/lod/screen_size.h"
 
-#include <QtTest>
+#include <QTest>
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -184,7 +184,7 @@ private Q_SLOTS:
     {
         QTest::addColumn<double>("threshold");
         QTest::addColumn<double>("hysteresis");
-        QTest::addColumn<QVector<double>>("areas"); // < 0: the sphere reaches behind
+        QTest::addColumn<QVector<double>>("diameters"); // px; < 0: the sphere reaches behind
         QTest::addColumn<QVector<bool>>("ticks");
         QTest::newRow("default 32 px, 25%")
             << 32.0 << 0.25 << QVector<double>{100, 32, 31.9, 35, 39.9, 40, 33, 31, -1, 5}
@@ -198,16 +198,18 @@ private Q_SLOTS:
     {
         QFETCH(double, threshold);
         QFETCH(double, hysteresis);
-        QFETCH(QVector<double>, areas);
+        QFETCH(QVector<double>, diameters);
         QFETCH(QVector<bool>, ticks);
         AnimationLod lod;
         lod.thresholdPixels = threshold;
         lod.hysteresis = hysteresis;
         QVERIFY(lod.ticking);
-        for (qsizetype i = 0; i < areas.size(); ++i) {
+        for (qsizetype i = 0; i < diameters.size(); ++i) {
             ScreenSize size;
-            size.areaPixels = std::max(areas[i], 0.0);
-            size.reachesBehind = areas[i] < 0.0;
+            size.diameterPixels = std::max(diameters[i], 0.0);
+            // The decision reads the diameter, never the area (px^2): an area far above it changes nothing.
+            size.areaPixels = 1e9;
+            size.reachesBehind = diameters[i] < 0.0;
             QVERIFY2(lod.update(size) == ticks[i], qPrintable(QStringLiteral("frame %1").arg(i)));
             QCOMPARE(lod.ticking, ticks[i]);
         }
@@ -218,6 +220,64 @@ private Q_SLOTS:
         const AnimationLod lod;
         QCOMPARE(lod.thresholdPixels, 32.0);
         QVERIFY(lod.hysteresis > 0.0);
+        QCOMPARE(lod.restartPixels(), 40.0);
+    }
+
+    void onAxisDiameter_data()
+    {
+        QTest::addColumn<double>("radius");
+        QTest::addColumn<double>("distance");
+        QTest::addColumn<double>("fovDegrees");
+        QTest::addColumn<double>("height");
+        QTest::addColumn<double>("diameter"); // px, by hand
+        // 90 degrees: tan(45) = 1, the unit plane spans 500 px per unit; tan(asin(1/10)) = 1/sqrt(99).
+        QTest::newRow("r 1 at 10, 90 deg, 1000 px") << 1.0 << 10.0 << 90.0 << 1000.0 << 1000.0 / std::sqrt(99.0);
+        // 60 degrees: tan(30) = 1/sqrt(3); r 0.5 at 5: 0.5 / sqrt(24.75) * 400 * sqrt(3).
+        QTest::newRow("r 0.5 at 5, 60 deg, 800 px")
+            << 0.5 << 5.0 << 60.0 << 800.0 << 0.5 / std::sqrt(24.75) * 800.0 * std::sqrt(3.0);
+        // 3-4-5: sqrt(25 - 9) = 4, so 3/4 of the half plane at 90 degrees.
+        QTest::newRow("3-4-5, 90 deg, 600 px") << 3.0 << 5.0 << 90.0 << 600.0 << 2.0 * 0.75 * 300.0;
+    }
+    void onAxisDiameter()
+    {
+        QFETCH(double, radius);
+        QFETCH(double, distance);
+        QFETCH(double, fovDegrees);
+        QFETCH(double, height);
+        QFETCH(double, diameter);
+        const double fov = fovDegrees * std::numbers::pi / 180.0;
+        const double got = onAxisSphereDiameterPixels(radius, distance, fov, height);
+        QVERIFY2(std::abs(got - diameter) < 1e-9 * diameter, qPrintable(QString::number(got, 'g', 17)));
+        // The exact outline agrees: the projected area's equal-area diameter on the axis (square pixels).
+        const glm::mat4 projection = glm::perspective(float(fov), 1.5f, 0.01f, 100.0f);
+        const ScreenSize size = projectedSphereArea(sphereAt({0, 0, float(-distance)}, float(radius)), glm::mat4(1.0f),
+                                                    projection, {float(1.5 * height), float(height)}, 0.01f);
+        QVERIFY2(std::abs(size.diameterPixels - diameter) < 1e-4 * diameter,
+                 qPrintable(QStringLiteral("%1 vs %2").arg(size.diameterPixels).arg(diameter)));
+        QVERIFY(std::abs(size.areaPixels - std::numbers::pi * diameter * diameter / 4.0) < 1e-3 * size.areaPixels);
+        // The stop distance inverts the diameter exactly.
+        const double back = onAxisDistanceForDiameter(radius, diameter, fov, height);
+        QVERIFY2(std::abs(back - distance) < 1e-12 * distance, qPrintable(QString::number(back, 'g', 17)));
+    }
+
+    void stopDistance()
+    {
+        // 32 px across a 1000 px view at 90 degrees: sqrt(d^2 - r^2) / r = 1000 / 32.
+        const AnimationLod lod;
+        const double fov = std::numbers::pi / 2.0;
+        const double d = lod.stopDistance(0.9, fov, 1000.0);
+        QVERIFY(std::abs(d - 0.9 * std::sqrt(1.0 + 31.25 * 31.25)) < 1e-12);
+        QVERIFY(std::abs(onAxisSphereDiameterPixels(0.9, d, fov, 1000.0) - 32.0) < 1e-9);
+        // Just inside it the sphere is ticked, just beyond it it stops.
+        AnimationLod nearer, farther;
+        ScreenSize size;
+        size.diameterPixels = onAxisSphereDiameterPixels(0.9, d * 0.999, fov, 1000.0);
+        QVERIFY(nearer.update(size));
+        size.diameterPixels = onAxisSphereDiameterPixels(0.9, d * 1.001, fov, 1000.0);
+        QVERIFY(!farther.update(size));
+        // Inside the sphere the outline is unbounded.
+        QVERIFY(std::isinf(onAxisSphereDiameterPixels(1.0, 0.5, fov, 1000.0)));
+        QVERIFY(std::isinf(onAxisSphereDiameterPixels(1.0, 1.0, fov, 1000.0)));
     }
 };
 
