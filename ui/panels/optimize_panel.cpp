@@ -1,10 +1,12 @@
 #include "ui/panels/optimize_panel.h"
 
 #include "core/optimize/keyframe_optimizer.h"
+#include "core/optimize/keys_per_bone.h"
 #include "core/optimize/optimized_export.h"
 #include "ui/document/character_document.h"
 #include "ui/document/user_interaction.h"
 #include "ui/models/optimize_stats_model.h"
+#include "ui/widgets/reduction_chart.h"
 
 #include <QComboBox>
 #include <QDoubleSpinBox>
@@ -15,6 +17,7 @@
 #include <QHeaderView>
 #include <QLabel>
 #include <QPushButton>
+#include <QSplitter>
 #include <QCoreApplication>
 #include <QElapsedTimer>
 #include <QFutureWatcher>
@@ -74,7 +77,13 @@ OptimizePanel::OptimizePanel(CharacterDocument& document, UserInteraction& inter
     left->addWidget(m_summary);
     left->addStretch(1);
     layout->addLayout(left);
-    layout->addWidget(m_tree, 1);
+    m_chart = new ReductionChart(this);
+    auto* split = new QSplitter(Qt::Horizontal, this);
+    split->addWidget(m_tree);
+    split->addWidget(m_chart);
+    split->setStretchFactor(0, 1);
+    split->setStretchFactor(1, 1);
+    layout->addWidget(split, 1);
 
     // Live: every change of a setting schedules an analysis, and a burst of changes (typing, spinning) runs one.
     m_debounce = new QTimer(this);
@@ -109,6 +118,7 @@ namespace {
 
 struct Analysis {
     FileStats stats;
+    std::vector<BoneKeyCounts> largest; // the chart's bones
     Character optimized;
     OptimizeMode mode;
     std::uint64_t fileBytesBefore = 0, fileBytesAfter = 0; // bytes of the input and of the file to be written
@@ -137,11 +147,13 @@ void OptimizePanel::startAnalysis()
     const OpenedCharacterPtr opened = m_document.opened();
     if (!opened || opened->character.clips.empty()) {
         m_model->setStats({});
+        m_chart->setBones({});
         m_summary->setText(opened ? tr("This character has no clips.") : QString());
         return;
     }
     if (!opened->hasFile()) {
         m_model->setStats({});
+        m_chart->setBones({});
         m_summary->setText(tr("This character was not opened from a file: the reduction needs the file's "
                               "component types."));
         return;
@@ -164,6 +176,7 @@ void OptimizePanel::startAnalysis()
             Analysis result = watcher->result();
             const ReductionTotals totals = result.stats.totals;
             m_model->setStats(std::move(result.stats));
+            m_chart->setBones(std::move(result.largest));
             m_optimized = std::move(result.optimized);
             // Bytes are what the files hold: the input on disk and the optimized file exactly as it would be
             // written (core measureExportBytes serialises it in memory), not an estimate from key counts.
@@ -175,9 +188,9 @@ void OptimizePanel::startAnalysis()
                                .arg(totals.percentKeysSaved(), 0, 'f', 1)
                                .arg(result.fileBytesBefore)
                                .arg(result.fileBytesAfter)
-                               .arg(result.fileBytesBefore ? 100.0 * (1.0 - double(result.fileBytesAfter) /
-                                                                               double(result.fileBytesBefore))
-                                                           : 0.0,
+                               .arg(result.fileBytesBefore
+                                        ? 100.0 * (1.0 - double(result.fileBytesAfter) / double(result.fileBytesBefore))
+                                        : 0.0,
                                     0, 'f', 1)
                                .arg(totals.bytesBefore)
                                .arg(totals.bytesAfter)
@@ -198,6 +211,7 @@ void OptimizePanel::startAnalysis()
         const std::vector<std::vector<int>> componentBytes = outputComponentBytes(opened->file, analysis.optimized);
         KeyframeOptimizer optimizer(options);
         analysis.stats = optimizer.optimizeCharacter(analysis.optimized, componentBytes);
+        analysis.largest = largestBonesByKeys(analysis.stats, ReductionChart::kBones);
         const Result<void> measured = measureExportBytes(opened->file, analysis.optimized, analysis.stats);
         if (measured.ok()) {
             analysis.fileBytesBefore = analysis.stats.fileBytesBefore;

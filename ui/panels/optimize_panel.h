@@ -1,6 +1,7 @@
 #pragma once
 // Keyframe reduction: choose a mode (meep / lossless / lossy) and the lossy tolerances, see per clip and
-// per track what the reduction removes, and write the optimized clips into a new file (atomic, never over
+// per track what the reduction removes (a table, and a bar chart of keys before/after for the bones with the
+// most keys), and write the optimized clips into a new file (atomic, never over
 // the open file). The analysis (core/optimize KeyframeOptimizer over a copy of the clips and node names,
 // never the meshes; the open character is never changed) runs on a worker thread, debounced while the
 // settings change; a newer request supersedes an older one, whose result is dropped. The file's own
@@ -24,6 +25,7 @@ namespace rigscope::ui {
 
 class CharacterDocument;
 class OptimizeStatsModel;
+class ReductionChart;
 class UserInteraction;
 
 class OptimizePanel final : public QWidget {
@@ -33,6 +35,8 @@ public:
     OptimizePanel(CharacterDocument& document, UserInteraction& interaction, QWidget* parent = nullptr);
 
     OptimizeStatsModel* model() const { return m_model; }
+    // Keys before/after of the bones with the most keys, from the last analysis.
+    ReductionChart* chart() const { return m_chart; }
     QComboBox* modeBox() const { return m_mode; }
     QDoubleSpinBox* toleranceBox() const { return m_tolerance; }
     QDoubleSpinBox* rotationBox() const { return m_rotation; }
@@ -62,6 +66,7 @@ private:
     QDoubleSpinBox* m_errorDistance;
     QLabel* m_summary;
     QTreeView* m_tree;
+    ReductionChart* m_chart;
     QTimer* m_debounce;
     std::uint64_t m_generation = 0; // of the latest request; older results are dropped
     bool m_running = false;
