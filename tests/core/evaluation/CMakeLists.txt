@@ -9,3 +9,4 @@ rigscope_add_test(NAME test_evaluation_clip_bounds SOURCES test_clip_bounds.cpp
 rigscope_add_test(NAME test_evaluation_golden SOURCES test_evaluation_golden.cpp)
 rigscope_add_test(NAME test_evaluation_bind_pose_check SOURCES test_bind_pose_check.cpp LIBS rigscope_evaluation_rigs)
 rigscope_add_test(NAME test_evaluation_clip_series SOURCES test_clip_series.cpp LIBS rigscope_evaluation_rigs)
+rigscope_add_test(NAME test_evaluation_pose_comparison SOURCES test_pose_comparison.cpp LIBS rigscope_evaluation_rigs)
