@@ -156,6 +156,7 @@ void MainWindow::createDocks()
         addDock(m_boundsPanel, tr("Bounds"), QStringLiteral("boundsDock"), Qt::BottomDockWidgetArea);
     splitDockWidget(animationDock, boundsDock, Qt::Horizontal);
     m_optimizePanel = new OptimizePanel(*m_document, *m_interaction, this);
+    m_optimizePanel->setAnimation(m_animation); // A/B playback of the reduced clips
     QDockWidget* optimizeDock =
         addDock(m_optimizePanel, tr("Keyframe reduction"), QStringLiteral("optimizeDock"), Qt::BottomDockWidgetArea);
     tabifyDockWidget(boundsDock, optimizeDock);

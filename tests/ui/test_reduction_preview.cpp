@@ -5,12 +5,16 @@
 #include "core/optimize/keys_per_bone.h"
 #include "tests/support/test_support.h"
 #include "tests/ui/fake_user_interaction.h"
+#include "core/evaluation/pose_comparison.h"
+#include "ui/animation/animation_controller.h"
 #include "ui/document/character_document.h"
+#include "ui/main_window.h"
 #include "ui/models/optimize_stats_model.h"
 #include "ui/panels/optimize_panel.h"
 #include "ui/widgets/reduction_chart.h"
 
 #include <QBarSet>
+#include <QCheckBox>
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QTest>
@@ -46,6 +50,7 @@ class TestReductionPreview : public QObject {
     Q_OBJECT
 private Q_SLOTS:
     void chartShowsTheLargestBones();
+    void abPlaybackShowsTheJointError();
 };
 
 void TestReductionPreview::chartShowsTheLargestBones()
@@ -84,6 +89,52 @@ void TestReductionPreview::chartShowsTheLargestBones()
     doc.setCharacter(Character{}, QStringLiteral("empty.glb"));
     QVERIFY(panel.waitForAnalysis());
     QCOMPARE(panel.chart()->beforeSet()->count(), 0);
+}
+
+void TestReductionPreview::abPlaybackShowsTheJointError()
+{
+    MainWindow window(std::make_unique<test::FakeUserInteraction>());
+    QVERIFY(window.openFileAndWait(test::samplePath()));
+    OptimizePanel* panel = window.optimizePanel();
+    AnimationController& animation = window.animation();
+    QVERIFY(panel->waitForAnalysis());
+    QVERIFY(panel->hasResult());
+    animation.setClip(0);
+    animation.setTime(0.37f);
+    QVERIFY(animation.waitForFrame());
+    // Not toggled: the original plays, and the error is already measured.
+    QVERIFY(!animation.frame()->reduced);
+    QVERIFY(animation.frame()->maxJointError >= 0.0);
+    panel->playReducedBox()->setChecked(true);
+    QVERIFY(animation.playsReduced());
+    QVERIFY(animation.waitForFrame());
+    QVERIFY(animation.frame()->reduced);
+    QCOMPARE(animation.frame()->time, 0.37f);
+    // Lossless: the reduced clip poses every joint where the original does.
+    QVERIFY2(animation.frame()->maxJointError <= 1e-6, qPrintable(QString::number(animation.frame()->maxJointError)));
+    QVERIFY2(panel->jointErrorText().contains(QStringLiteral("reduced")), qPrintable(panel->jointErrorText()));
+
+    // A coarse lossy tolerance moves joints; the frame's error is the core comparison of the two clips.
+    panel->modeBox()->setCurrentIndex(panel->modeBox()->findData(2));
+    panel->toleranceBox()->setValue(0.02);
+    panel->rotationBox()->setValue(3.0);
+    QVERIFY(panel->waitForAnalysis());
+    QVERIFY(animation.waitForFrame());
+    QVERIFY(animation.frame()->reduced);
+    const double error = animation.frame()->maxJointError;
+    QVERIFY2(error > 1e-4, qPrintable(QString::number(error)));
+    const OpenedCharacterPtr opened = window.document().opened();
+    PoseComparison comparison(opened->evaluation);
+    QCOMPARE(error, comparison.maxJointError(opened->character.clips[0], panel->reducedCharacter()->clips[0], 0.37f));
+    QVERIFY2(panel->jointErrorText().contains(QStringLiteral("%1 m").arg(error, 0, 'g', 3)),
+             qPrintable(panel->jointErrorText()));
+    // The reduced pose differs from the original's: the skinned box moved.
+    const Aabb reducedBox = animation.frame()->frame.bounds.box;
+    panel->playReducedBox()->setChecked(false);
+    QVERIFY(animation.waitForFrame());
+    QVERIFY(!animation.frame()->reduced);
+    QVERIFY(animation.frame()->frame.bounds.box.min != reducedBox.min ||
+            animation.frame()->frame.bounds.box.max != reducedBox.max);
 }
 
 QTEST_MAIN(TestReductionPreview)

@@ -63,6 +63,7 @@ bool AnimationController::waitForFrame(int timeoutMs)
 
 void AnimationController::characterChanged()
 {
+    m_reduced.reset(); // a reduction of the previous character's clips
     pause();
     m_clip = -1;
     m_time = 0.0f;
@@ -153,10 +154,30 @@ void AnimationController::tick()
     advance(float(m_clock.restart()) / 1000.0f);
 }
 
+void AnimationController::setReducedClips(OpenedCharacterPtr of, std::shared_ptr<const Character> reduced)
+{
+    if (!of || of != m_document.opened())
+        reduced.reset();
+    m_reduced = std::move(reduced);
+    evaluate();
+}
+
+void AnimationController::setPlayReduced(bool on)
+{
+    if (on == m_playReduced)
+        return;
+    m_playReduced = on;
+    evaluate();
+}
+
 void AnimationController::evaluate()
 {
-    if (m_document.hasCharacter())
-        m_worker->request(m_document.opened(), m_clip, m_time);
+    if (!m_document.hasCharacter())
+        return;
+    std::shared_ptr<const Clip> reduced;
+    if (m_reduced && m_clip >= 0 && std::size_t(m_clip) < m_reduced->clips.size())
+        reduced = std::shared_ptr<const Clip>(m_reduced, &m_reduced->clips[std::size_t(m_clip)]); // shares ownership
+    m_worker->request(m_document.opened(), m_clip, m_time, std::move(reduced), m_playReduced);
 }
 
 } // namespace rigscope::ui

@@ -35,6 +35,10 @@ public:
     float duration() const;               // of the current clip; 0 for the rest pose
     bool isPlaying() const { return m_timer.isActive(); }
     bool isLooping() const { return m_looping; }
+    // A/B playback: the reduced clips (a keyframe reduction of the open character's clips, same order and
+    // targets) and whether the reduction plays instead of the original.
+    const std::shared_ptr<const Character>& reducedClips() const { return m_reduced; }
+    bool playsReduced() const { return m_playReduced; }
 
 public Q_SLOTS:
     void setClip(int clip);      // -1 or out of range: the rest pose (and playback stops)
@@ -45,6 +49,11 @@ public Q_SLOTS:
     void setLooping(bool looping);
     // Advances the time by `seconds` as playback does (wrapping when looping, stopping at the end otherwise).
     void advance(float seconds);
+    // Sets the reduction of `of`'s clips (ignored unless `of` is the open character; null clears it). Each
+    // frame then carries the joint error between the clip and its reduction.
+    void setReducedClips(OpenedCharacterPtr of, std::shared_ptr<const Character> reduced);
+    // Poses the reduced clip instead of the original while one is set.
+    void setPlayReduced(bool on);
 
 Q_SIGNALS:
     void poseRebuilt(); // a new character: views rebuild what they keep per character
@@ -63,6 +72,8 @@ private:
     int m_clip = -1;
     float m_time = 0.0f;
     bool m_looping = true;
+    std::shared_ptr<const Character> m_reduced; // of the open character, or null
+    bool m_playReduced = false;
     QTimer m_timer;
     QElapsedTimer m_clock;
 };

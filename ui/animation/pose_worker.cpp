@@ -19,11 +19,12 @@ PoseWorker::~PoseWorker()
     m_thread.join();
 }
 
-std::uint64_t PoseWorker::request(OpenedCharacterPtr character, int clip, float time)
+std::uint64_t PoseWorker::request(OpenedCharacterPtr character, int clip, float time,
+                                  std::shared_ptr<const Clip> reduced, bool playReduced)
 {
     {
         const std::lock_guard lock(m_mutex);
-        m_pending = Request{std::move(character), clip, time, ++m_lastRequest};
+        m_pending = Request{std::move(character), clip, time, ++m_lastRequest, std::move(reduced), playReduced};
         m_hasPending = true;
     }
     m_wake.notify_one();
@@ -42,6 +43,7 @@ void PoseWorker::run(std::stop_token stop)
     auto back = std::make_unique<EvaluatedFrame>();
     OpenedCharacterPtr evaluatorCharacter;
     std::optional<FrameEvaluator> evaluator;
+    std::optional<PoseComparison> comparison;
     for (;;) {
         Request next;
         {
@@ -57,6 +59,7 @@ void PoseWorker::run(std::stop_token stop)
             FrameEvaluatorOptions options;
             options.normals = true;
             evaluator.emplace(next.character->evaluation, options);
+            comparison.emplace(next.character->evaluation);
             evaluatorCharacter = next.character;
         }
         // A buffer last used for another character (or never) is sized again: the only allocation.
@@ -66,7 +69,10 @@ void PoseWorker::run(std::stop_token stop)
         const Clip* clip = next.clip >= 0 && std::size_t(next.clip) < character.clips.size()
                                ? &character.clips[std::size_t(next.clip)]
                                : nullptr;
-        evaluator->evaluate(clip, next.time, back->frame);
+        const Clip* reduced = clip ? next.reduced.get() : nullptr;
+        back->reduced = reduced && next.playReduced;
+        evaluator->evaluate(back->reduced ? reduced : clip, next.time, back->frame);
+        back->maxJointError = reduced ? comparison->maxJointError(*clip, *reduced, next.time) : -1.0;
         back->character = next.character;
         back->clip = clip ? next.clip : -1;
         back->time = clip ? next.time : 0.0f;

@@ -1,6 +1,7 @@
 #pragma once
 // Evaluates frames of the open character on a worker thread (core FrameEvaluator: pose, skinning with
-// normals, boxes, exact spheres, fraction outside the bind box), so the GUI thread only uploads and paints.
+// normals, boxes, exact spheres, fraction outside the bind box; with a reduced clip for A/B playback, core
+// PoseComparison's joint error), so the GUI thread only uploads and paints.
 //
 // Requests coalesce: request() overwrites the pending one (latest wins), so scrubbing or a slow frame never
 // queues work. Frames are triple-buffered: the worker writes one, the latest finished one waits in a
@@ -8,6 +9,7 @@
 // shared between threads and, once sized for a character, none is allocated again.
 
 #include "core/evaluation/frame_evaluator.h"
+#include "core/evaluation/pose_comparison.h"
 #include "core/session/opened_character.h"
 
 #include <QObject>
@@ -26,6 +28,9 @@ struct EvaluatedFrame {
     int clip = -1;                // -1: the rest pose
     float time = 0.0f;
     std::uint64_t request = 0; // the request() it answers
+    bool reduced = false;      // the pose is of the reduced clip (A/B), not the character's own
+    double maxJointError = -1; // metres, world space: the largest joint distance between the character's clip and
+                               // its reduction at this time; -1 when no reduction was given
     PosedFrame frame;
 };
 
@@ -35,8 +40,11 @@ public:
     explicit PoseWorker(QObject* parent = nullptr);
     ~PoseWorker() override; // stops and joins the thread
 
-    // Asks for `clip` (-1: rest pose) of `character` at `time`. Returns the request number.
-    std::uint64_t request(OpenedCharacterPtr character, int clip, float time);
+    // Asks for `clip` (-1: rest pose) of `character` at `time`. Returns the request number. With `reduced`
+    // (a reduction of that clip, targeting the same nodes) the frame also gets the joint error between the
+    // two, and with `playReduced` it poses the reduction instead of the clip.
+    std::uint64_t request(OpenedCharacterPtr character, int clip, float time,
+                          std::shared_ptr<const Clip> reduced = nullptr, bool playReduced = false);
 
     // The latest frame handed to the GUI thread, or null before the first. Valid until the next frameReady().
     const EvaluatedFrame* frame() const { return m_front && m_front->character ? m_front.get() : nullptr; }
@@ -52,6 +60,8 @@ private:
         int clip = -1;
         float time = 0.0f;
         std::uint64_t number = 0;
+        std::shared_ptr<const Clip> reduced;
+        bool playReduced = false;
     };
     void run(std::stop_token stop);
     void deliver();

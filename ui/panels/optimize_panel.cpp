@@ -3,11 +3,13 @@
 #include "core/optimize/keyframe_optimizer.h"
 #include "core/optimize/keys_per_bone.h"
 #include "core/optimize/optimized_export.h"
+#include "ui/animation/animation_controller.h"
 #include "ui/document/character_document.h"
 #include "ui/document/user_interaction.h"
 #include "ui/models/optimize_stats_model.h"
 #include "ui/widgets/reduction_chart.h"
 
+#include <QCheckBox>
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QDir>
@@ -59,6 +61,12 @@ OptimizePanel::OptimizePanel(CharacterDocument& document, UserInteraction& inter
     auto* write = new QPushButton(tr("Write optimized file…"), this);
     m_summary = new QLabel(this);
     m_summary->setWordWrap(true);
+    m_playReduced = new QCheckBox(tr("A/B: play the reduced clip"), this);
+    m_playReduced->setToolTip(tr("Pose the character with the reduced keys instead of the file's own, to see "
+                                 "what the reduction changes"));
+    m_playReduced->setEnabled(false);
+    m_jointError = new QLabel(this);
+    m_jointError->setWordWrap(true);
     m_tree = new QTreeView(this);
     m_tree->setModel(m_model);
     m_tree->setUniformRowHeights(true);
@@ -75,6 +83,8 @@ OptimizePanel::OptimizePanel(CharacterDocument& document, UserInteraction& inter
     auto* left = new QVBoxLayout;
     left->addLayout(form);
     left->addWidget(m_summary);
+    left->addWidget(m_playReduced);
+    left->addWidget(m_jointError);
     left->addStretch(1);
     layout->addLayout(left);
     m_chart = new ReductionChart(this);
@@ -111,7 +121,49 @@ void OptimizePanel::analyse()
     updateControls();
     ++m_generation;
     m_optimized.reset();
+    publishReduction();
     m_debounce->start();
+}
+
+void OptimizePanel::setAnimation(AnimationController* animation)
+{
+    m_animation = animation;
+    m_playReduced->setEnabled(animation != nullptr);
+    if (!animation)
+        return;
+    connect(m_playReduced, &QCheckBox::toggled, animation, &AnimationController::setPlayReduced);
+    connect(animation, &AnimationController::poseChanged, this, &OptimizePanel::showJointError);
+    animation->setPlayReduced(m_playReduced->isChecked());
+    publishReduction();
+}
+
+void OptimizePanel::publishReduction()
+{
+    if (m_animation)
+        m_animation->setReducedClips(m_optimized ? m_document.opened() : nullptr, m_optimized);
+    showJointError();
+}
+
+void OptimizePanel::showJointError()
+{
+    const EvaluatedFrame* frame = m_animation ? m_animation->frame() : nullptr;
+    if (!m_animation)
+        m_jointError->clear();
+    else if (!m_optimized)
+        m_jointError->setText(tr("A/B: waiting for the analysis"));
+    else if (!frame || frame->maxJointError < 0.0)
+        m_jointError->setText(tr("A/B: pick a clip to compare"));
+    else
+        m_jointError->setText(tr("Playing the %1 clip; max joint error at %2 s: %3 m (%4 mm), world space")
+                                  .arg(frame->reduced ? tr("reduced") : tr("original"))
+                                  .arg(double(frame->time), 0, 'f', 2)
+                                  .arg(frame->maxJointError, 0, 'g', 3)
+                                  .arg(frame->maxJointError * 1000.0, 0, 'f', 2));
+}
+
+QString OptimizePanel::jointErrorText() const
+{
+    return m_jointError->text();
 }
 
 namespace {
@@ -177,7 +229,8 @@ void OptimizePanel::startAnalysis()
             const ReductionTotals totals = result.stats.totals;
             m_model->setStats(std::move(result.stats));
             m_chart->setBones(std::move(result.largest));
-            m_optimized = std::move(result.optimized);
+            m_optimized = std::make_shared<const Character>(std::move(result.optimized));
+            publishReduction();
             // Bytes are what the files hold: the input on disk and the optimized file exactly as it would be
             // written (core measureExportBytes serialises it in memory), not an estimate from key counts.
             QString text = tr("%1: %2 → %3 keys (%4 % saved); file %5 → %6 bytes (%7 % saved); "
