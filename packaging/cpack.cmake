@@ -35,6 +35,8 @@ over many files and folders in parallel and prints JSON Lines for
 continuous integration. Includes a sample character.")
 
 set(CPACK_DEBIAN_GUI_PACKAGE_NAME rigscope)
+# The libraries (Qt Widgets, OpenGL, Qt Charts for the Bounds plot and the reduction chart: libqt6charts6)
+# come from dpkg-shlibdeps (SHLIBDEPS above); naming one here too would repeat it in Depends.
 set(CPACK_DEBIAN_GUI_PACKAGE_DEPENDS "rigscope-cli (= ${PROJECT_VERSION})")
 set(CPACK_COMPONENT_GUI_DESCRIPTION
     "inspect rigged glTF characters: bone mapping, live bounds, keyframes
@@ -42,7 +44,7 @@ RigScope is a desktop tool for character artists and technical artists
 who inspect rigged glTF 2.0 characters: a viewport with the skinned mesh
 and skeleton, a bone mapping onto 21 humanoid types editable with undo,
 mapping profiles, the live bounds of the skinned vertices while a clip
-plays, and keyframe reduction statistics with an optimized copy of the
-file.")
+plays, with the clip's bounds plotted over time, and keyframe reduction
+statistics with a chart, A/B playback and an optimized copy of the file.")
 
 include(CPack)

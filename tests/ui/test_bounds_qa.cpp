@@ -37,6 +37,14 @@ std::unique_ptr<MainWindow> openSample()
     return window;
 }
 
+// Shown at a size where the plot and the viewport have room (the LOD readout needs a viewport size).
+bool showWindow(MainWindow& window)
+{
+    window.resize(1400, 900);
+    window.show();
+    return QTest::qWaitForWindowExposed(&window);
+}
+
 bool sameFloat(double a, double b)
 {
     return std::abs(a - b) <= 1e-6 * std::max(1.0, std::abs(b));
@@ -133,10 +141,7 @@ void TestBoundsQa::newerClipSupersedes()
 void TestBoundsQa::plotHoldsTheSeriesAndSeeks()
 {
     const std::unique_ptr<MainWindow> window = openSample();
-    QVERIFY(window);
-    window->resize(1400, 900);
-    window->show();
-    QVERIFY(QTest::qWaitForWindowExposed(window.get()));
+    QVERIFY(window && showWindow(*window));
     AnimationController& controller = window->animation();
     BoundsPanel* panel = window->boundsPanel();
     controller.setClip(1);
@@ -186,10 +191,7 @@ void TestBoundsQa::plotHoldsTheSeriesAndSeeks()
 void TestBoundsQa::lodReadoutUnits()
 {
     const std::unique_ptr<MainWindow> window = openSample();
-    QVERIFY(window);
-    window->resize(1400, 900);
-    window->show();
-    QVERIFY(QTest::qWaitForWindowExposed(window.get()));
+    QVERIFY(window && showWindow(*window));
     BoundsPanel* panel = window->boundsPanel();
     window->viewport()->frameAll();
     Q_EMIT window->viewport()->cameraChanged();

@@ -38,4 +38,12 @@ int addRigidBox(Character& character, int parent, const glm::vec3& offset, float
     return index;
 }
 
+Character overflowingCharacter(std::uint32_t seed)
+{
+    Character character = evaluationCharacter(1, seed);
+    character.meshes[0].primitives[0].positions[7] = glm::vec3(3e38f);
+    character.nodes[std::size_t(character.skins[0].joints[0])].rest.scale = glm::vec3(10.0f);
+    return character;
+}
+
 } // namespace rigscope::test

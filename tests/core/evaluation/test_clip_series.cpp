@@ -97,9 +97,7 @@ private Q_SLOTS:
 
     void nonFiniteFrame()
     {
-        Character character = test::evaluationCharacter(1, 10);
-        character.meshes[0].primitives[0].positions[7] = glm::vec3(3e38f);
-        character.nodes[std::size_t(character.skins[0].joints[0])].rest.scale = glm::vec3(10.0f);
+        const Character character = test::overflowingCharacter(10);
         const CharacterEvaluation evaluation(character);
         const std::vector<float> times = evenSampleTimes(1.0f, 4);
         const ClipSeries series = computeClipSeries(evaluation, {}, &character.clips[0], times);
