@@ -12,6 +12,7 @@
 #include <QFormLayout>
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QScrollArea>
 
 #include <cmath>
 
@@ -70,7 +71,11 @@ BoundsPanel::BoundsPanel(AnimationController& controller, ViewportWidget& viewpo
     m_lodRule = new QLabel(this);
     m_lodRule->setWordWrap(true);
     m_chart = new ClipBoundsChart(this);
-    auto* form = new QFormLayout;
+    for (QLabel* label : {m_live, m_bind, m_outside, m_character, m_clipBounds, m_clipCharacter, m_screen})
+        label->setWordWrap(true); // a narrow dock wraps the numbers instead of cutting them off
+    auto* readout = new QWidget(this);
+    auto* form = new QFormLayout(readout);
+    form->setContentsMargins(0, 0, 0, 0);
     form->addRow(m_show);
     form->addRow(new QLabel(swatch(ViewportWidget::kLiveBoundsColor, tr("Live (this frame)")), this), m_live);
     form->addRow(new QLabel(swatch(ViewportWidget::kBindBoundsColor, tr("Bind pose")), this), m_bind);
@@ -83,7 +88,13 @@ BoundsPanel::BoundsPanel(AnimationController& controller, ViewportWidget& viewpo
     form->addRow(tr("Animation LOD:"), m_lodRule);
     auto* layout = new QHBoxLayout(this);
     layout->setContentsMargins(6, 6, 6, 6);
-    layout->addLayout(form);
+    // The rows scroll rather than overlap when the dock is short (the bind-pose finding wraps onto lines).
+    auto* scroll = new QScrollArea(this);
+    scroll->setWidget(readout);
+    scroll->setWidgetResizable(true);
+    scroll->setFrameShape(QFrame::NoFrame);
+    scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+    layout->addWidget(scroll, 3);
     layout->addWidget(m_chart, 1);
 
     connect(m_show, &QCheckBox::toggled, &m_viewport, &ViewportWidget::setBoundsVisible);
