@@ -16,6 +16,8 @@
 #include "ui/panels/bone_mapping_panel.h"
 #include "ui/panels/bounds_panel.h"
 #include "ui/panels/optimize_panel.h"
+#include "ui/viewport/frame_rate_label.h"
+#include "ui/viewport/view_actions.h"
 #include "ui/viewport/viewport_widget.h"
 
 #include <QAction>
@@ -82,6 +84,7 @@ MainWindow::MainWindow(std::unique_ptr<UserInteraction> interaction, QWidget* pa
     m_cancelOpen->setText(tr("Cancel"));
     m_cancelOpen->setToolTip(tr("Stop opening this file; the current character stays"));
     m_cancelOpen->setVisible(false);
+    statusBar()->addPermanentWidget(new FrameRateLabel(*m_viewport, this));
     statusBar()->addPermanentWidget(m_openProgress);
     statusBar()->addPermanentWidget(m_cancelOpen);
     m_loader = new DocumentLoader(this);
@@ -217,10 +220,7 @@ void MainWindow::createActions()
             [this, mirror] { mirror->setEnabled(m_document->jointCount() > 0); });
 
     m_viewMenu = menuBar()->addMenu(tr("&View"));
-    QAction* frame = m_viewMenu->addAction(tr("&Frame All"), m_viewport, &ViewportWidget::frameAll);
-    frame->setShortcut(Qt::Key_F);
-    frame->setShortcutContext(Qt::WidgetShortcut); // only while the viewport has focus: F is text elsewhere
-    m_viewport->addAction(frame);
+    addViewportActions(*m_viewMenu, *m_viewport); // framing (F, Home), view angles, projection, overlays
     QAction* skeleton = m_viewMenu->addAction(tr("Show &Skeleton"));
     skeleton->setCheckable(true);
     skeleton->setChecked(m_viewport->isSkeletonVisible());

@@ -2,8 +2,25 @@
 
 #include <algorithm>
 #include <cassert>
+#include <cmath>
 
 namespace rigscope {
+
+namespace {
+
+void extendByPlacedCorners(Aabb& box, const RigidMeshData& rigid, const glm::mat4& world)
+{
+    Aabb local;
+    for (std::size_t i = 0; i + 2 < rigid.positions.size(); i += 3)
+        local.extend(glm::vec3(rigid.positions[i], rigid.positions[i + 1], rigid.positions[i + 2]));
+    for (int corner = 0; corner < 8 && !local.isEmpty(); ++corner) {
+        const glm::vec3 c(corner & 1 ? local.max.x : local.min.x, corner & 2 ? local.max.y : local.min.y,
+                          corner & 4 ? local.max.z : local.min.z);
+        box.extend(glm::vec3(world * glm::vec4(c, 1.0f)));
+    }
+}
+
+} // namespace
 
 Aabb framingBox(const CharacterEvaluation& evaluation, const PosedFrame& frame)
 {
@@ -16,14 +33,55 @@ Aabb framingBox(const CharacterEvaluation& evaluation, const PosedFrame& frame)
     for (const RigidMeshData& rigid : evaluation.rigidMeshes()) {
         if (rigid.isAttached())
             continue; // already in the character's box
-        Aabb local;
-        for (std::size_t i = 0; i + 2 < rigid.positions.size(); i += 3)
-            local.extend(glm::vec3(rigid.positions[i], rigid.positions[i + 1], rigid.positions[i + 2]));
-        for (int corner = 0; corner < 8 && !local.isEmpty(); ++corner) {
-            const glm::vec3 c(corner & 1 ? local.max.x : local.min.x, corner & 2 ? local.max.y : local.min.y,
-                              corner & 4 ? local.max.z : local.min.z);
-            box.extend(glm::vec3(frame.world[std::size_t(rigid.node)] * glm::vec4(c, 1.0f)));
-        }
+        extendByPlacedCorners(box, rigid, frame.world[std::size_t(rigid.node)]);
+    }
+    return box;
+}
+
+Aabb jointFramingBox(const CharacterEvaluation& evaluation, const PosedFrame& frame, int jointNode, float minWeight)
+{
+    Aabb box;
+    const Character& character = evaluation.character();
+    const std::vector<std::uint8_t>& isJoint = evaluation.isJoint();
+    if (jointNode < 0 || std::size_t(jointNode) >= isJoint.size() || !isJoint[std::size_t(jointNode)] ||
+        frame.world.size() != isJoint.size())
+        return box;
+    const auto position = [&frame](int node) { return glm::vec3(frame.world[std::size_t(node)][3]); };
+    box.extend(position(jointNode));
+    for (int child : character.nodes[std::size_t(jointNode)].children)
+        if (isJoint[std::size_t(child)])
+            box.extend(position(child));
+
+    std::vector<float> influence;
+    for (std::size_t mesh = 0; mesh < evaluation.skinnedMeshes().size(); ++mesh) {
+        influence.resize(evaluation.skinnedMeshes()[mesh].vertexCount());
+        computeJointInfluence(evaluation, mesh, jointNode, influence);
+        const std::span<const float> positions = frame.skinnedPositions(mesh);
+        for (std::size_t v = 0; v < influence.size(); ++v)
+            if (influence[v] >= minWeight && influence[v] > 0.0f)
+                box.extend(glm::vec3(positions[3 * v], positions[3 * v + 1], positions[3 * v + 2]));
+    }
+    for (const RigidMeshData& rigid : evaluation.rigidMeshes())
+        if (rigid.carryingJoint == jointNode)
+            extendByPlacedCorners(box, rigid, frame.world[std::size_t(rigid.node)]);
+
+    float minHalf = 0.0f;
+    int parent = character.nodes[std::size_t(jointNode)].parent;
+    while (parent >= 0 && !isJoint[std::size_t(parent)])
+        parent = character.nodes[std::size_t(parent)].parent;
+    if (parent >= 0)
+        minHalf = 0.5f * glm::length(position(jointNode) - position(parent));
+    if (!(minHalf > 0.0f)) {
+        const Aabb all = framingBox(evaluation, frame);
+        minHalf = all.isEmpty() ? 0.0f : 0.05f * glm::length(all.size());
+    }
+    const float half = 0.5f * glm::length(box.size());
+    if (half < minHalf) {
+        const glm::vec3 grow(minHalf / std::sqrt(3.0f));
+        const glm::vec3 centre = box.center();
+        box = Aabb{};
+        box.extend(centre - grow);
+        box.extend(centre + grow);
     }
     return box;
 }

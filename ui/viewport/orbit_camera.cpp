@@ -1,5 +1,6 @@
 #include "ui/viewport/orbit_camera.h"
 
+#include <glm/gtc/constants.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 
 #include <algorithm>
@@ -23,7 +24,11 @@ glm::vec3 OrbitCamera::eye() const
 
 glm::mat4 OrbitCamera::viewMatrix() const
 {
-    return glm::lookAt(eye(), m_target, glm::vec3(0.0f, 1.0f, 0.0f));
+    // Up from the yaw's horizontal right vector rather than world +Y: the same basis as lookAt with +Y
+    // everywhere else, and still defined when looking straight down (the Top view).
+    const glm::vec3 right(std::cos(m_yaw), 0.0f, -std::sin(m_yaw));
+    const glm::vec3 forward = glm::normalize(m_target - eye());
+    return glm::lookAt(eye(), m_target, glm::cross(right, forward));
 }
 
 float OrbitCamera::nearPlane() const
@@ -36,9 +41,30 @@ float OrbitCamera::farPlane() const
     return m_distance * 100.0f + 1.0f;
 }
 
+float OrbitCamera::halfHeightAtTarget() const
+{
+    return m_distance * std::tan(m_fovY * 0.5f);
+}
+
 glm::mat4 OrbitCamera::projectionMatrix(float aspect) const
 {
-    return glm::perspective(m_fovY, std::max(aspect, 1e-3f), nearPlane(), farPlane());
+    aspect = std::max(aspect, 1e-3f);
+    if (m_projection == Projection::Perspective)
+        return glm::perspective(m_fovY, aspect, nearPlane(), farPlane());
+    // The depth range reaches behind the eye too: orthographic zoom moves the eye closer without shrinking
+    // what is in front of it, and nothing should be cut by the near plane then.
+    const float h = halfHeightAtTarget();
+    return glm::ortho(-h * aspect, h * aspect, -h, h, -farPlane(), farPlane());
+}
+
+void OrbitCamera::setViewAngle(ViewAngle angle)
+{
+    switch (angle) {
+    case ViewAngle::Front: m_yaw = 0.0f, m_pitch = 0.0f; break;
+    case ViewAngle::Side: m_yaw = glm::half_pi<float>(), m_pitch = 0.0f; break;
+    case ViewAngle::Top: m_yaw = 0.0f, m_pitch = glm::half_pi<float>(); break;
+    case ViewAngle::ThreeQuarter: m_yaw = kDefaultYaw, m_pitch = kDefaultPitch; break;
+    }
 }
 
 void OrbitCamera::orbit(float dxPixels, float dyPixels)
@@ -50,7 +76,7 @@ void OrbitCamera::orbit(float dxPixels, float dyPixels)
 void OrbitCamera::pan(float dxPixels, float dyPixels, float viewportHeightPixels)
 {
     // Move the target so that the point under the cursor stays under it at the target's depth.
-    const float unitsPerPixel = 2.0f * m_distance * std::tan(m_fovY * 0.5f) / std::max(viewportHeightPixels, 1.0f);
+    const float unitsPerPixel = 2.0f * halfHeightAtTarget() / std::max(viewportHeightPixels, 1.0f);
     const glm::mat4 view = viewMatrix();
     const glm::vec3 right(view[0][0], view[1][0], view[2][0]);
     const glm::vec3 up(view[0][1], view[1][1], view[2][1]);

@@ -1,5 +1,6 @@
 #include "ui/viewport/viewport_widget.h"
 
+#include "core/evaluation/helper_joints.h"
 #include "core/evaluation/viewing.h"
 #include "core/picking/joint_picking.h"
 
@@ -8,11 +9,11 @@
 #include "ui/viewport/shaders.h"
 
 #include <QElapsedTimer>
-#include <QKeyEvent>
 #include <QScopeGuard>
 #include <QMouseEvent>
 #include <QOpenGLContext>
 #include <QOpenGLShaderProgram>
+#include <QPainter>
 #include <QSurfaceFormat>
 #include <QWheelEvent>
 
@@ -25,10 +26,6 @@ namespace rigscope::ui {
 namespace {
 
 constexpr glm::vec3 kBackground{0.15f, 0.16f, 0.18f};
-constexpr glm::vec3 kBaseColor{0.72f, 0.70f, 0.66f};
-constexpr glm::vec3 kTintColor{1.0f, 0.35f, 0.10f};
-constexpr glm::vec3 kBoneColor{0.35f, 0.80f, 1.0f};
-constexpr glm::vec3 kSelectedColor{1.0f, 0.90f, 0.15f};
 constexpr glm::vec3 kGridColor{0.26f, 0.27f, 0.30f};
 constexpr glm::vec3 kGridMajorColor{0.36f, 0.37f, 0.41f};
 
@@ -54,6 +51,11 @@ float gridCellSize(float extent)
     return 10.0f * power;
 }
 
+QColor toColor(const glm::vec3& c)
+{
+    return QColor::fromRgbF(c.r, c.g, c.b);
+}
+
 } // namespace
 
 ViewportWidget::ViewportWidget(CharacterDocument& document, const AnimationController& animation, QWidget* parent)
@@ -62,6 +64,7 @@ ViewportWidget::ViewportWidget(CharacterDocument& document, const AnimationContr
     setFormat(viewportFormat());
     setFocusPolicy(Qt::StrongFocus);
     setMinimumSize(320, 240);
+    m_clockSinceStart.start();
     connect(&m_document, &CharacterDocument::selectedJointChanged, this, [this] {
         m_tintDirty = true;
         update();
@@ -93,6 +96,90 @@ void ViewportWidget::setSkeletonVisible(bool visible)
 {
     m_skeletonVisible = visible;
     update();
+}
+
+void ViewportWidget::setHelperBonesVisible(bool visible)
+{
+    m_helpersVisible = visible;
+    update();
+}
+
+void ViewportWidget::setLegendVisible(bool visible)
+{
+    m_legendVisible = visible;
+    update();
+}
+
+void ViewportWidget::setOrthographic(bool orthographic)
+{
+    m_camera.setProjection(orthographic ? OrbitCamera::Projection::Orthographic : OrbitCamera::Projection::Perspective);
+    Q_EMIT cameraChanged();
+    update();
+}
+
+void ViewportWidget::setViewAngle(OrbitCamera::ViewAngle angle)
+{
+    m_camera.setViewAngle(angle);
+    Q_EMIT cameraChanged();
+    update();
+}
+
+int ViewportWidget::framesPaintedInLastSecond() const
+{
+    return m_frameRate.framesInLastSecond(m_clockSinceStart.elapsed());
+}
+
+void ViewportWidget::frameSelection()
+{
+    const EvaluatedFrame* frame = m_animation.frame();
+    const int node = m_document.nodeOfJoint(m_document.selectedJoint());
+    if (!frame || node < 0) {
+        frameAll();
+        return;
+    }
+    const Aabb box = jointFramingBox(frame->character->evaluation, frame->frame, node);
+    if (box.isEmpty() || !isFinite(box)) {
+        frameAll();
+        return;
+    }
+    m_camera.frame(box);
+    Q_EMIT cameraChanged();
+    update();
+}
+
+LegendContent ViewportWidget::legendContent() const
+{
+    LegendContent content;
+    const EvaluatedFrame* frame = m_animation.frame();
+    if (!frame)
+        return content;
+    const bool selected = m_document.selectedJoint() >= 0;
+    if (m_skeletonVisible) {
+        content.entries.push_back({tr("Skeleton"), toColor(kBoneColor)});
+        const bool anyHelper =
+            std::find(m_helperJoints.begin(), m_helperJoints.end(), std::uint8_t(1)) != m_helperJoints.end();
+        if (anyHelper && m_helpersVisible)
+            content.entries.push_back({tr("Helper bone (IK target, pole)"), toColor(kHelperBoneColor)});
+        if (selected)
+            content.entries.push_back({tr("Selected bone"), toColor(kSelectedColor)});
+    }
+    const FrameBounds& bounds = frame->frame.bounds;
+    if (m_boundsVisible && bounds.finite) {
+        content.entries.push_back({tr("Bind-pose box"), toColor(kBindBoundsColor)});
+        if (!frame->character->evaluation.bindPose().sphere.isEmpty())
+            content.entries.push_back({tr("Bind-pose sphere"), toColor(kBindBoundsColor * 0.8f)});
+        content.entries.push_back({tr("Live box (this frame)"), toColor(kLiveBoundsColor)});
+        if (!bounds.sphere.isEmpty())
+            content.entries.push_back({tr("Live exact sphere"), toColor(kLiveBoundsColor * 0.8f)});
+        if (bounds.character.box.min != bounds.box.min || bounds.character.box.max != bounds.box.max)
+            content.entries.push_back({tr("Whole character box"), toColor(kCharacterBoundsColor)});
+    }
+    if (selected) {
+        content.heatRamp = true;
+        content.rampFrom = toColor(kBaseColor);
+        content.rampTo = toColor(kTintColor);
+    }
+    return content;
 }
 
 void ViewportWidget::frameAll()
@@ -349,18 +436,31 @@ void ViewportWidget::rebuildOverlayLines(const EvaluatedFrame& frame)
     const auto& world = frame.frame.world;
     const int selectedNode = m_document.nodeOfJoint(m_document.selectedJoint());
     const std::vector<std::uint8_t>& isJoint = evaluation.isJoint();
+    if (m_helpersOf != &evaluation) {
+        // Once per character; the classification is core's, on the rest pose.
+        m_helperJoints = classifyHelperJoints(evaluation);
+        m_helpersOf = &evaluation;
+    }
     for (std::size_t node = 0; node < isJoint.size() && node < world.size(); ++node) {
         if (!isJoint[node])
             continue;
         const glm::vec3 position(world[node][3]);
         const bool selected = int(node) == selectedNode;
-        (selected ? m_selectedPoints : m_jointPoints).addVertex(position, selected ? kSelectedColor : kBoneColor);
+        const bool helper = m_helperJoints[node] != 0;
+        if (helper && !m_helpersVisible && !selected)
+            continue;
+        (selected ? m_selectedPoints : m_jointPoints)
+            .addVertex(position, selected ? kSelectedColor
+                                 : helper ? kHelperBoneColor
+                                          : kBoneColor);
         // A bone is the segment from its joint to each child joint: the selected bone's own segments are the
         // ones leaving it (the forearm runs from the elbow to the wrist), which is where its weights are.
         const int parent = character.nodes[node].parent;
         if (parent >= 0 && isJoint[std::size_t(parent)])
             m_overlayLines.addLine(glm::vec3(world[std::size_t(parent)][3]), position,
-                                   parent == selectedNode ? kSelectedColor : kBoneColor);
+                                   parent == selectedNode ? kSelectedColor
+                                   : helper               ? kHelperBoneColor
+                                                          : kBoneColor);
     }
 }
 
@@ -395,6 +495,16 @@ void ViewportWidget::paintGL()
             glFinish();
         m_paintNs += clock.nsecsElapsed();
     });
+    const auto counted = qScopeGuard([this] { m_frameRate.framePainted(m_clockSinceStart.elapsed()); });
+    // The legend's QPainter of the previous paint leaves its own GL state behind.
+    glDisable(GL_BLEND);
+    glDisable(GL_SCISSOR_TEST);
+    glDisable(GL_STENCIL_TEST);
+    glDisable(GL_CULL_FACE);
+    glDepthMask(GL_TRUE);
+    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    glViewport(0, 0, GLsizei(std::lround(width() * devicePixelRatioF())),
+               GLsizei(std::lround(height() * devicePixelRatioF())));
     glClearColor(kBackground.r, kBackground.g, kBackground.b, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     if (!m_glReady)
@@ -446,6 +556,10 @@ void ViewportWidget::paintGL()
     drawLines(m_jointPoints, GL_POINTS, 5.0f, viewProjection);
     drawLines(m_selectedPoints, GL_POINTS, 9.0f, viewProjection);
     m_lineProgram->release();
+    if (m_legendVisible) {
+        QPainter painter(this);
+        paintViewportLegend(painter, rect(), legendContent());
+    }
 }
 
 void ViewportWidget::mousePressEvent(QMouseEvent* event)
@@ -508,15 +622,6 @@ void ViewportWidget::wheelEvent(QWheelEvent* event)
     Q_EMIT cameraChanged();
     update();
     event->accept();
-}
-
-void ViewportWidget::keyPressEvent(QKeyEvent* event)
-{
-    if (event->key() == Qt::Key_F) {
-        frameAll();
-        return;
-    }
-    QOpenGLWidget::keyPressEvent(event);
 }
 
 } // namespace rigscope::ui

@@ -5,13 +5,21 @@
 // AnimationController's worker thread; what to frame and the weight tint come from core/evaluation/viewing.h.
 // Per frame only the skinned positions and normals are uploaded; the tint only when the selection changes.
 //
-// Input: left drag orbits, middle drag or Shift + left drag pans, the wheel zooms, F frames the character.
+// Input: left drag orbits, middle drag or Shift + left drag pans, the wheel zooms; the View menu's actions
+// (see view_actions.h) frame the selected bone (F) or the character (Home) and set the view angle and the
+// projection. Helper bones (core classifyHelperJoints: IK targets, poles) are drawn dimmed, or hidden.
+// A legend of the colours in use is painted over the GL drawing with QPainter; every paint is counted for
+// the frame rate readout (framesPaintedInLastSecond).
 // GL resources are created in initializeGL and released when the context is about to be destroyed (the
 // widget may be re-parented, which recreates the context) or the widget dies.
 
 #include "core/bounds/aabb.h"
 #include "ui/viewport/line_batch.h"
+#include "ui/viewport/frame_rate_counter.h"
 #include "ui/viewport/orbit_camera.h"
+#include "ui/viewport/viewport_legend.h"
+
+#include <QElapsedTimer>
 
 #include <QOpenGLExtraFunctions>
 #include <QOpenGLWidget>
@@ -36,6 +44,11 @@ public:
     static constexpr glm::vec3 kBindBoundsColor{1.0f, 0.45f, 0.25f};
 
     static constexpr glm::vec3 kCharacterBoundsColor{0.35f, 0.75f, 1.0f};
+    static constexpr glm::vec3 kBoneColor{0.35f, 0.80f, 1.0f};
+    static constexpr glm::vec3 kHelperBoneColor{0.24f, 0.36f, 0.44f}; // the bone colour, dimmed to the background
+    static constexpr glm::vec3 kSelectedColor{1.0f, 0.90f, 0.15f};
+    static constexpr glm::vec3 kBaseColor{0.72f, 0.70f, 0.66f}; // the mesh: weight 0 of the heat map
+    static constexpr glm::vec3 kTintColor{1.0f, 0.35f, 0.10f};  // weight 1
 
     // `document` and `animation` must outlive the widget.
     ViewportWidget(CharacterDocument& document, const AnimationController& animation, QWidget* parent = nullptr);
@@ -54,6 +67,19 @@ public:
     bool isBoundsVisible() const { return m_boundsVisible; }
     void setSkeletonVisible(bool visible);
     bool isSkeletonVisible() const { return m_skeletonVisible; }
+    // Helper bones (IK targets, poles) drawn dimmed (visible) or not at all; a selected helper is always drawn.
+    void setHelperBonesVisible(bool visible);
+    bool areHelperBonesVisible() const { return m_helpersVisible; }
+    // Per node of the open character: 1 for a helper joint (empty before the first frame).
+    const std::vector<std::uint8_t>& helperJoints() const { return m_helperJoints; }
+    void setLegendVisible(bool visible);
+    bool isLegendVisible() const { return m_legendVisible; }
+    // What the legend lists for the current frame and settings.
+    LegendContent legendContent() const;
+    void setOrthographic(bool orthographic);
+    bool isOrthographic() const { return m_camera.isOrthographic(); }
+    // Frames painted in the last second (for the status bar's frame rate; 0 when idle).
+    int framesPaintedInLastSecond() const;
 
     // Total time spent in paintGL since the widget was made, in nanoseconds (for the stall measurements:
     // software OpenGL's drawing is the machine's cost, reported apart from ours), and the paints counted.
@@ -68,6 +94,10 @@ public:
 
 public Q_SLOTS:
     void frameAll();
+    // Frames the selected joint (jointFramingBox: the joint, its children, the vertices it moves), or the
+    // whole character when no joint is selected.
+    void frameSelection();
+    void setViewAngle(rigscope::ui::OrbitCamera::ViewAngle angle);
     // A newer frame arrived: redraw with its vertices.
     void showNewFrame();
     // A new character: recreate the mesh buffers and frame it when its first frame arrives.
@@ -85,7 +115,6 @@ protected:
     void mouseReleaseEvent(QMouseEvent* event) override;
 
     void wheelEvent(QWheelEvent* event) override;
-    void keyPressEvent(QKeyEvent* event) override;
 
 private:
     struct GpuMesh {
@@ -132,6 +161,12 @@ private:
 
     bool m_boundsVisible = true;
     bool m_skeletonVisible = true;
+    bool m_helpersVisible = true;
+    bool m_legendVisible = true;
+    std::vector<std::uint8_t> m_helperJoints; // per node, of the character m_helpersOf was built for
+    const void* m_helpersOf = nullptr;
+    FrameRateCounter m_frameRate;
+    QElapsedTimer m_clockSinceStart;
     LineBatch m_grid;
     LineBatch m_overlayLines; // bounds and skeleton bones
     LineBatch m_jointPoints;

@@ -8,3 +8,5 @@ rigscope_add_test(NAME test_evaluation_clip_bounds SOURCES test_clip_bounds.cpp
                   LIBS rigscope_sphere_checks rigscope_evaluation_rigs)
 rigscope_add_test(NAME test_evaluation_golden SOURCES test_evaluation_golden.cpp)
 rigscope_add_test(NAME test_evaluation_bind_pose_check SOURCES test_bind_pose_check.cpp LIBS rigscope_evaluation_rigs)
+rigscope_add_test(NAME test_evaluation_helper_joints SOURCES test_helper_joints.cpp chain_rig.h)
+rigscope_add_test(NAME test_evaluation_joint_framing SOURCES test_joint_framing.cpp chain_rig.h)

@@ -1,0 +1,107 @@
+// classifyHelperJoints on a synthetic rig: the far unweighted IK target (and the pole under it) are
+// helpers; the weighted chain, its near unweighted end bone and the mesh node are not; a rig without any
+// weight has no helpers; an unweighted joint above weighted ones is structure, not a helper.
+
+#include "core/evaluation/helper_joints.h"
+#include "tests/core/evaluation/chain_rig.h"
+
+#include <QTest>
+
+using namespace rigscope;
+using test::ChainRig;
+
+class TestHelperJoints : public QObject {
+    Q_OBJECT
+private Q_SLOTS:
+    void classifiesTheChainRig_data();
+    void classifiesTheChainRig();
+    void noWeightsNoHelpers();
+    void unweightedStructureAboveTheChainIsNoHelper();
+    void nearIkTargetIsNoHelper();
+    void freeStandingRootIsAHelper();
+};
+
+void TestHelperJoints::classifiesTheChainRig_data()
+{
+    QTest::addColumn<int>("node");
+    QTest::addColumn<bool>("helper");
+    QTest::newRow("root (weighted)") << ChainRig::kRoot << false;
+    QTest::newRow("chain1") << ChainRig::kChain1 << false;
+    QTest::newRow("chain3") << ChainRig::kChain3 << false;
+    QTest::newRow("end bone (unweighted, near)") << ChainRig::kEnd << false;
+    QTest::newRow("IK target (unweighted, far)") << ChainRig::kIkTarget << true;
+    QTest::newRow("pole under the IK target") << ChainRig::kPole << true;
+    QTest::newRow("mesh node (no joint)") << ChainRig::kMeshNode << false;
+}
+
+void TestHelperJoints::classifiesTheChainRig()
+{
+    QFETCH(int, node);
+    QFETCH(bool, helper);
+    const ChainRig rig = test::makeChainRig();
+    const CharacterEvaluation evaluation(rig.character);
+    const std::vector<std::uint8_t> helpers = classifyHelperJoints(evaluation);
+    QCOMPARE(helpers.size(), rig.character.nodes.size());
+    QCOMPARE(bool(helpers[std::size_t(node)]), helper);
+}
+
+void TestHelperJoints::noWeightsNoHelpers()
+{
+    const ChainRig rig = test::makeChainRig(false);
+    const CharacterEvaluation evaluation(rig.character);
+    const std::vector<std::uint8_t> helpers = classifyHelperJoints(evaluation);
+    QCOMPARE(std::count(helpers.begin(), helpers.end(), std::uint8_t(1)), 0);
+}
+
+void TestHelperJoints::unweightedStructureAboveTheChainIsNoHelper()
+{
+    // Move the chain 3 units up under an unweighted root: the root is far from nothing and carries weight
+    // below it; chain1, far from that root now, still carries weight.
+    ChainRig rig = test::makeChainRig();
+    Character& c = rig.character;
+    Node top;
+    top.name = "Hips_structure";
+    top.rest.translation = glm::vec3(0, -3, 0);
+    top.children = {ChainRig::kRoot};
+    c.nodes.push_back(top);
+    const int topNode = int(c.nodes.size()) - 1;
+    c.nodes[ChainRig::kRoot].parent = topNode;
+    c.nodes[ChainRig::kRoot].rest.translation = glm::vec3(0, 3, 0);
+    c.sceneRoots = {topNode, ChainRig::kMeshNode};
+    c.skins[0].joints.push_back(topNode);
+    c.skins[0].inverseBindMatrices.push_back(glm::translate(glm::mat4(1.0f), glm::vec3(0, 3, 0)));
+    const CharacterEvaluation evaluation(c);
+    const std::vector<std::uint8_t> helpers = classifyHelperJoints(evaluation);
+    QCOMPARE(int(helpers[std::size_t(topNode)]), 0);
+    QCOMPARE(int(helpers[ChainRig::kRoot]), 0);
+    QCOMPARE(int(helpers[ChainRig::kIkTarget]), 1);
+}
+
+void TestHelperJoints::nearIkTargetIsNoHelper()
+{
+    // At 0.5 from the root it is within 2.5 bones (0.625): unweighted but not far, so not a helper.
+    ChainRig rig = test::makeChainRig();
+    rig.character.nodes[ChainRig::kIkTarget].rest.translation = glm::vec3(0, 0, 0.5f);
+    const CharacterEvaluation evaluation(rig.character);
+    const std::vector<std::uint8_t> helpers = classifyHelperJoints(evaluation);
+    QCOMPARE(int(helpers[ChainRig::kIkTarget]), 0);
+    QCOMPARE(int(helpers[ChainRig::kPole]), 0);
+}
+
+void TestHelperJoints::freeStandingRootIsAHelper()
+{
+    ChainRig rig = test::makeChainRig();
+    Character& c = rig.character;
+    c.nodes[ChainRig::kRoot].children.erase(std::find(c.nodes[ChainRig::kRoot].children.begin(),
+                                                      c.nodes[ChainRig::kRoot].children.end(), ChainRig::kIkTarget));
+    c.nodes[ChainRig::kIkTarget].parent = -1;
+    c.sceneRoots.push_back(ChainRig::kIkTarget);
+    const CharacterEvaluation evaluation(c);
+    const std::vector<std::uint8_t> helpers = classifyHelperJoints(evaluation);
+    QCOMPARE(int(helpers[ChainRig::kIkTarget]), 1);
+    QCOMPARE(int(helpers[ChainRig::kPole]), 1);
+    QCOMPARE(int(helpers[ChainRig::kRoot]), 0);
+}
+
+QTEST_APPLESS_MAIN(TestHelperJoints)
+#include "test_helper_joints.moc"
