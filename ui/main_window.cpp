@@ -5,6 +5,7 @@
 #include "core/profile/mapping_profile.h"
 #include "core/profile/profile_json.h"
 #include "ui/animation/animation_controller.h"
+#include "ui/animation/frame_step_actions.h"
 #include "ui/commands/apply_mapping_profile.h"
 #include "ui/dialogs/shortcuts_dialog.h"
 #include "ui/document/character_document.h"
@@ -237,6 +238,7 @@ void MainWindow::createActions()
     play->setShortcut(Qt::Key_Space);
     play->setEnabled(false);
     connect(m_animation, &AnimationController::clipChanged, play, [play](int clip) { play->setEnabled(clip >= 0); });
+    addFrameStepActions(*m_viewMenu, *m_animation, *this); // , and .
     m_viewMenu->addSeparator();
     for (QDockWidget* dock : findChildren<QDockWidget*>())
         m_viewMenu->addAction(dock->toggleViewAction());

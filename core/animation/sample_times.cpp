@@ -16,6 +16,17 @@ std::vector<float> clipKeyTimes(const Clip& clip)
     return times;
 }
 
+std::vector<float> nodeKeyTimes(const Clip& clip, int node)
+{
+    std::vector<float> times;
+    for (const Channel& channel : clip.channels)
+        if (channel.targetNode == node)
+            times.insert(times.end(), channel.times.begin(), channel.times.end());
+    std::sort(times.begin(), times.end());
+    times.erase(std::unique(times.begin(), times.end()), times.end());
+    return times;
+}
+
 std::vector<float> evenSampleTimes(float duration, int count)
 {
     assert(count >= 1);

@@ -9,6 +9,9 @@ namespace rigscope {
 
 // Every key time of every channel of the clip, sorted, duplicates removed.
 std::vector<float> clipKeyTimes(const Clip& clip);
+// The key times of the clip's channels that target node `node` (its translation, rotation, scale), sorted,
+// duplicates removed; empty when none does.
+std::vector<float> nodeKeyTimes(const Clip& clip, int node);
 // `count` times evenly spaced from 0 to `duration` inclusive (one sample: time 0). count >= 1.
 std::vector<float> evenSampleTimes(float duration, int count);
 // 0, 1/fps, 2/fps, ... up to `duration`, and `duration` itself when the rate does not land on it. fps > 0.

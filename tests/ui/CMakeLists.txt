@@ -13,3 +13,4 @@ rigscope_add_test(NAME test_ui_viewport SOURCES test_viewport.cpp ui_test_rig.h 
 target_compile_definitions(test_ui_viewport PRIVATE RIGSCOPE_UI_TEST_OUTPUT="${CMAKE_CURRENT_BINARY_DIR}")
 rigscope_add_test(NAME test_ui_stall_detector SOURCES test_stall_detector.cpp GUI LIBS rigscope_ui)
 rigscope_add_test(NAME test_ui_viewport_views SOURCES test_viewport_views.cpp ui_test_rig.h GUI LIBS rigscope_ui)
+rigscope_add_test(NAME test_ui_animation_transport SOURCES test_animation_transport.cpp ui_test_rig.h GUI LIBS rigscope_ui)

@@ -66,6 +66,7 @@ void AnimationController::characterChanged()
     pause();
     m_clip = -1;
     m_time = 0.0f;
+    m_frameRate = ClipFrameRate{};
     Q_EMIT poseRebuilt();
     Q_EMIT clipChanged(-1);
     Q_EMIT timeChanged(0.0f);
@@ -83,6 +84,7 @@ void AnimationController::setClip(int clip)
         return;
     m_clip = clip;
     m_time = 0.0f;
+    m_frameRate = currentClip() ? deriveClipFrameRate(*currentClip()) : ClipFrameRate{};
     evaluate();
     Q_EMIT clipChanged(m_clip);
     Q_EMIT timeChanged(m_time);
@@ -148,9 +150,26 @@ void AnimationController::advance(float seconds)
     Q_EMIT timeChanged(m_time);
 }
 
+void AnimationController::stepFrames(int frames)
+{
+    if (!currentClip())
+        return;
+    pause();
+    const int frame = std::clamp(currentFrame() + frames, 0, lastFrame());
+    setTime(std::min(m_frameRate.timeOf(frame), duration()));
+}
+
+void AnimationController::setSpeed(double speed)
+{
+    if (!(speed > 0.0) || !std::isfinite(speed) || speed == m_speed)
+        return;
+    m_speed = speed;
+    Q_EMIT speedChanged(m_speed);
+}
+
 void AnimationController::tick()
 {
-    advance(float(m_clock.restart()) / 1000.0f);
+    advance(float(double(m_clock.restart()) / 1000.0 * m_speed));
 }
 
 void AnimationController::evaluate()

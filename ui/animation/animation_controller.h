@@ -3,8 +3,11 @@
 // The clip and time live here, on the GUI thread; the frames are evaluated by a PoseWorker on its own
 // thread, asked for whenever the clip or the time changes (requests coalesce: latest wins), and
 // poseChanged() says a newer frame has arrived. Playback is driven by a QTimer and measured with a
-// QElapsedTimer, so a slow frame advances the clip by the time that really passed, not by a fixed step.
+// QElapsedTimer, so a slow frame advances the clip by the time that really passed (times the playback
+// speed), not by a fixed step. Frames: the clip's frame rate is core's deriveClipFrameRate (glTF has none);
+// stepping moves by whole frames of it.
 
+#include "core/animation/clip_frame_rate.h"
 #include "ui/animation/pose_worker.h"
 
 #include <QElapsedTimer>
@@ -35,6 +38,13 @@ public:
     float duration() const;               // of the current clip; 0 for the rest pose
     bool isPlaying() const { return m_timer.isActive(); }
     bool isLooping() const { return m_looping; }
+    // The current clip's frame rate (the fallback, not derived, for the rest pose), its frame at time(),
+    // and its last frame.
+    const ClipFrameRate& frameRate() const { return m_frameRate; }
+    int currentFrame() const { return m_frameRate.frameAt(m_time); }
+    int lastFrame() const { return m_frameRate.lastFrame(duration()); }
+    // Playback speed factor (1: real time).
+    double speed() const { return m_speed; }
 
 public Q_SLOTS:
     void setClip(int clip);      // -1 or out of range: the rest pose (and playback stops)
@@ -45,6 +55,11 @@ public Q_SLOTS:
     void setLooping(bool looping);
     // Advances the time by `seconds` as playback does (wrapping when looping, stopping at the end otherwise).
     void advance(float seconds);
+    // Pauses and moves `frames` whole frames from the current one (negative: back), clamped to the first and
+    // last frame (no wrapping, even when looping).
+    void stepFrames(int frames);
+    // Playback speed factor, > 0 (non-positive or non-finite values are ignored).
+    void setSpeed(double speed);
 
 Q_SIGNALS:
     void poseRebuilt(); // a new character: views rebuild what they keep per character
@@ -52,6 +67,7 @@ Q_SIGNALS:
     void clipChanged(int clip);
     void timeChanged(float seconds);
     void playingChanged(bool playing);
+    void speedChanged(double speed);
 
 private:
     void characterChanged();
@@ -63,6 +79,8 @@ private:
     int m_clip = -1;
     float m_time = 0.0f;
     bool m_looping = true;
+    double m_speed = 1.0;
+    ClipFrameRate m_frameRate;
     QTimer m_timer;
     QElapsedTimer m_clock;
 };

@@ -1,3 +1,4 @@
 rigscope_add_test(NAME test_animation_sampling SOURCES test_animation_sampling.cpp)
 rigscope_add_test(NAME test_animation_pose SOURCES test_animation_pose.cpp)
 rigscope_add_test(NAME test_animation_sample_times SOURCES test_sample_times.cpp)
+rigscope_add_test(NAME test_animation_clip_frame_rate SOURCES test_clip_frame_rate.cpp)

@@ -37,6 +37,23 @@ private Q_SLOTS:
         QCOMPARE(clipKeyTimes(clip), std::vector<float>({0.0f, 0.25f, 0.5f, 1.0f, 2.0f}));
         QVERIFY(clipKeyTimes(Clip{}).empty());
     }
+    void nodeKeys()
+    {
+        Clip clip;
+        Channel a, b, c;
+        a.targetNode = 3;
+        a.times = {0.0f, 0.5f, 1.0f};
+        b.targetNode = 3;
+        b.path = AnimationPath::Rotation;
+        b.times = {0.25f, 0.5f};
+        c.targetNode = 4;
+        c.times = {0.75f, 2.0f};
+        clip.channels = {a, b, c};
+        QCOMPARE(nodeKeyTimes(clip, 3), std::vector<float>({0.0f, 0.25f, 0.5f, 1.0f}));
+        QCOMPARE(nodeKeyTimes(clip, 4), std::vector<float>({0.75f, 2.0f}));
+        QVERIFY(nodeKeyTimes(clip, 5).empty());
+        QVERIFY(nodeKeyTimes(clip, -1).empty());
+    }
 };
 
 QTEST_GUILESS_MAIN(TestSampleTimes)
