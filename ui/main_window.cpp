@@ -10,6 +10,7 @@
 #include "ui/dialogs/shortcuts_dialog.h"
 #include "ui/document/character_document.h"
 #include "ui/document/document_loader.h"
+#include "ui/document/document_reloader.h"
 #include "ui/document/profile_preview.h"
 #include "ui/document/user_interaction.h"
 #include "ui/help/user_guide.h"
@@ -89,6 +90,8 @@ MainWindow::MainWindow(std::unique_ptr<UserInteraction> interaction, QWidget* pa
     statusBar()->addPermanentWidget(m_openProgress);
     statusBar()->addPermanentWidget(m_cancelOpen);
     m_loader = new DocumentLoader(this);
+    m_reloader = new DocumentReloader(*m_document, *m_animation, this);
+    connect(m_reloader, &DocumentReloader::fileChangedOnDisk, this, &MainWindow::reload);
     connect(m_cancelOpen, &QToolButton::clicked, this, &MainWindow::cancelOpening);
     connect(m_loader, &DocumentLoader::progress, this,
             [this](const QString& path, int stage, int stages, const QString& what) {
@@ -105,20 +108,27 @@ MainWindow::MainWindow(std::unique_ptr<UserInteraction> interaction, QWidget* pa
                 idle();
                 m_document->adopt(std::move(*file), path);
                 showOpened(path);
+                if (m_reloader->isPending(path))
+                    reportReload(path);
                 Q_EMIT fileOpened(path);
             });
     connect(m_loader, &DocumentLoader::failed, this, [this, idle](const QString& path, const Error& error) {
         idle();
-        m_statusLabel->setText(tr("Could not open %1").arg(QFileInfo(path).fileName()));
+        const bool reloading = m_reloader->abandon(); // the document was not touched: it stays as it was
+        m_statusLabel->setText((reloading ? tr("Could not reload %1; the open character is unchanged")
+                                          : tr("Could not open %1"))
+                                   .arg(QFileInfo(path).fileName()));
         Error named = error;
         if (named.file.empty())
             named.file = path.toStdString();
-        m_interaction->showError(tr("Could not open character"), oneLine(named));
+        m_interaction->showError(reloading ? tr("Could not reload character") : tr("Could not open character"),
+                                 oneLine(named));
         Q_EMIT fileOpenFailed(path);
     });
     connect(m_loader, &DocumentLoader::cancelled, this, [this, idle](const QString& path) {
         if (m_loader->isBusy())
             return; // superseded by a newer file, which shows its own progress
+        m_reloader->abandon();
         idle();
         m_statusLabel->setText(tr("Opening %1 cancelled").arg(QFileInfo(path).fileName()));
         Q_EMIT fileOpenFailed(path);
@@ -181,6 +191,12 @@ void MainWindow::createActions()
     m_recentMenu = file->addMenu(tr("Open &Recent"));
     connect(m_recentMenu, &QMenu::aboutToShow, this, &MainWindow::rebuildRecentMenu);
     rebuildRecentMenu();
+    QAction* reloadAction = file->addAction(tr("Re&load"), this, &MainWindow::reload);
+    reloadAction->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_R));
+    reloadAction->setStatusTip(tr("Open the file again (it also reloads by itself when it changes on disk)"));
+    reloadAction->setEnabled(false);
+    connect(m_document, &CharacterDocument::characterChanged, reloadAction,
+            [this, reloadAction] { reloadAction->setEnabled(QFileInfo::exists(m_document->filePath())); });
     file->addSeparator();
     QAction* importProfile = file->addAction(tr("&Import Mapping Profile…"), this, &MainWindow::importMappingProfile);
     QAction* exportProfile = file->addAction(tr("&Export Mapping Profile…"), this, &MainWindow::exportMappingProfile);
@@ -271,12 +287,52 @@ bool MainWindow::openFile(const QString& path)
 {
     if (!confirmDropEdits())
         return false;
+    m_reloader->abandon(); // another file: nothing of the current one carries over
+    startOpening(path);
+    return true;
+}
+
+bool MainWindow::reload()
+{
+    const QString path = m_document->filePath();
+    if (!m_document->hasCharacter() || !QFileInfo::exists(path))
+        return false;
+    // No unsaved-edits question: the edits are carried over, and the ones that cannot be are named after.
+    m_reloader->prepare();
+    startOpening(path);
+    return true;
+}
+
+void MainWindow::reportReload(const QString& path)
+{
+    const ReloadReport report = m_reloader->finish();
+    const QString name = QFileInfo(path).fileName();
+    if (report.dropped.isEmpty()) {
+        m_statusLabel->setText(report.kept.isEmpty()
+                                   ? tr("Reloaded %1").arg(name)
+                                   : tr("Reloaded %1; %n mapping edit(s) kept", nullptr, int(report.kept.size())).arg(name));
+        return;
+    }
+    m_statusLabel->setText(tr("Reloaded %1; %2 mapping edits kept, %3 dropped (their bones are gone)")
+                               .arg(name)
+                               .arg(report.kept.size())
+                               .arg(report.dropped.size()));
+    m_interaction->showMessage(tr("Reloaded %1").arg(name),
+                               tr("%1 changed on disk and was reloaded. These mapping edits were dropped because "
+                                  "their bones are no longer in the file: %2.%3")
+                                   .arg(name, report.dropped.join(QStringLiteral(", ")),
+                                        report.kept.isEmpty()
+                                            ? QString()
+                                            : tr(" Kept: %1.").arg(report.kept.join(QStringLiteral(", ")))));
+}
+
+void MainWindow::startOpening(const QString& path)
+{
     m_statusLabel->setText(tr("Opening %1…").arg(QFileInfo(path).fileName()));
     m_openProgress->setRange(0, 0); // busy until the first stage reports
     m_openProgress->setVisible(true);
     m_cancelOpen->setVisible(true);
     m_loader->open(path);
-    return true;
 }
 
 bool MainWindow::openFileAndWait(const QString& path, int timeoutMs)

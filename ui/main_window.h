@@ -34,6 +34,7 @@ class BoneMappingPanel;
 class BoundsPanel;
 class CharacterDocument;
 class DocumentLoader;
+class DocumentReloader;
 class OptimizePanel;
 class ViewportWidget;
 
@@ -64,6 +65,10 @@ public Q_SLOTS:
     bool openFileAndWait(const QString& path, int timeoutMs = 120000);
     // Cancels the file being opened, if any.
     void cancelOpening();
+    // Opens the current file again (File > Reload, and when it changes on disk), keeping the mapping edits
+    // whose bones still exist (by joint name) and saying which were dropped; a file that no longer opens is
+    // reported and the character stays as it was. False when there is no file to reload.
+    bool reload();
     // The unsaved-edits guard: true when the current mapping may be dropped (not edited, saved, or discarded).
     bool confirmDropEdits();
     // Asks for a file name and exports the mapping profile there. True when written.
@@ -90,6 +95,8 @@ private:
     void restoreLayout();
     void saveLayout();
     void showOpened(const QString& path);
+    void startOpening(const QString& path);
+    void reportReload(const QString& path);
 
     std::unique_ptr<UserInteraction> m_interaction;
     CharacterDocument* m_document;
@@ -103,6 +110,7 @@ private:
     QMenu* m_viewMenu = nullptr;
     QLabel* m_statusLabel = nullptr;
     DocumentLoader* m_loader = nullptr;
+    DocumentReloader* m_reloader = nullptr;
     QProgressBar* m_openProgress = nullptr;
     QToolButton* m_cancelOpen = nullptr;
 };

@@ -14,3 +14,4 @@ target_compile_definitions(test_ui_viewport PRIVATE RIGSCOPE_UI_TEST_OUTPUT="${C
 rigscope_add_test(NAME test_ui_stall_detector SOURCES test_stall_detector.cpp GUI LIBS rigscope_ui)
 rigscope_add_test(NAME test_ui_viewport_views SOURCES test_viewport_views.cpp ui_test_rig.h GUI LIBS rigscope_ui)
 rigscope_add_test(NAME test_ui_animation_transport SOURCES test_animation_transport.cpp ui_test_rig.h GUI LIBS rigscope_ui)
+rigscope_add_test(NAME test_ui_reload SOURCES test_reload.cpp fake_user_interaction.h GUI LIBS rigscope_ui)

@@ -13,3 +13,4 @@ rigscope_add_test(NAME test_mapping_real_characters SOURCES test_mapping_real_ch
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bone_lookup/CMakeLists.txt)
   add_subdirectory(bone_lookup)
 endif()
+rigscope_add_test(NAME test_mapping_hand_edit_transfer SOURCES test_hand_edit_transfer.cpp)
