@@ -85,7 +85,8 @@ std::vector<std::uint8_t> classifyHelperJoints(const CharacterEvaluation& evalua
         if (!isJoint[node] || carries[node])
             continue;
         const int parent = parentOf[node];
-        if (parent < 0 || helper[std::size_t(parent)]) {
+        // Under a helper, or hanging from an unweighted joint (Root_Ctrl > Ft_IK_Lf): a control, whatever the distance.
+        if (parent < 0 || helper[std::size_t(parent)] || !weighted[std::size_t(parent)]) {
             helper[node] = 1;
             continue;
         }

@@ -19,6 +19,7 @@ private Q_SLOTS:
     void unweightedStructureAboveTheChainIsNoHelper();
     void nearIkTargetIsNoHelper();
     void freeStandingRootIsAHelper();
+    void leafUnderAnUnweightedControlRootIsAHelper();
 };
 
 void TestHelperJoints::classifiesTheChainRig_data()
@@ -85,7 +86,7 @@ void TestHelperJoints::nearIkTargetIsNoHelper()
     const CharacterEvaluation evaluation(rig.character);
     const std::vector<std::uint8_t> helpers = classifyHelperJoints(evaluation);
     QCOMPARE(int(helpers[ChainRig::kIkTarget]), 0);
-    QCOMPARE(int(helpers[ChainRig::kPole]), 0);
+    QCOMPARE(int(helpers[ChainRig::kPole]), 1); // it hangs from an unweighted joint
 }
 
 void TestHelperJoints::freeStandingRootIsAHelper()
@@ -101,6 +102,39 @@ void TestHelperJoints::freeStandingRootIsAHelper()
     QCOMPARE(int(helpers[ChainRig::kIkTarget]), 1);
     QCOMPARE(int(helpers[ChainRig::kPole]), 1);
     QCOMPARE(int(helpers[ChainRig::kRoot]), 0);
+}
+
+void TestHelperJoints::leafUnderAnUnweightedControlRootIsAHelper()
+{
+    // The bundled sample's layout: an unweighted Root_Ctrl at the feet with the weighted hips 0.98 above it
+    // and a foot IK target 0.13 from it. Near, but a control: a helper.
+    ChainRig rig = test::makeChainRig();
+    Character& c = rig.character;
+    Node control;
+    control.name = "Root_Ctrl";
+    control.children = {ChainRig::kRoot};
+    c.nodes.push_back(control);
+    const int controlNode = int(c.nodes.size()) - 1;
+    Node footIk;
+    footIk.name = "Ft_IK_Lf";
+    footIk.parent = controlNode;
+    footIk.rest.translation = glm::vec3(0.1f, 0.08f, -0.02f);
+    c.nodes.push_back(footIk);
+    const int footIkNode = int(c.nodes.size()) - 1;
+    c.nodes[std::size_t(controlNode)].children.push_back(footIkNode);
+    c.nodes[ChainRig::kRoot].parent = controlNode;
+    c.nodes[ChainRig::kRoot].rest.translation = glm::vec3(0, 0.98f, 0);
+    c.sceneRoots = {controlNode, ChainRig::kMeshNode};
+    for (const int node : {controlNode, footIkNode}) {
+        c.skins[0].joints.push_back(node);
+        c.skins[0].inverseBindMatrices.push_back(glm::mat4(1.0f));
+    }
+    const CharacterEvaluation evaluation(c);
+    const std::vector<std::uint8_t> helpers = classifyHelperJoints(evaluation);
+    QCOMPARE(int(helpers[std::size_t(footIkNode)]), 1);
+    QCOMPARE(int(helpers[std::size_t(controlNode)]), 0); // it carries the weighted chain
+    QCOMPARE(int(helpers[ChainRig::kRoot]), 0);
+    QCOMPARE(int(helpers[ChainRig::kEnd]), 0);
 }
 
 QTEST_APPLESS_MAIN(TestHelperJoints)
