@@ -85,8 +85,10 @@ std::vector<std::uint8_t> classifyHelperJoints(const CharacterEvaluation& evalua
         if (!isJoint[node] || carries[node])
             continue;
         const int parent = parentOf[node];
-        // Under a helper, or hanging from an unweighted joint (Root_Ctrl > Ft_IK_Lf): a control, whatever the distance.
-        if (parent < 0 || helper[std::size_t(parent)] || !weighted[std::size_t(parent)]) {
+        // Under a helper, or hanging from a structural joint (unweighted, weighted joints below it: Root_Ctrl >
+        // Ft_IK_Lf beside Root_Ctrl > Pelvis): a control, whatever the distance.
+        const bool structural = parent >= 0 && !weighted[std::size_t(parent)] && carries[std::size_t(parent)];
+        if (parent < 0 || helper[std::size_t(parent)] || structural) {
             helper[node] = 1;
             continue;
         }

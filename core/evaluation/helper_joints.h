@@ -6,8 +6,9 @@
 // A joint is a helper when all of these hold, measured in the rest pose:
 // - no skinned vertex follows it with a non-zero weight, and no rigid mesh hangs under it;
 // - no joint below it carries weight (an unweighted hips or root above the deforming chain is structure);
-// - it hangs from an unweighted joint (IK targets and poles beside the hips under a root control, as in
-//   the bundled sample's Root_Ctrl > Ft_IK_Lf, at any distance), or it sits far from its parent joint (the nearest
+// - it hangs from a structural joint (unweighted, with weighted joints below it: IK targets and poles
+//   beside the hips under a root control, as the bundled sample's Root_Ctrl > Ft_IK_Lf, at any distance),
+//   or it sits far from its parent joint (the nearest
 //   ancestor that is a joint): farther than kHelperDistanceFactor times a reference length, the larger of the median
 //   length of the weighted bones and a local one: the longest weighted bone leaving the same parent (an IK target
 //   beside the leg it drives), or, when the parent has none (a chain's tip), the parent's own bone. So end bones

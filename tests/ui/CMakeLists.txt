@@ -12,7 +12,7 @@ rigscope_add_test(NAME test_ui_viewport SOURCES test_viewport.cpp ui_test_rig.h 
 # The viewport test saves its frame here for inspection.
 target_compile_definitions(test_ui_viewport PRIVATE RIGSCOPE_UI_TEST_OUTPUT="${CMAKE_CURRENT_BINARY_DIR}")
 rigscope_add_test(NAME test_ui_stall_detector SOURCES test_stall_detector.cpp GUI LIBS rigscope_ui)
-rigscope_add_test(NAME test_ui_viewport_views SOURCES test_viewport_views.cpp ui_test_rig.h GUI LIBS rigscope_ui)
+rigscope_add_test(NAME test_ui_viewport_views SOURCES test_viewport_views.cpp ui_test_rig.h ui_test_window.h GUI LIBS rigscope_ui)
 rigscope_add_test(NAME test_ui_animation_transport SOURCES test_animation_transport.cpp ui_test_rig.h GUI LIBS rigscope_ui)
 rigscope_add_test(NAME test_ui_reload SOURCES test_reload.cpp fake_user_interaction.h GUI LIBS rigscope_ui)
 # Golden screenshots of the sample (tests/ui/golden); RIGSCOPE_UPDATE_GOLDEN=1 rewrites them.

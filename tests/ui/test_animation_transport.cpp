@@ -181,28 +181,32 @@ void TestAnimationTransport::speedScalesPlayback()
                         {QStringLiteral("0.25x"), QStringLiteral("0.5x"), QStringLiteral("1x"), QStringLiteral("2x")}));
     speed->setCurrentIndex(0);
     QCOMPARE(w.animation().speed(), 0.25);
-    // Playback advances by the real time passed times the speed (generous bounds: the machine may be busy).
+    // A tick advances the clip by the real time passed times the speed.
     w.animation().setLooping(false);
-    QElapsedTimer clock;
-    w.animation().play();
-    clock.start();
-    QTest::qWait(400);
-    const double quarter = double(w.animation().time()) / (double(clock.elapsed()) / 1000.0);
-    w.animation().pause();
-    QVERIFY2(quarter > 0.12 && quarter < 0.3, qPrintable(QString::number(quarter)));
-    w.animation().setTime(0.0f);
+    w.animation().advancePlayback(0.4f);
+    QCOMPARE(w.animation().time(), 0.1f);
     speed->setCurrentIndex(3);
     QCOMPARE(w.animation().speed(), 2.0);
-    w.animation().play();
+    w.animation().setTime(0.0f);
+    w.animation().advancePlayback(0.25f);
+    QCOMPARE(w.animation().time(), 0.5f);
+    // Really playing at a quarter speed never runs ahead of a quarter of the real time (the machine may be
+    // busy, so only this bound is checked; the ticks may lag behind it).
+    speed->setCurrentIndex(0);
+    w.animation().setTime(0.0f);
+    QElapsedTimer clock;
     clock.start();
-    QTest::qWait(500);
-    const double twice = double(w.animation().time()) / (double(clock.elapsed()) / 1000.0);
+    w.animation().play();
+    QTRY_VERIFY_WITH_TIMEOUT(w.animation().time() > 0.0f, 10000);
+    QTest::qWait(200);
+    const double played = double(w.animation().time());
+    const double wall = double(clock.elapsed()) / 1000.0;
     w.animation().pause();
-    QVERIFY2(twice > 1.4 && twice < 2.2, qPrintable(QString::number(twice)));
+    QVERIFY2(played <= 0.25 * wall + 0.005, qPrintable(QStringLiteral("%1 s in %2 s").arg(played).arg(wall)));
     // Invalid speeds are ignored; the controller's speed shows in the combo.
     w.animation().setSpeed(0.0);
     w.animation().setSpeed(-1.0);
-    QCOMPARE(w.animation().speed(), 2.0);
+    QCOMPARE(w.animation().speed(), 0.25);
     w.animation().setSpeed(0.5);
     QCOMPARE(speed->currentText(), QStringLiteral("0.5x"));
 }

@@ -5,6 +5,7 @@
 
 #include "tests/ui/fake_user_interaction.h"
 #include "tests/ui/ui_test_rig.h"
+#include "tests/ui/ui_test_window.h"
 #include "ui/animation/animation_controller.h"
 #include "ui/document/character_document.h"
 #include "ui/main_window.h"
@@ -23,6 +24,8 @@ using namespace rigscope::ui;
 
 namespace {
 
+using test::actionNamed;
+
 // The UI test rig with an unweighted IK target for the left hand, parented to the armature's first joint
 // (the pelvis) 1.2 units in front of it: a helper bone.
 Character rigWithIkTarget(int* ikNode)
@@ -39,17 +42,6 @@ Character rigWithIkTarget(int* ikNode)
     c.skins[0].inverseBindMatrices.push_back(
         glm::inverse(glm::translate(glm::mat4(1.0f), glm::vec3(0.4f, 1.3f, 1.2f))));
     return c;
-}
-
-QAction* actionNamed(const QWidget& window, const QString& text)
-{
-    for (QAction* action : window.findChildren<QAction*>()) {
-        QString plain = action->text();
-        plain.remove(QLatin1Char('&'));
-        if (plain == text)
-            return action;
-    }
-    return nullptr;
 }
 
 bool showAndWait(MainWindow& window)

@@ -35,6 +35,7 @@ using namespace rigscope::ui;
 
 namespace {
 
+using test::actionNamed;
 using test::makeWindowWithTestRig;
 
 // Window shortcuts only fire in the active window.
@@ -43,17 +44,6 @@ void showActive(QWidget& window)
     window.show();
     window.activateWindow();
     QVERIFY(QTest::qWaitForWindowActive(&window));
-}
-
-QAction* actionNamed(const QWidget& window, const QString& text)
-{
-    for (QAction* action : window.findChildren<QAction*>()) {
-        QString plain = action->text();
-        plain.remove(QLatin1Char('&'));
-        if (plain == text)
-            return action;
-    }
-    return nullptr;
 }
 
 } // namespace

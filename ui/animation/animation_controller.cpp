@@ -167,9 +167,14 @@ void AnimationController::setSpeed(double speed)
     Q_EMIT speedChanged(m_speed);
 }
 
+void AnimationController::advancePlayback(float realSeconds)
+{
+    advance(float(double(realSeconds) * m_speed));
+}
+
 void AnimationController::tick()
 {
-    advance(float(double(m_clock.restart()) / 1000.0 * m_speed));
+    advancePlayback(float(double(m_clock.restart()) / 1000.0));
 }
 
 void AnimationController::evaluate()

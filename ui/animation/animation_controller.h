@@ -55,6 +55,8 @@ public Q_SLOTS:
     void setLooping(bool looping);
     // Advances the time by `seconds` as playback does (wrapping when looping, stopping at the end otherwise).
     void advance(float seconds);
+    // What a playback tick does after `realSeconds` of real time: advance(realSeconds * speed()).
+    void advancePlayback(float realSeconds);
     // Pauses and moves `frames` whole frames from the current one (negative: back), clamped to the first and
     // last frame (no wrapping, even when looping).
     void stepFrames(int frames);

@@ -20,6 +20,7 @@ private Q_SLOTS:
     void nearIkTargetIsNoHelper();
     void freeStandingRootIsAHelper();
     void leafUnderAnUnweightedControlRootIsAHelper();
+    void unweightedChainUnderAWeightedBoneIsNoHelper();
 };
 
 void TestHelperJoints::classifiesTheChainRig_data()
@@ -86,7 +87,7 @@ void TestHelperJoints::nearIkTargetIsNoHelper()
     const CharacterEvaluation evaluation(rig.character);
     const std::vector<std::uint8_t> helpers = classifyHelperJoints(evaluation);
     QCOMPARE(int(helpers[ChainRig::kIkTarget]), 0);
-    QCOMPARE(int(helpers[ChainRig::kPole]), 1); // it hangs from an unweighted joint
+    QCOMPARE(int(helpers[ChainRig::kPole]), 0); // near its (unweighted, non-structural) parent
 }
 
 void TestHelperJoints::freeStandingRootIsAHelper()
@@ -135,6 +136,34 @@ void TestHelperJoints::leafUnderAnUnweightedControlRootIsAHelper()
     QCOMPARE(int(helpers[std::size_t(controlNode)]), 0); // it carries the weighted chain
     QCOMPARE(int(helpers[ChainRig::kRoot]), 0);
     QCOMPARE(int(helpers[ChainRig::kEnd]), 0);
+}
+
+void TestHelperJoints::unweightedChainUnderAWeightedBoneIsNoHelper()
+{
+    // A tail of three unweighted bones, 0.2 apart, under the weighted chain's tip: bones of the skeleton the
+    // mesh does not use (yet), not controls. None of them is a helper.
+    ChainRig rig = test::makeChainRig();
+    Character& c = rig.character;
+    int parent = ChainRig::kChain3;
+    std::vector<int> tail;
+    for (int i = 0; i < 3; ++i) {
+        Node bone;
+        bone.name = "tail_" + std::to_string(i);
+        bone.parent = parent;
+        bone.rest.translation = glm::vec3(0, 0.2f, 0);
+        c.nodes.push_back(bone);
+        const int node = int(c.nodes.size()) - 1;
+        c.nodes[std::size_t(parent)].children.push_back(node);
+        c.skins[0].joints.push_back(node);
+        c.skins[0].inverseBindMatrices.push_back(glm::mat4(1.0f));
+        tail.push_back(node);
+        parent = node;
+    }
+    const CharacterEvaluation evaluation(c);
+    const std::vector<std::uint8_t> helpers = classifyHelperJoints(evaluation);
+    for (const int node : tail)
+        QCOMPARE(int(helpers[std::size_t(node)]), 0);
+    QCOMPARE(int(helpers[ChainRig::kIkTarget]), 1);
 }
 
 QTEST_APPLESS_MAIN(TestHelperJoints)
