@@ -8,6 +8,7 @@
 #include "tests/ui/ui_test_window.h"
 #include "ui/animation/animation_controller.h"
 #include "ui/document/character_document.h"
+#include "ui/dialogs/shortcuts_dialog.h"
 #include "ui/main_window.h"
 #include "ui/viewport/frame_rate_counter.h"
 #include "ui/viewport/viewport_widget.h"
@@ -83,6 +84,8 @@ private Q_SLOTS:
     void legendNamesWhatIsDrawn();
     void frameRateCountsRealPaints();
     void frameRateCounterWindow();
+    void newKeysAreListedInTheShortcutsPage_data();
+    void newKeysAreListedInTheShortcutsPage();
 };
 
 void TestViewportViews::initTestCase()
@@ -270,6 +273,36 @@ void TestViewportViews::frameRateCounterWindow()
     for (int i = 0; i < FrameRateCounter::kCapacity + 100; ++i)
         fast.framePainted(20000 + i / 2);
     QCOMPARE(fast.framesInLastSecond(20000 + (FrameRateCounter::kCapacity + 100) / 2), FrameRateCounter::kCapacity);
+}
+
+void TestViewportViews::newKeysAreListedInTheShortcutsPage_data()
+{
+    QTest::addColumn<QString>("action");
+    QTest::addColumn<QString>("keys");
+    QTest::newRow("frame selection") << QStringLiteral("Frame Selection")
+                                     << QKeySequence(Qt::Key_F).toString(QKeySequence::NativeText);
+    QTest::newRow("frame all") << QStringLiteral("Frame All")
+                               << QKeySequence(Qt::Key_Home).toString(QKeySequence::NativeText);
+    QTest::newRow("front") << QStringLiteral("Front View") << QStringLiteral("1");
+    QTest::newRow("orthographic") << QStringLiteral("Orthographic") << QStringLiteral("5");
+    QTest::newRow("next frame") << QStringLiteral("Next Frame") << QStringLiteral(".");
+    QTest::newRow("previous frame") << QStringLiteral("Previous Frame") << QStringLiteral(",");
+    QTest::newRow("reload") << QStringLiteral("Reload")
+                            << QKeySequence(Qt::CTRL | Qt::Key_R).toString(QKeySequence::NativeText);
+}
+
+void TestViewportViews::newKeysAreListedInTheShortcutsPage()
+{
+    QFETCH(QString, action);
+    QFETCH(QString, keys);
+    MainWindow window(std::make_unique<test::FakeUserInteraction>());
+    bool found = false;
+    for (const ShortcutEntry& entry : collectShortcuts(window))
+        if (entry.action == action) {
+            QCOMPARE(entry.keys, keys);
+            found = true;
+        }
+    QVERIFY2(found, qPrintable(action));
 }
 
 QTEST_MAIN(TestViewportViews)
