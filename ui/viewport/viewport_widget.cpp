@@ -12,6 +12,7 @@
 #include <QScopeGuard>
 #include <QMouseEvent>
 #include <QOpenGLContext>
+#include <QOpenGLPaintDevice>
 #include <QOpenGLShaderProgram>
 #include <QPainter>
 #include <QSurfaceFormat>
@@ -557,7 +558,11 @@ void ViewportWidget::paintGL()
     drawLines(m_selectedPoints, GL_POINTS, 9.0f, viewProjection);
     m_lineProgram->release();
     if (m_legendVisible) {
-        QPainter painter(this);
+        // On a GL paint device, into this frame's framebuffer: a QPainter on the widget itself would be
+        // redirected (and then covered by the GL image) when the window is grabbed for a screenshot.
+        QOpenGLPaintDevice device(size() * devicePixelRatioF());
+        device.setDevicePixelRatio(devicePixelRatioF());
+        QPainter painter(&device);
         paintViewportLegend(painter, rect(), legendContent());
     }
 }
