@@ -115,9 +115,9 @@ MainWindow::MainWindow(std::unique_ptr<UserInteraction> interaction, QWidget* pa
     connect(m_loader, &DocumentLoader::failed, this, [this, idle](const QString& path, const Error& error) {
         idle();
         const bool reloading = m_reloader->abandon(); // the document was not touched: it stays as it was
-        m_statusLabel->setText((reloading ? tr("Could not reload %1; the open character is unchanged")
-                                          : tr("Could not open %1"))
-                                   .arg(QFileInfo(path).fileName()));
+        m_statusLabel->setText(
+            (reloading ? tr("Could not reload %1; the open character is unchanged") : tr("Could not open %1"))
+                .arg(QFileInfo(path).fileName()));
         Error named = error;
         if (named.file.empty())
             named.file = path.toStdString();
@@ -308,22 +308,22 @@ void MainWindow::reportReload(const QString& path)
     const ReloadReport report = m_reloader->finish();
     const QString name = QFileInfo(path).fileName();
     if (report.dropped.isEmpty()) {
-        m_statusLabel->setText(report.kept.isEmpty()
-                                   ? tr("Reloaded %1").arg(name)
-                                   : tr("Reloaded %1; %n mapping edit(s) kept", nullptr, int(report.kept.size())).arg(name));
+        m_statusLabel->setText(
+            report.kept.isEmpty()
+                ? tr("Reloaded %1").arg(name)
+                : tr("Reloaded %1; %n mapping edit(s) kept", nullptr, int(report.kept.size())).arg(name));
         return;
     }
     m_statusLabel->setText(tr("Reloaded %1; %2 mapping edits kept, %3 dropped (their bones are gone)")
                                .arg(name)
                                .arg(report.kept.size())
                                .arg(report.dropped.size()));
-    m_interaction->showMessage(tr("Reloaded %1").arg(name),
-                               tr("%1 changed on disk and was reloaded. These mapping edits were dropped because "
-                                  "their bones are no longer in the file: %2.%3")
-                                   .arg(name, report.dropped.join(QStringLiteral(", ")),
-                                        report.kept.isEmpty()
-                                            ? QString()
-                                            : tr(" Kept: %1.").arg(report.kept.join(QStringLiteral(", ")))));
+    m_interaction->showMessage(
+        tr("Reloaded %1").arg(name),
+        tr("%1 was reloaded. These mapping edits were dropped because "
+           "their bones are no longer in the file: %2.%3")
+            .arg(name, report.dropped.join(QStringLiteral(", ")),
+                 report.kept.isEmpty() ? QString() : tr(" Kept: %1.").arg(report.kept.join(QStringLiteral(", ")))));
 }
 
 void MainWindow::startOpening(const QString& path)

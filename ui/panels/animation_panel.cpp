@@ -40,7 +40,8 @@ AnimationPanel::AnimationPanel(CharacterDocument& document, AnimationController&
     m_loop->setChecked(controller.isLooping());
     m_slider = new KeyTickSlider(this);
     m_slider->setRange(0, kSliderSteps);
-    m_slider->setToolTip(tr("Scrub; ticks mark key times (the selected bone's, else the clip's). , and . step a frame"));
+    m_slider->setToolTip(
+        tr("Scrub; ticks mark key times (the selected bone's, else the clip's). , and . step a frame"));
     m_timeLabel = new QLabel(this);
     m_timeLabel->setMinimumWidth(110);
     m_frameLabel = new QLabel(this);
@@ -143,13 +144,13 @@ void AnimationPanel::updateClip(int clip)
     }
     const ClipFrameRate& rate = m_controller.frameRate();
     m_frameLabel->setToolTip(
-        !hasClip       ? QString()
-        : rate.derived ? tr("%1 fps, from the spacing of the clip's keys (%2 % of its key intervals); glTF stores "
-                            "no frame rate")
-                             .arg(rate.fps, 0, 'g', 4)
-                             .arg(rate.dominantShare * 100.0, 0, 'f', 0)
-                       : tr("glTF stores no frame rate and this clip's keys show none: %1 fps assumed")
-                             .arg(rate.fps, 0, 'g', 4));
+        !hasClip ? QString()
+        : rate.derived
+            ? tr("%1 fps, from the spacing of the clip's keys (%2 % of its key intervals); glTF stores "
+                 "no frame rate")
+                  .arg(rate.fps, 0, 'g', 4)
+                  .arg(rate.dominantShare * 100.0, 0, 'f', 0)
+            : tr("glTF stores no frame rate and this clip's keys show none: %1 fps assumed").arg(rate.fps, 0, 'g', 4));
     updateKeyTicks();
     updateTime(m_controller.time());
 }
