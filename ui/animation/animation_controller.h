@@ -3,8 +3,11 @@
 // The clip and time live here, on the GUI thread; the frames are evaluated by a PoseWorker on its own
 // thread, asked for whenever the clip or the time changes (requests coalesce: latest wins), and
 // poseChanged() says a newer frame has arrived. Playback is driven by a QTimer and measured with a
-// QElapsedTimer, so a slow frame advances the clip by the time that really passed, not by a fixed step.
+// QElapsedTimer, so a slow frame advances the clip by the time that really passed (times the playback
+// speed), not by a fixed step. Frames: the clip's frame rate is core's deriveClipFrameRate (glTF has none);
+// stepping moves by whole frames of it.
 
+#include "core/animation/clip_frame_rate.h"
 #include "ui/animation/pose_worker.h"
 
 #include <QElapsedTimer>
@@ -40,6 +43,14 @@ public:
     const std::shared_ptr<const Character>& reducedClips() const { return m_reduced; }
     bool playsReduced() const { return m_playReduced; }
 
+    // The current clip's frame rate (the fallback, not derived, for the rest pose), its frame at time(),
+    // and its last frame.
+    const ClipFrameRate& frameRate() const { return m_frameRate; }
+    int currentFrame() const { return m_frameRate.frameAt(m_time); }
+    int lastFrame() const { return m_frameRate.lastFrame(duration()); }
+    // Playback speed factor (1: real time).
+    double speed() const { return m_speed; }
+
 public Q_SLOTS:
     void setClip(int clip);      // -1 or out of range: the rest pose (and playback stops)
     void setTime(float seconds); // clamped to [0, duration]
@@ -55,12 +66,21 @@ public Q_SLOTS:
     // Poses the reduced clip instead of the original while one is set.
     void setPlayReduced(bool on);
 
+    // What a playback tick does after `realSeconds` of real time: advance(realSeconds * speed()).
+    void advancePlayback(float realSeconds);
+    // Pauses and moves `frames` whole frames from the current one (negative: back), clamped to the first and
+    // last frame (no wrapping, even when looping).
+    void stepFrames(int frames);
+    // Playback speed factor, > 0 (non-positive or non-finite values are ignored).
+    void setSpeed(double speed);
+
 Q_SIGNALS:
     void poseRebuilt(); // a new character: views rebuild what they keep per character
     void poseChanged(); // a newer frame arrived (frame())
     void clipChanged(int clip);
     void timeChanged(float seconds);
     void playingChanged(bool playing);
+    void speedChanged(double speed);
 
 private:
     void characterChanged();
@@ -74,6 +94,9 @@ private:
     bool m_looping = true;
     std::shared_ptr<const Character> m_reduced; // of the open character, or null
     bool m_playReduced = false;
+
+    double m_speed = 1.0;
+    ClipFrameRate m_frameRate;
     QTimer m_timer;
     QElapsedTimer m_clock;
 };
