@@ -9,27 +9,56 @@
 
 namespace rigscope::ui {
 
-void paintViewportLegend(QPainter& painter, const QRect& area, const LegendContent& content)
+namespace {
+
+struct LegendLayout {
+    int line, swatch, padding = 6, textWidth = 0, rampWidth = 120;
+    QString rampLabel, zero = QStringLiteral("0"), one = QStringLiteral("1");
+    QSize size;
+};
+
+LegendLayout layoutLegend(const QFontMetrics& metrics, const LegendContent& content)
+{
+    LegendLayout l;
+    l.line = metrics.height() + 2;
+    l.swatch = metrics.height() - 4;
+    l.rampLabel = QCoreApplication::translate("ViewportLegend", "weight of the selected bone");
+    for (const LegendEntry& entry : content.entries)
+        l.textWidth = std::max(l.textWidth, metrics.horizontalAdvance(entry.label));
+    if (content.heatRamp)
+        l.textWidth =
+            std::max({l.textWidth, metrics.horizontalAdvance(l.rampLabel) - l.swatch - l.padding,
+                      l.rampWidth + metrics.horizontalAdvance(l.zero + l.one) + 2 * l.padding - l.swatch - l.padding});
+    const int rows = int(content.entries.size()) + (content.heatRamp ? 2 : 0);
+    l.size = QSize(l.padding * 3 + l.swatch + l.textWidth, l.padding * 2 + rows * l.line);
+    return l;
+}
+
+void paintLegendBox(QPainter& painter, const QRect& box, const LegendContent& content, const LegendLayout& l);
+
+} // namespace
+
+QImage renderViewportLegend(const LegendContent& content, const QFont& font, qreal devicePixelRatio)
 {
     if (content.entries.isEmpty() && !content.heatRamp)
-        return;
-    const QFontMetrics metrics(painter.font());
-    const int line = metrics.height() + 2;
-    const int swatch = metrics.height() - 4;
-    const int padding = 6;
-    const QString rampLabel = QCoreApplication::translate("ViewportLegend", "weight of the selected bone");
-    const QString zero = QStringLiteral("0"), one = QStringLiteral("1");
-    int textWidth = 0;
-    for (const LegendEntry& entry : content.entries)
-        textWidth = std::max(textWidth, metrics.horizontalAdvance(entry.label));
-    const int rampWidth = 120;
-    if (content.heatRamp)
-        textWidth = std::max({textWidth, metrics.horizontalAdvance(rampLabel) - swatch - padding,
-                              rampWidth + metrics.horizontalAdvance(zero + one) + 2 * padding - swatch - padding});
-    const int rows = int(content.entries.size()) + (content.heatRamp ? 2 : 0);
-    const QSize size(padding * 3 + swatch + textWidth, padding * 2 + rows * line);
-    const QRect box(area.left() + 8, area.bottom() - 8 - size.height(), size.width(), size.height());
+        return {};
+    const LegendLayout layout = layoutLegend(QFontMetrics(font), content);
+    QImage image(layout.size * devicePixelRatio, QImage::Format_ARGB32_Premultiplied);
+    image.setDevicePixelRatio(devicePixelRatio);
+    image.fill(Qt::transparent);
+    QPainter painter(&image);
+    painter.setFont(font);
+    paintLegendBox(painter, QRect(QPoint(0, 0), layout.size), content, layout);
+    return image;
+}
 
+namespace {
+
+void paintLegendBox(QPainter& painter, const QRect& box, const LegendContent& content, const LegendLayout& l)
+{
+    const QFontMetrics metrics(painter.font());
+    const int line = l.line, swatch = l.swatch, padding = l.padding, textWidth = l.textWidth, rampWidth = l.rampWidth;
+    const QString &rampLabel = l.rampLabel, &zero = l.zero, &one = l.one;
     painter.save();
     painter.setRenderHint(QPainter::Antialiasing, false);
     painter.setPen(Qt::NoPen);
@@ -57,5 +86,7 @@ void paintViewportLegend(QPainter& painter, const QRect& area, const LegendConte
     }
     painter.restore();
 }
+
+} // namespace
 
 } // namespace rigscope::ui

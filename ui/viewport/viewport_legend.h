@@ -4,11 +4,11 @@
 // the viewport says which entries are in use.
 
 #include <QColor>
+#include <QFont>
+#include <QImage>
 #include <QList>
 #include <QRect>
 #include <QString>
-
-class QPainter;
 
 namespace rigscope::ui {
 
@@ -24,7 +24,10 @@ struct LegendContent {
     QColor rampTo;
 };
 
-// Paints `content` in a translucent box at the bottom-left corner of `area`. Nothing when it is empty.
-void paintViewportLegend(QPainter& painter, const QRect& area, const LegendContent& content);
+// `content` drawn in a translucent box by the raster engine, as an image of exactly the box's size (null
+// when there is nothing to show). The viewport puts it on its GL frame: text drawn directly on a GL paint
+// device leaves GL glyph caches in the shared font engines, which Qt Charts' statics later destroy after
+// the GL context is gone, crashing at exit.
+QImage renderViewportLegend(const LegendContent& content, const QFont& font, qreal devicePixelRatio);
 
 } // namespace rigscope::ui

@@ -12,6 +12,7 @@
 #include <QScopeGuard>
 #include <QMouseEvent>
 #include <QOpenGLContext>
+#include <QImage>
 #include <QOpenGLPaintDevice>
 #include <QOpenGLShaderProgram>
 #include <QPainter>
@@ -560,10 +561,14 @@ void ViewportWidget::paintGL()
     if (m_legendVisible) {
         // On a GL paint device, into this frame's framebuffer: a QPainter on the widget itself would be
         // redirected (and then covered by the GL image) when the window is grabbed for a screenshot.
-        QOpenGLPaintDevice device(size() * devicePixelRatioF());
-        device.setDevicePixelRatio(devicePixelRatioF());
-        QPainter painter(&device);
-        paintViewportLegend(painter, rect(), legendContent());
+        const QImage legend = renderViewportLegend(legendContent(), font(), devicePixelRatioF());
+        if (!legend.isNull()) {
+            QOpenGLPaintDevice device(size() * devicePixelRatioF());
+            device.setDevicePixelRatio(devicePixelRatioF());
+            QPainter painter(&device);
+            const QSize box = legend.deviceIndependentSize().toSize();
+            painter.drawImage(QPoint(8, height() - 8 - box.height()), legend);
+        }
     }
 }
 
