@@ -6,9 +6,12 @@ set(CPACK_GENERATOR DEB)
 set(CPACK_PACKAGE_NAME rigscope)
 set(CPACK_PACKAGE_VERSION ${PROJECT_VERSION})
 set(CPACK_PACKAGE_VENDOR "The RigScope developers")
-set(RIGSCOPE_PACKAGE_CONTACT "RigScope developers <rigscope@example.org>" CACHE STRING
-    "Maintainer field of the Debian packages")
-set(CPACK_PACKAGE_CONTACT "${RIGSCOPE_PACKAGE_CONTACT}")
+# The Maintainer field is "The RigScope developers <RIGSCOPE_PACKAGE_CONTACT>": a distributor sets its own
+# address with -DRIGSCOPE_PACKAGE_CONTACT=packages@example.com.
+set(RIGSCOPE_PACKAGE_CONTACT "maintainers@rigscope.org" CACHE STRING
+    "E-mail address of the Debian packages' maintainer (The RigScope developers)")
+set(CPACK_PACKAGE_CONTACT "The RigScope developers <${RIGSCOPE_PACKAGE_CONTACT}>")
+set(CPACK_DEBIAN_PACKAGE_MAINTAINER "${CPACK_PACKAGE_CONTACT}")
 set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
 set(CPACK_STRIP_FILES ON)
 set(CPACK_DEB_COMPONENT_INSTALL ON)

@@ -2,6 +2,7 @@
 <component type="desktop-application">
   <id>org.rigscope.RigScope</id>
   <metadata_license>FSFAP</metadata_license>
+  <project_license>MIT</project_license>
   <name>RigScope</name>
   <summary>Inspect rigged glTF characters</summary>
   <developer_name>The RigScope developers</developer_name>
