@@ -5,8 +5,10 @@
 # them. Also installs the build into a throw-away prefix with a space in its name and runs the CLI there,
 # to check that an installation works from any prefix.
 #
-# Run as root (or with sudo) from anywhere in a clone on Debian 12. Build folder: build-deb/ (override
-# with RIGSCOPE_DEB_BUILD_DIR). Exit code 0 only when every step passed.
+# Run as root (or with sudo) from anywhere in a clone on Debian 12. Build folder: build-deb/, configured
+# here. RIGSCOPE_DEB_BUILD_DIR=DIR packages DIR instead; when DIR is already configured (a Release build
+# with the GUI, e.g. build/ after packaging/test.sh), its options are kept and only what is out of date is
+# built. Exit code 0 only when every step passed.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ROOT=$PWD
@@ -23,11 +25,20 @@ for tool in cmake cpack lintian appstreamcli desktop-file-validate dpkg-shlibdep
   fi
 done
 
-step "build (GUI on, tests off) in $BUILD"
-launcher=()
-if command -v ccache >/dev/null 2>&1; then launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache); fi
-cmake -S . -B "$BUILD" -G Ninja -DCMAKE_BUILD_TYPE=Release -DRIGSCOPE_WERROR=ON -DRIGSCOPE_BUILD_GUI=ON \
-  -DRIGSCOPE_BUILD_TESTS=OFF -DRIGSCOPE_BUILD_BENCHMARKS=OFF "${launcher[@]}" >/dev/null
+if [ -n "${RIGSCOPE_DEB_BUILD_DIR:-}" ] && [ -f "$BUILD/CMakeCache.txt" ]; then
+  # A Release build with the GUI that is already configured (packaging/test.sh's build/ in .ci/run) is
+  # packaged as it is: configuring it again with other options would rebuild everything.
+  step "reusing the configured build in $BUILD"
+  grep -qx 'CMAKE_BUILD_TYPE:STRING=Release' "$BUILD/CMakeCache.txt" &&
+    grep -qx 'RIGSCOPE_BUILD_GUI:BOOL=ON' "$BUILD/CMakeCache.txt" ||
+    { echo "check-deb: $BUILD is not a Release build with the GUI" >&2; exit 1; }
+else
+  step "build (GUI on, tests off) in $BUILD"
+  launcher=()
+  if command -v ccache >/dev/null 2>&1; then launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache); fi
+  cmake -S . -B "$BUILD" -G Ninja -DCMAKE_BUILD_TYPE=Release -DRIGSCOPE_WERROR=ON -DRIGSCOPE_BUILD_GUI=ON \
+    -DRIGSCOPE_BUILD_TESTS=OFF -DRIGSCOPE_BUILD_BENCHMARKS=OFF "${launcher[@]}" >/dev/null
+fi
 cmake --build "$BUILD" --parallel "$(nproc)"
 
 step "cpack -G DEB"
