@@ -7,10 +7,14 @@ set(CPACK_PACKAGE_NAME rigscope)
 set(CPACK_PACKAGE_VERSION ${PROJECT_VERSION})
 set(CPACK_PACKAGE_VENDOR "The RigScope developers")
 # The Maintainer field is "The RigScope developers <RIGSCOPE_PACKAGE_CONTACT>": a distributor sets its own
-# address with -DRIGSCOPE_PACKAGE_CONTACT=packages@example.com.
+# address with -DRIGSCOPE_PACKAGE_CONTACT=packages@example.com, or a whole "Name <address>" (kept as given).
 set(RIGSCOPE_PACKAGE_CONTACT "maintainers@rigscope.org" CACHE STRING
-    "E-mail address of the Debian packages' maintainer (The RigScope developers)")
-set(CPACK_PACKAGE_CONTACT "The RigScope developers <${RIGSCOPE_PACKAGE_CONTACT}>")
+    "E-mail address of the Debian packages' maintainer (The RigScope developers), or 'Name <address>'")
+if(RIGSCOPE_PACKAGE_CONTACT MATCHES "<.*>")
+  set(CPACK_PACKAGE_CONTACT "${RIGSCOPE_PACKAGE_CONTACT}")
+else()
+  set(CPACK_PACKAGE_CONTACT "The RigScope developers <${RIGSCOPE_PACKAGE_CONTACT}>")
+endif()
 set(CPACK_DEBIAN_PACKAGE_MAINTAINER "${CPACK_PACKAGE_CONTACT}")
 set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
 set(CPACK_STRIP_FILES ON)
