@@ -48,7 +48,7 @@ CharacterEvaluation::CharacterEvaluation(const Character& character)
                 for (const glm::vec3& v : primitive.normals)
                     rigid.normals.insert(rigid.normals.end(), {v.x, v.y, v.z});
             }
-            rigid.indices = primitive.indices;
+            rigid.indices.assign(primitive.indices.begin(), primitive.indices.end());
             m_rigid.push_back(std::move(rigid));
         }
     }

@@ -32,8 +32,9 @@ std::string primitivePlace(std::size_t mesh, std::size_t primitive)
     return "meshes[" + std::to_string(mesh) + "].primitives[" + std::to_string(primitive) + "]";
 }
 
-// The mesh and skin data the import decodes, counted per use: an accessor that 40 primitives share is
-// decoded (and held) 40 times, so a per-accessor limit alone would let a small file ask for gigabytes.
+// The mesh and skin data the import decodes, counted at every use. The Character holds one array per
+// accessor (primitives share it), but every consumer that lays primitives out for a hot loop (skinned mesh
+// data, the viewport's vertex buffers) copies each use, so counting uses bounds those copies too.
 struct ImportBudget {
     std::uint64_t decodedLeft = 0;
     std::uint64_t virtualLeft = kMaxVirtualBytesPerImport;
@@ -71,58 +72,19 @@ struct ImportBudget {
     }
 };
 
-// How many times the import reads each accessor for meshes and skins (attributes it reads, indices, inverse
-// bind matrices).
-std::vector<int> meshAndSkinUses(const tinygltf::Model& model)
-{
-    std::vector<int> uses(model.accessors.size(), 0);
-    const auto count = [&](int index) {
-        if (index >= 0 && std::size_t(index) < uses.size())
-            ++uses[std::size_t(index)];
-    };
-    for (const tinygltf::Mesh& mesh : model.meshes)
-        for (const tinygltf::Primitive& primitive : mesh.primitives) {
-            for (const auto& [name, index] : primitive.attributes)
-                if (name == "POSITION" || name == "NORMAL" || name.rfind("JOINTS_", 0) == 0 ||
-                    name.rfind("WEIGHTS_", 0) == 0)
-                    count(index);
-            count(primitive.indices);
-        }
-    for (const tinygltf::Skin& skin : model.skins)
-        count(skin.inverseBindMatrices);
-    return uses;
-}
-
-// An accessor that several primitives use is decoded once: the decoded array is kept until its last use
-// (each use still gets its own copy, which the budget counts), so sharing costs one decode, not one per use.
-template <typename T> struct SharedAccessors {
-    std::vector<int> remainingUses;
-    std::map<int, std::vector<T>> decoded;
-
-    template <typename Decode> Result<std::vector<T>> read(int index, Decode decode)
-    {
-        if (index < 0 || std::size_t(index) >= remainingUses.size())
-            return decode();
-        int& left = remainingUses[std::size_t(index)];
-        auto it = decoded.find(index);
-        if (left <= 1) { // the last (or only) use takes the decoded array
-            left = 0;
-            if (it == decoded.end())
-                return decode();
-            std::vector<T> last = std::move(it->second);
-            decoded.erase(it);
-            return last;
-        }
-        --left;
-        if (it == decoded.end()) {
-            Result<std::vector<T>> values = decode();
-            if (!values)
-                return values;
-            it = decoded.emplace(index, std::move(*values)).first;
-        }
-        return it->second;
-    }
+// Skin attributes of one primitive after merging its JOINTS_n/WEIGHTS_n sets into 4 influences, with the
+// counts its warnings report. Primitives that read the same sets under the same joint count share it.
+struct SkinAttributes {
+    SharedArray<glm::u16vec4> joints;
+    SharedArray<glm::vec4> weights;
+    int influences = 0;
+    std::uint32_t truncatedVertices = 0; // more than 4 non-zero influences
+    std::uint32_t unweighted = 0;        // all weights zero
+    std::uint32_t offUnitSum = 0;        // file weights not summing to 1 (the spec requires it)
+    float worstSum = 1.0f;
 };
+using SkinSets =
+    std::pair<std::vector<std::pair<int, int>>, std::size_t>; // (JOINTS_n, WEIGHTS_n) accessors, joint count
 
 // Node transforms are doubles in tinygltf and floats here: a value beyond FLT_MAX (or a NaN, which JSON
 // cannot spell but a corrupt number parser could produce) would turn every world matrix below the node
@@ -148,20 +110,18 @@ struct Importer {
     const tinygltf::Model& m;
     Character c;
     ImportBudget budget = ImportBudget::forModel(m);
-    SharedAccessors<float> sharedFloats{meshAndSkinUses(m), {}};
-    SharedAccessors<std::uint32_t> sharedUints{sharedFloats.remainingUses, {}};
+    // What each accessor (or set of them) became, for the next primitive that reads it: the import decodes
+    // an accessor once and every primitive on it holds the same array.
+    std::map<int, SharedArray<glm::vec3>> vec3Of{};                 // POSITION / NORMAL, by accessor
+    std::map<int, SharedArray<std::uint32_t>> indicesOf{};          // by accessor
+    std::map<std::size_t, SharedArray<std::uint32_t>> identityOf{}; // generated 0..n-1, by vertex count
+    std::map<SkinSets, SkinAttributes> skinOf{};
 
     Result<std::vector<float>> readFloats(int index)
     {
         if (Result<void> r = budget.spend(m, index); !r)
             return r.error();
-        return sharedFloats.read(index, [&] { return io::readAccessorAsFloats(m, index); });
-    }
-    Result<std::vector<std::uint32_t>> readUints(int index)
-    {
-        if (Result<void> r = budget.spend(m, index); !r)
-            return r.error();
-        return sharedUints.read(index, [&] { return io::readAccessorAsUints(m, index); });
+        return io::readAccessorAsFloats(m, index);
     }
 
     Result<void> nodes()
@@ -260,18 +220,33 @@ struct Importer {
         return limit;
     }
 
-    Result<std::vector<float>> attribute(const tinygltf::Primitive& prim, const std::string& name,
-                                         const std::string& place, int type, std::size_t vertices)
+    // POSITION or NORMAL (VEC3, finite), `vertices` elements unless 0.
+    Result<SharedArray<glm::vec3>> vec3Attribute(const tinygltf::Primitive& prim, const std::string& name,
+                                                 const std::string& place, std::size_t vertices)
     {
         const int index = prim.attributes.at(name);
         const tinygltf::Accessor& a = m.accessors[std::size_t(index)];
-        if (a.type != type)
+        if (a.type != TINYGLTF_TYPE_VEC3)
             return makeError(place + ".attributes." + name, io::accessorPlace(index) + " has the wrong type");
         if (vertices != 0 && a.count != vertices)
             return makeError(place + ".attributes." + name, io::accessorPlace(index) + " has " +
                                                                 std::to_string(a.count) + " elements for " +
                                                                 std::to_string(vertices) + " vertices");
-        return readFloats(index);
+        if (Result<void> r = budget.spend(m, index); !r)
+            return r.error();
+        if (auto shared = vec3Of.find(index); shared != vec3Of.end())
+            return shared->second;
+        Result<std::vector<float>> flat = io::readAccessorAsFloats(m, index);
+        if (!flat)
+            return flat.error();
+        const char* what = name == "POSITION" ? "vertex " : "normal ";
+        std::vector<glm::vec3> values(flat->size() / 3);
+        for (std::size_t v = 0; v < values.size(); ++v) {
+            values[v] = glm::vec3((*flat)[v * 3], (*flat)[v * 3 + 1], (*flat)[v * 3 + 2]);
+            if (!std::isfinite(values[v].x) || !std::isfinite(values[v].y) || !std::isfinite(values[v].z))
+                return makeError(place + ".attributes." + name, what + std::to_string(v) + " is not finite");
+        }
+        return vec3Of.emplace(index, std::move(values)).first->second;
     }
 
     Result<void> skinWeights(const tinygltf::Primitive& prim, const std::string& place, std::size_t jointCount,
@@ -287,8 +262,7 @@ struct Importer {
             return {};
         }
         const std::size_t vertices = out.positions.size();
-        std::vector<std::vector<std::uint32_t>> joints(static_cast<std::size_t>(sets));
-        std::vector<std::vector<float>> weights(static_cast<std::size_t>(sets));
+        SkinSets key{{}, jointCount};
         for (int s = 0; s < sets; ++s) {
             const std::string jn = "JOINTS_" + std::to_string(s), wn = "WEIGHTS_" + std::to_string(s);
             const int ji = prim.attributes.at(jn), wi = prim.attributes.at(wn);
@@ -307,10 +281,49 @@ struct Importer {
             if (ja.count != vertices || wa.count != vertices)
                 return makeError(place,
                                  jn + "/" + wn + " counts differ from the vertex count " + std::to_string(vertices));
-            Result<std::vector<std::uint32_t>> j = readUints(ji);
+            for (int index : {ji, wi})
+                if (Result<void> r = budget.spend(m, index); !r)
+                    return r;
+            key.first.emplace_back(ji, wi);
+        }
+        auto shared = skinOf.find(key);
+        if (shared == skinOf.end()) {
+            Result<SkinAttributes> merged = mergeInfluences(key, place, vertices);
+            if (!merged)
+                return merged.error();
+            shared = skinOf.emplace(std::move(key), std::move(*merged)).first;
+        }
+        const SkinAttributes& skin = shared->second;
+        out.influences = skin.influences;
+        out.joints = skin.joints;
+        out.weights = skin.weights;
+        out.truncatedVertices = skin.truncatedVertices;
+        if (skin.truncatedVertices > 0)
+            c.warnings.push_back(place + ": " + std::to_string(skin.truncatedVertices) +
+                                 " vertices have more than 4 influences; kept the 4 largest, renormalised");
+        if (skin.unweighted > 0)
+            c.warnings.push_back(place + ": " + std::to_string(skin.unweighted) + " vertices have all weights zero");
+        if (skin.offUnitSum > 0)
+            c.warnings.push_back(place + ": " + std::to_string(skin.offUnitSum) +
+                                 " vertices have weights that do not sum to 1 (worst sum " +
+                                 std::to_string(skin.worstSum) + "); renormalised");
+        return {};
+    }
+
+    // Decodes the JOINTS_n/WEIGHTS_n sets of `key` (checked by skinWeights) into 4 influences per vertex.
+    Result<SkinAttributes> mergeInfluences(const SkinSets& key, const std::string& place, std::size_t vertices)
+    {
+        const std::size_t sets = key.first.size();
+        const std::size_t jointCount = key.second;
+        std::vector<std::vector<std::uint32_t>> joints(sets);
+        std::vector<std::vector<float>> weights(sets);
+        for (std::size_t s = 0; s < sets; ++s) {
+            const auto [ji, wi] = key.first[s];
+            const std::string jn = "JOINTS_" + std::to_string(s), wn = "WEIGHTS_" + std::to_string(s);
+            Result<std::vector<std::uint32_t>> j = io::readAccessorAsUints(m, ji);
             if (!j)
                 return j.error();
-            Result<std::vector<float>> w = readFloats(wi);
+            Result<std::vector<float>> w = io::readAccessorAsFloats(m, wi);
             if (!w)
                 return w.error();
             if (jointCount > 0)
@@ -324,23 +337,21 @@ struct Importer {
                 if (!std::isfinite((*w)[k]) || (*w)[k] < 0.0f)
                     return makeError(place + ".attributes." + wn,
                                      "weight at vertex " + std::to_string(k / 4) + " is negative or not finite");
-            joints[std::size_t(s)] = std::move(*j);
-            weights[std::size_t(s)] = std::move(*w);
+            joints[s] = std::move(*j);
+            weights[s] = std::move(*w);
         }
 
-        out.influences = 4 * sets;
-        out.joints.resize(vertices);
-        out.weights.resize(vertices);
-        std::uint32_t unweighted = 0;
-        std::uint32_t offUnitSum = 0; // vertices whose file weights do not sum to 1 (the spec requires it)
-        float worstSum = 1.0f;
-        std::vector<std::pair<float, std::uint32_t>> influences(static_cast<std::size_t>(4 * sets));
+        SkinAttributes out;
+        out.influences = int(4 * sets);
+        std::vector<glm::u16vec4> outJoints(vertices);
+        std::vector<glm::vec4> outWeights(vertices);
+        std::vector<std::pair<float, std::uint32_t>> influences(4 * sets);
         for (std::size_t v = 0; v < vertices; ++v) {
             std::size_t nonZero = 0;
-            for (int s = 0; s < sets; ++s)
-                for (int k = 0; k < 4; ++k) {
-                    const float w = weights[std::size_t(s)][v * 4 + std::size_t(k)];
-                    influences[std::size_t(s * 4 + k)] = {w, joints[std::size_t(s)][v * 4 + std::size_t(k)]};
+            for (std::size_t s = 0; s < sets; ++s)
+                for (std::size_t k = 0; k < 4; ++k) {
+                    const float w = weights[s][v * 4 + k];
+                    influences[s * 4 + k] = {w, joints[s][v * 4 + k]};
                     nonZero += w > 0.0f ? 1 : 0;
                 }
             float fileSum = 0.0f;
@@ -349,9 +360,9 @@ struct Importer {
             // The validator's tolerance is a few ulps per weight; normalized u8 weights round to 1/255 steps,
             // so anything within 1% is exporter rounding rather than a rig problem worth a warning.
             if (fileSum > 0.0f && std::abs(fileSum - 1.0f) > 0.01f) {
-                ++offUnitSum;
-                if (std::abs(fileSum - 1.0f) > std::abs(worstSum - 1.0f))
-                    worstSum = fileSum;
+                ++out.offUnitSum;
+                if (std::abs(fileSum - 1.0f) > std::abs(out.worstSum - 1.0f))
+                    out.worstSum = fileSum;
             }
             if (sets > 1) {
                 // Non-zero influences first in file order, so a vertex that fits in 4 keeps its layout;
@@ -374,20 +385,13 @@ struct Importer {
                 j[k] = std::uint16_t(influences[std::size_t(k)].second);
             }
             if (sum <= 0.0f)
-                ++unweighted;
-            out.joints[v] = j;
-            out.weights[v] = w;
+                ++out.unweighted;
+            outJoints[v] = j;
+            outWeights[v] = w;
         }
-        if (out.truncatedVertices > 0)
-            c.warnings.push_back(place + ": " + std::to_string(out.truncatedVertices) +
-                                 " vertices have more than 4 influences; kept the 4 largest, renormalised");
-        if (unweighted > 0)
-            c.warnings.push_back(place + ": " + std::to_string(unweighted) + " vertices have all weights zero");
-        if (offUnitSum > 0)
-            c.warnings.push_back(place + ": " + std::to_string(offUnitSum) +
-                                 " vertices have weights that do not sum to 1 (worst sum " + std::to_string(worstSum) +
-                                 "); renormalised");
-        return {};
+        out.joints = std::move(outJoints);
+        out.weights = std::move(outWeights);
+        return out;
     }
 
     Result<void> primitive(std::size_t meshIndex, std::size_t primIndex, std::size_t jointCount, Primitive& out)
@@ -398,30 +402,18 @@ struct Importer {
         out.material = prim.material;
         if (!prim.attributes.count("POSITION"))
             return makeError(place, "has no POSITION attribute");
-        Result<std::vector<float>> positions = attribute(prim, "POSITION", place, TINYGLTF_TYPE_VEC3, 0);
+        Result<SharedArray<glm::vec3>> positions = vec3Attribute(prim, "POSITION", place, 0);
         if (!positions)
             return positions.error();
-        const std::size_t vertices = positions->size() / 3;
+        const std::size_t vertices = positions->size();
         if (vertices > std::size_t(std::numeric_limits<std::uint32_t>::max()))
             return makeError(place, "more vertices than 32-bit indices can address");
-        out.positions.resize(vertices);
-        for (std::size_t v = 0; v < vertices; ++v) {
-            out.positions[v] = glm::vec3((*positions)[v * 3], (*positions)[v * 3 + 1], (*positions)[v * 3 + 2]);
-            if (!std::isfinite(out.positions[v].x) || !std::isfinite(out.positions[v].y) ||
-                !std::isfinite(out.positions[v].z))
-                return makeError(place + ".attributes.POSITION", "vertex " + std::to_string(v) + " is not finite");
-        }
+        out.positions = std::move(*positions);
         if (prim.attributes.count("NORMAL")) {
-            Result<std::vector<float>> normals = attribute(prim, "NORMAL", place, TINYGLTF_TYPE_VEC3, vertices);
+            Result<SharedArray<glm::vec3>> normals = vec3Attribute(prim, "NORMAL", place, vertices);
             if (!normals)
                 return normals.error();
-            out.normals.resize(vertices);
-            for (std::size_t v = 0; v < vertices; ++v) {
-                out.normals[v] = glm::vec3((*normals)[v * 3], (*normals)[v * 3 + 1], (*normals)[v * 3 + 2]);
-                if (!std::isfinite(out.normals[v].x) || !std::isfinite(out.normals[v].y) ||
-                    !std::isfinite(out.normals[v].z))
-                    return makeError(place + ".attributes.NORMAL", "normal " + std::to_string(v) + " is not finite");
-            }
+            out.normals = std::move(*normals);
         }
         if (Result<void> r = skinWeights(prim, place, jointCount, out); !r)
             return r;
@@ -430,19 +422,32 @@ struct Importer {
             const tinygltf::Accessor& a = m.accessors[std::size_t(prim.indices)];
             if (a.type != TINYGLTF_TYPE_SCALAR)
                 return makeError(place + ".indices", io::accessorPlace(prim.indices) + " is not SCALAR");
-            Result<std::vector<std::uint32_t>> indices = readUints(prim.indices);
-            if (!indices)
-                return indices.error();
-            for (std::size_t k = 0; k < indices->size(); ++k)
-                if ((*indices)[k] >= vertices)
-                    return makeError(place + ".indices", "index " + std::to_string((*indices)[k]) + " at position " +
+            if (Result<void> r = budget.spend(m, prim.indices); !r)
+                return r;
+            auto shared = indicesOf.find(prim.indices);
+            if (shared == indicesOf.end()) {
+                Result<std::vector<std::uint32_t>> indices = io::readAccessorAsUints(m, prim.indices);
+                if (!indices)
+                    return indices.error();
+                shared = indicesOf.emplace(prim.indices, std::move(*indices)).first;
+            }
+            // Checked at every use: primitives sharing indices may have different vertex counts.
+            const SharedArray<std::uint32_t>& indices = shared->second;
+            for (std::size_t k = 0; k < indices.size(); ++k)
+                if (indices[k] >= vertices)
+                    return makeError(place + ".indices", "index " + std::to_string(indices[k]) + " at position " +
                                                              std::to_string(k) + " is not below the vertex count " +
                                                              std::to_string(vertices));
-            out.indices = std::move(*indices);
+            out.indices = indices;
         } else {
-            out.indices.resize(vertices);
-            for (std::size_t v = 0; v < vertices; ++v)
-                out.indices[v] = std::uint32_t(v);
+            auto shared = identityOf.find(vertices);
+            if (shared == identityOf.end()) {
+                std::vector<std::uint32_t> identity(vertices);
+                for (std::size_t v = 0; v < vertices; ++v)
+                    identity[v] = std::uint32_t(v);
+                shared = identityOf.emplace(vertices, std::move(identity)).first;
+            }
+            out.indices = shared->second;
         }
         return {};
     }

@@ -4,9 +4,11 @@
 // increasing and finite, sampler output counts. Vertices with more than 4 influences keep the 4 largest,
 // renormalised, and a warning says how many.
 //
-// Memory: an accessor that several primitives (or skins) use is decoded once, but each use gets its own
-// copy in the Character (a primitive holds its own arrays), so the total is bounded, not each accessor:
-// the decoded mesh and skin data of one import, counted at every use, may not exceed
+// Memory: an accessor is decoded once and every primitive that reads it holds the same array (Primitive's
+// SharedArrays; so do primitives on the same JOINTS_n/WEIGHTS_n sets, and primitives without indices of one
+// vertex count share their generated list), so the Character holds each accessor's data once. Consumers
+// that lay primitives out for hot loops (skinned mesh data, vertex buffers) still copy each use, so the
+// limit counts every use: the decoded mesh and skin data of one import, counted at every use, may not exceed
 // kMaxDecodedBytesPerBufferByte times the bytes of all buffers plus kMaxVirtualBytesPerImport, and the part
 // decoded from accessors without a bufferView (zeros, maybe sparse) may not exceed
 // kMaxVirtualBytesPerImport. Beyond either, the import fails naming the accessor whose use crossed the

@@ -5,6 +5,7 @@
 // Units are the file's (glTF: metres, radians, seconds). Indices are into the vectors of Character;
 // -1 means "none".
 
+#include "core/rig/shared_array.h"
 #include "core/rig/shared_floats.h"
 
 #include <glm/glm.hpp>
@@ -46,12 +47,17 @@ struct Skin {
 };
 
 // One mesh primitive with everything skinning and drawing need. Vertex arrays are parallel.
+// The arrays are SharedArrays: primitives that read one accessor (POSITION, NORMAL, indices, or the same
+// JOINTS_n/WEIGHTS_n sets under the same skin joint count) hold one array after import, and primitives
+// without indices of one vertex count share one generated 0..n-1 list; copying a primitive or a character
+// copies no vertex data. Change them through their mutating members (set, mutableData, push_back, ...),
+// which unshare first.
 struct Primitive {
-    std::vector<glm::vec3> positions;
-    std::vector<glm::vec3> normals;     // empty when the file has none
-    std::vector<glm::u16vec4> joints;   // JOINTS_0 (skin joint indices); empty for a rigid primitive
-    std::vector<glm::vec4> weights;     // WEIGHTS_0, renormalised to sum 1; empty for a rigid primitive
-    std::vector<std::uint32_t> indices; // triangle list (3 per triangle); generated 0..n-1 when absent
+    SharedArray<glm::vec3> positions;
+    SharedArray<glm::vec3> normals;     // empty when the file has none
+    SharedArray<glm::u16vec4> joints;   // JOINTS_0 (skin joint indices); empty for a rigid primitive
+    SharedArray<glm::vec4> weights;     // WEIGHTS_0, renormalised to sum 1; empty for a rigid primitive
+    SharedArray<std::uint32_t> indices; // triangle list (3 per triangle); generated 0..n-1 when absent
     int mode = 4;                       // glTF primitive mode; only triangles (4) are drawn
     int material = -1;
     int influences = 0;                  // influences per vertex in the file (0, 4, 8, ...)

@@ -158,7 +158,7 @@ private Q_SLOTS:
     void nonFiniteFrameMakesClipUnbounded()
     {
         Character character = test::evaluationCharacter(1);
-        character.meshes[0].primitives[0].positions[7] = glm::vec3(3e38f);
+        character.meshes[0].primitives[0].positions.set(7, glm::vec3(3e38f));
         character.nodes[std::size_t(character.skins[0].joints[0])].rest.scale = glm::vec3(10.0f);
         const CharacterEvaluation evaluation(character);
         const std::vector<float> times = evenSampleTimes(1.0f, 5);

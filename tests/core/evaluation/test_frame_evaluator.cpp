@@ -201,8 +201,8 @@ private Q_SLOTS:
         Transform rest;
         rest.scale = glm::vec3(4.0f, 1.0f, 1.0f);
         Character character = singleJointCharacter(rest);
-        for (glm::vec3& n : character.meshes[0].primitives[0].normals)
-            n = glm::normalize(glm::vec3(1.0f, 1.0f, 0.0f));
+        SharedArray<glm::vec3>& fileNormals = character.meshes[0].primitives[0].normals;
+        fileNormals.assign(fileNormals.size(), glm::normalize(glm::vec3(1.0f, 1.0f, 0.0f)));
         const CharacterEvaluation evaluation(character);
         FrameEvaluatorOptions options;
         options.normals = true;
@@ -244,7 +244,7 @@ private Q_SLOTS:
         rest.translation = glm::vec3(translation, translation, 0.0f);
         rest.scale = glm::vec3(scale);
         Character character = singleJointCharacter(rest);
-        character.meshes[0].primitives[0].positions[1] = glm::vec3(vertex, -vertex, vertex);
+        character.meshes[0].primitives[0].positions.set(1, glm::vec3(vertex, -vertex, vertex));
         const CharacterEvaluation evaluation(character);
         FrameEvaluator evaluator(evaluation);
         PosedFrame frame = evaluator.makeFrame();

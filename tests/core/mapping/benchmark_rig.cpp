@@ -127,7 +127,7 @@ Result<BenchmarkRig> loadBenchmarkRig(const std::string& path)
     if (!c.meshes.empty()) {
         Primitive& p = c.meshes[0].primitives[0];
         p.indices.resize(p.positions.size());
-        std::iota(p.indices.begin(), p.indices.end(), 0u);
+        std::iota(p.indices.mutableData(), p.indices.mutableData() + p.indices.size(), 0u);
         p.mode = 0; // points: nothing to draw, only influences
         Node meshNode;
         meshNode.name = "BodyMesh";
@@ -205,8 +205,9 @@ BenchmarkRig anonymised(const BenchmarkRig& rig, unsigned seed)
     }
     for (Mesh& mesh : c.meshes) {
         for (Primitive& p : mesh.primitives) {
-            for (glm::u16vec4& joints : p.joints)
-                joints.x = static_cast<std::uint16_t>(newJoint[joints.x]);
+            glm::u16vec4* joints = p.joints.mutableData();
+            for (std::size_t v = 0; v < p.joints.size(); ++v)
+                joints[v].x = static_cast<std::uint16_t>(newJoint[joints[v].x]);
         }
     }
     c.skins.push_back(std::move(anon));

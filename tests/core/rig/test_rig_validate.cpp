@@ -123,10 +123,10 @@ private Q_SLOTS:
             "weights count", [](Character& c) { c.meshes[0].primitives[0].weights.pop_back(); },
             "meshes[0].primitives[0]", "joint/weight counts");
         row(
-            "joint index >= joint count", [](Character& c) { c.meshes[0].primitives[0].joints[2].y = 2; },
+            "joint index >= joint count", [](Character& c) { c.meshes[0].primitives[0].joints.mutableData()[2].y = 2; },
             "meshes[0].primitives[0]", "joint index 2 at vertex 2");
         row(
-            "triangle index >= vertex count", [](Character& c) { c.meshes[0].primitives[0].indices[1] = 3; },
+            "triangle index >= vertex count", [](Character& c) { c.meshes[0].primitives[0].indices.set(1, 3); },
             "meshes[0].primitives[0]", "index 3 at position 1");
         row(
             "channel target out of range", [](Character& c) { c.clips[0].channels[0].targetNode = 8; },

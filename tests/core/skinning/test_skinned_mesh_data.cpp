@@ -88,7 +88,7 @@ private Q_SLOTS:
         Primitive rigid;
         rigid.positions = {glm::vec3(1.0f), glm::vec3(2.0f), glm::vec3(3.0f)};
         rigid.indices = {0, 1, 2};
-        character.meshes[0].primitives.insert(character.meshes[0].primitives.begin() + 1, rigid);
+        character.meshes[0].primitives.insert(character.meshes[0].primitives.begin() + 1, std::move(rigid));
         const SkinnedMeshData mesh = buildSkinnedMeshData(character).at(0);
         QCOMPARE(mesh.vertexCount(), std::size_t(30));
         QCOMPARE(mesh.normals.size(), std::size_t(90));
