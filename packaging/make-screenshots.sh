@@ -1,10 +1,10 @@
 #!/usr/bin/env bash
-# Regenerates the user guide's pictures (doc/screenshots/*.png) with `rigscope --screenshot`, from the
+# Regenerates the user guide's pictures (resources/screenshots/*.png) with `rigscope --screenshot`, from the
 # bundled sample character, under a virtual X server when there is no display. Run after a build.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 rigscope=${RIGSCOPE_GUI:-build/app/gui/rigscope}
-out=doc/screenshots
+out=resources/screenshots
 mkdir -p "$out"
 run() {
   if [ -n "${DISPLAY:-}" ]; then "$rigscope" "$@"; else xvfb-run -a -s "-screen 0 1600x1000x24" "$rigscope" "$@"; fi
