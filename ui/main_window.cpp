@@ -303,7 +303,7 @@ bool MainWindow::reload()
         return false;
     // No unsaved-edits question: the edits are carried over, and the ones that cannot be are named after.
     m_reloader->prepare();
-    startOpening(path);
+    startOpening(path, m_reloader->pendingAlgorithm());
     return true;
 }
 
@@ -330,13 +330,13 @@ void MainWindow::reportReload(const QString& path)
                  report.kept.isEmpty() ? QString() : tr(" Kept: %1.").arg(report.kept.join(QStringLiteral(", ")))));
 }
 
-void MainWindow::startOpening(const QString& path)
+void MainWindow::startOpening(const QString& path, MappingAlgorithm algorithm)
 {
     m_statusLabel->setText(tr("Opening %1…").arg(QFileInfo(path).fileName()));
     m_openProgress->setRange(0, 0); // busy until the file is open (the status text names the stage)
     m_openProgress->setVisible(true);
     m_cancelOpen->setVisible(true);
-    m_loader->open(path);
+    m_loader->open(path, algorithm);
 }
 
 bool MainWindow::openFileAndWait(const QString& path, int timeoutMs)

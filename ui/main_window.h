@@ -8,12 +8,14 @@
 // whole.
 //
 // Saving: the mapping is the only thing the user edits, so Save (Ctrl+S) is File > Export Mapping As… (every
-// mapping format, a RigScope profile .json preselected; see ui/document/mapping_transfer.h). The unsaved-edits guard (quit, open another file) offers Save / Discard / Cancel
-// whenever the mapping was edited since the file was opened or last saved. A file that fails to open is
-// reported in a message box naming the file, and the current character stays open.
+// mapping format, a RigScope profile .json preselected; see ui/document/mapping_transfer.h). The unsaved-edits guard
+// (quit, open another file) offers Save / Discard / Cancel whenever the mapping was edited since the file was opened or
+// last saved. A file that fails to open is reported in a message box naming the file, and the current character stays
+// open.
 //
 // Every question to the user goes through a UserInteraction, so tests can answer without blocking.
 
+#include "core/mapping/bone_mapping.h"
 #include "ui/document/user_interaction.h"
 
 #include <QMainWindow>
@@ -104,7 +106,7 @@ private:
     void restoreLayout();
     void saveLayout();
     void showOpened(const QString& path);
-    void startOpening(const QString& path);
+    void startOpening(const QString& path, MappingAlgorithm algorithm = MappingAlgorithm::Smart);
     void reportReload(const QString& path);
 
     std::unique_ptr<UserInteraction> m_interaction;

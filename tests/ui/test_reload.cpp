@@ -7,6 +7,7 @@
 #include "tests/ui/fake_user_interaction.h"
 #include "ui/animation/animation_controller.h"
 #include "ui/commands/assign_bone_type.h"
+#include "ui/commands/remap_bones.h"
 #include "ui/document/character_document.h"
 #include "ui/document/document_reloader.h"
 #include "ui/main_window.h"
@@ -107,6 +108,7 @@ private Q_SLOTS:
     void brokenFileKeepsTheDocument();
     void changeOnDiskReloadsOncePerBurst();
     void reloadKeepsClipAndTime();
+    void reloadKeepsTheAlgorithm();
 };
 
 void TestReload::initTestCase()
@@ -222,6 +224,22 @@ void TestReload::reloadKeepsClipAndTime()
     QCOMPARE(f.window->animation().time(), time);
     QCOMPARE(f.document().jointName(f.document().selectedJoint()), QStringLiteral("Hnd_Lf"));
     QVERIFY(!f.document().isDirty()); // nothing was edited: a reload alone is no edit
+}
+
+void TestReload::reloadKeepsTheAlgorithm()
+{
+    Fixture f;
+    QVERIFY(f.open());
+    // The seed-compatible mapper chosen before the reload maps the reloaded file too (in the loader's worker),
+    // and its answer is exactly what mapBones gives for the new file.
+    f.document().undoStack()->push(new RemapBones(f.document(), MappingAlgorithm::Meep));
+    f.document().undoStack()->setClean(); // as if saved: the reload has nothing to carry over
+    QVERIFY(f.reloadAndWait());
+    QCOMPARE(f.document().mapping().algorithm, MappingAlgorithm::Meep);
+    const BoneMapping expected = mapBones(f.document().character(), MappingAlgorithm::Meep);
+    QCOMPARE(f.document().mapping().bones.size(), expected.bones.size());
+    for (std::size_t b = 0; b < expected.bones.size(); ++b)
+        QVERIFY(f.document().mapping().bones[b].type == expected.bones[b].type);
 }
 
 QTEST_MAIN(TestReload)

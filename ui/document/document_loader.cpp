@@ -33,7 +33,7 @@ QString DocumentLoader::pendingPath() const
     return m_job ? m_job->path : QString();
 }
 
-void DocumentLoader::open(const QString& path)
+void DocumentLoader::open(const QString& path, MappingAlgorithm algorithm)
 {
     cancel();
     auto job = std::make_unique<Job>();
@@ -44,17 +44,20 @@ void DocumentLoader::open(const QString& path)
     QPointer<DocumentLoader> self(this);
     const std::string file = path.toStdString();
     // Progress is posted to the GUI thread; the job pointer identifies stale reports, which are dropped.
-    raw->watcher.setFuture(QtConcurrent::run([file, token, self, raw, path] {
-        return openCharacterFile(file, token, [&](int stage, const char* what) {
-            const QString text = QString::fromUtf8(what);
-            QMetaObject::invokeMethod(
-                self.data(),
-                [self, raw, path, stage, text] {
-                    if (self && self->m_job.get() == raw)
-                        Q_EMIT self->progress(path, stage, kOpenStages, text);
-                },
-                Qt::QueuedConnection);
-        });
+    raw->watcher.setFuture(QtConcurrent::run([file, token, self, raw, path, algorithm] {
+        return openCharacterFile(
+            file, token,
+            [&](int stage, const char* what) {
+                const QString text = QString::fromUtf8(what);
+                QMetaObject::invokeMethod(
+                    self.data(),
+                    [self, raw, path, stage, text] {
+                        if (self && self->m_job.get() == raw)
+                            Q_EMIT self->progress(path, stage, kOpenStages, text);
+                    },
+                    Qt::QueuedConnection);
+            },
+            algorithm);
     }));
     m_job = std::move(job);
 }

@@ -5,6 +5,7 @@
 #include "ui/document/character_document.h"
 
 #include <QFileInfo>
+#include <QtConcurrent/QtConcurrentRun>
 
 #include <memory>
 
@@ -56,10 +57,14 @@ void DocumentReloader::prepare()
 {
     Pending pending;
     pending.path = m_document.filePath();
-    // Unsaved edits that are not marked as by hand (a profile's entries) differ from the mapper's answer.
-    const BoneMapping automatic =
-        mapBones(m_document.character(), m_document.mapping().algorithm, m_document.mapping().skin);
-    pending.edits = collectHandEdits(m_document.character(), m_document.mapping(), &automatic);
+    // Unsaved edits that are not marked as by hand (a profile's entries) differ from the mapper's answer,
+    // which a worker computes while the file loads (the loader's own work takes longer).
+    pending.previous = m_document.opened();
+    pending.previousMapping = m_document.mapping();
+    if (pending.previous)
+        pending.automatic = QtConcurrent::run([previous = pending.previous, mapping = pending.previousMapping] {
+            return mapBones(previous->character, mapping.algorithm, mapping.skin);
+        });
     pending.algorithm = m_document.mapping().algorithm;
     pending.saved = !m_document.isDirty();
     pending.selectedJoint = m_document.jointName(m_document.selectedJoint()).toStdString();
@@ -87,12 +92,16 @@ ReloadReport DocumentReloader::finish()
     ReloadReport report;
     if (!m_pending)
         return report;
-    const Pending pending = std::move(*m_pending);
+    Pending pending = std::move(*m_pending);
     m_pending.reset();
-    if (pending.algorithm != m_document.mapping().algorithm && m_document.jointCount() > 0)
-        m_document.setMapping(mapBones(m_document.character(), pending.algorithm, m_document.mapping().skin));
-    if (!pending.edits.empty()) {
-        auto command = std::make_unique<ReapplyHandEdits>(m_document, pending.edits);
+    // The loader mapped the new file with pending.algorithm (MainWindow passes pendingAlgorithm()).
+    std::vector<HandEdit> edits;
+    if (pending.previous) {
+        const BoneMapping automatic = pending.automatic.result(); // done long before the file was loaded
+        edits = collectHandEdits(pending.previous->character, pending.previousMapping, &automatic);
+    }
+    if (!edits.empty()) {
+        auto command = std::make_unique<ReapplyHandEdits>(m_document, edits);
         for (const std::string& name : command->transfer().kept)
             report.kept << QString::fromStdString(name);
         for (const std::string& name : command->transfer().dropped)

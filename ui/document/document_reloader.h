@@ -11,6 +11,9 @@
 // fails leaves the document untouched (the loader never replaces it then): abandon() forgets the state.
 
 #include "core/mapping/hand_edit_transfer.h"
+#include "core/session/opened_character.h"
+
+#include <QFuture>
 
 #include <QFileSystemWatcher>
 #include <QObject>
@@ -38,8 +41,11 @@ public:
 
     QStringList watchedFiles() const { return m_watcher.files(); }
 
-    // Remembers what must survive reloading the document's file.
+    // Remembers what must survive reloading the document's file. The mapper's answer for the current file,
+    // needed to tell unsaved edits apart, is computed on a worker meanwhile.
     void prepare();
+    // The mapping algorithm the reloaded file must be mapped with (pass it to the loader).
+    MappingAlgorithm pendingAlgorithm() const { return m_pending ? m_pending->algorithm : MappingAlgorithm::Smart; }
     // True while a prepared reload of `path` waits for its result.
     bool isPending(const QString& path) const;
     // The reloaded file was adopted by the document: re-applies the remembered state.
@@ -64,7 +70,9 @@ private:
 
     struct Pending {
         QString path;
-        std::vector<HandEdit> edits;
+        OpenedCharacterPtr previous;    // the character being replaced, kept alive for the worker
+        BoneMapping previousMapping;    // its mapping with the edits
+        QFuture<BoneMapping> automatic; // the mapper's answer for it (worker)
         MappingAlgorithm algorithm = MappingAlgorithm::Smart;
         bool saved = true;
         std::string selectedJoint;
