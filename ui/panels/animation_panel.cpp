@@ -17,6 +17,7 @@
 #include <QTableView>
 #include <QVBoxLayout>
 
+#include <algorithm>
 #include <cmath>
 
 namespace rigscope::ui {
@@ -42,9 +43,16 @@ AnimationPanel::AnimationPanel(CharacterDocument& document, AnimationController&
     m_slider->setRange(0, kSliderSteps);
     m_slider->setToolTip(
         tr("Scrub; ticks mark key times (the selected bone's, else the clip's). , and . step a frame"));
+    // Fixed sizes: a label whose size can change asks the whole window to lay out again at every new
+    // text, which during playback cost the GUI thread 36-42 ms a frame (bench_gui_stalls, "play").
     m_timeLabel = new QLabel(this);
-    m_timeLabel->setMinimumWidth(110);
+    m_timeLabel->setFixedSize(
+        std::max(110, m_timeLabel->fontMetrics().horizontalAdvance(QStringLiteral("0000.00 / 0000.00 s")) + 8),
+        m_timeLabel->sizeHint().height());
     m_frameLabel = new QLabel(this);
+    m_frameLabel->setFixedSize(
+        m_frameLabel->fontMetrics().horizontalAdvance(QStringLiteral("frame 00000 / 00000 at 000.00 fps")) + 8,
+        m_frameLabel->sizeHint().height());
     m_speed = new QComboBox(this);
     m_speed->setToolTip(tr("Playback speed"));
     for (const double speed : {0.25, 0.5, 1.0, 2.0})

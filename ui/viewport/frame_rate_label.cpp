@@ -7,7 +7,8 @@ namespace rigscope::ui {
 FrameRateLabel::FrameRateLabel(const ViewportWidget& viewport, QWidget* parent) : QLabel(parent), m_viewport(viewport)
 {
     setToolTip(tr("Frames the viewport painted in the last second; \"—\" while nothing is being redrawn"));
-    setMinimumWidth(fontMetrics().horizontalAdvance(QStringLiteral("000 fps")) + 8);
+    // A fixed size: a status-bar label that may resize makes the whole window lay out again at every text.
+    setFixedSize(fontMetrics().horizontalAdvance(QStringLiteral("000 fps")) + 8, sizeHint().height());
     setAlignment(Qt::AlignRight | Qt::AlignVCenter);
     m_timer.setInterval(500);
     connect(&m_timer, &QTimer::timeout, this, &FrameRateLabel::refresh);
