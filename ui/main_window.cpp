@@ -250,6 +250,7 @@ void MainWindow::createActions()
     bounds->setCheckable(true);
     bounds->setChecked(m_viewport->isBoundsVisible());
     connect(bounds, &QAction::toggled, m_viewport, &ViewportWidget::setBoundsVisible);
+    connect(m_viewport, &ViewportWidget::boundsVisibleChanged, bounds, &QAction::setChecked);
     m_viewMenu->addSeparator();
     // Space toggles playback from anywhere in the window. It was the Play button's own shortcut, which
     // The action owns Space: a shortcut on the play button is dropped by QAbstractButton::setText (it

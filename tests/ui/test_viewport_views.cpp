@@ -14,6 +14,7 @@
 #include "ui/viewport/viewport_widget.h"
 
 #include <QAction>
+#include <QCheckBox>
 #include <QImage>
 #include <QStandardPaths>
 #include <QTest>
@@ -86,6 +87,7 @@ private Q_SLOTS:
     void frameRateCounterWindow();
     void newKeysAreListedInTheShortcutsPage_data();
     void newKeysAreListedInTheShortcutsPage();
+    void boundsToggleAgreesEverywhere();
 };
 
 void TestViewportViews::initTestCase()
@@ -303,6 +305,29 @@ void TestViewportViews::newKeysAreListedInTheShortcutsPage()
             found = true;
         }
     QVERIFY2(found, qPrintable(action));
+}
+
+void TestViewportViews::boundsToggleAgreesEverywhere()
+{
+    // View > Show Bounds and the Bounds panel's check box are one setting: changing either shows in both.
+    MainWindow window(std::make_unique<test::FakeUserInteraction>());
+    QAction* action = test::actionNamed(window, QStringLiteral("Show Bounds"));
+    QVERIFY(action);
+    QCheckBox* box = nullptr;
+    for (QCheckBox* candidate : window.findChildren<QCheckBox*>())
+        if (candidate->text() == QStringLiteral("Show bounds in the viewport"))
+            box = candidate;
+    QVERIFY(box);
+    QVERIFY(action->isChecked() && box->isChecked() && window.viewport()->isBoundsVisible());
+    box->setChecked(false);
+    QVERIFY(!action->isChecked());
+    QVERIFY(!window.viewport()->isBoundsVisible());
+    action->setChecked(true);
+    QVERIFY(box->isChecked());
+    QVERIFY(window.viewport()->isBoundsVisible());
+    action->trigger(); // the menu's own toggle
+    QVERIFY(!box->isChecked());
+    QVERIFY(!window.viewport()->isBoundsVisible());
 }
 
 QTEST_MAIN(TestViewportViews)

@@ -98,6 +98,7 @@ BoundsPanel::BoundsPanel(AnimationController& controller, ViewportWidget& viewpo
     layout->addWidget(m_chart, 1);
 
     connect(m_show, &QCheckBox::toggled, &m_viewport, &ViewportWidget::setBoundsVisible);
+    connect(&m_viewport, &ViewportWidget::boundsVisibleChanged, m_show, &QCheckBox::setChecked);
     connect(&m_controller, &AnimationController::poseChanged, this, &BoundsPanel::refresh);
     connect(&m_controller, &AnimationController::clipChanged, this, &BoundsPanel::requestClipAnalysis);
     connect(&m_controller, &AnimationController::timeChanged, m_chart, &ClipBoundsChart::setCursorTime);

@@ -90,8 +90,11 @@ glm::mat4 ViewportWidget::projectionMatrix() const
 
 void ViewportWidget::setBoundsVisible(bool visible)
 {
+    if (visible == m_boundsVisible)
+        return;
     m_boundsVisible = visible;
     update();
+    Q_EMIT boundsVisibleChanged(visible); // the View menu and the Bounds panel both follow it
 }
 
 void ViewportWidget::setSkeletonVisible(bool visible)

@@ -105,6 +105,7 @@ public Q_SLOTS:
 
 Q_SIGNALS:
     void cameraChanged();
+    void boundsVisibleChanged(bool visible);
 
 protected:
     void initializeGL() override;
