@@ -1,6 +1,8 @@
 #include "core/optimize/optimize_stats.h"
 
 #include <algorithm>
+#include <cstdio>
+#include <numbers>
 
 namespace rigscope {
 
@@ -64,6 +66,41 @@ double FileStats::percentFileBytesSaved() const
 std::uint64_t trackBytes(std::uint64_t keys, std::uint64_t floatsPerKey, std::uint64_t valueComponentBytes)
 {
     return keys * 4 + keys * floatsPerKey * valueComponentBytes;
+}
+
+std::string formatMaxError(AnimationPath path, double maxError, bool rotationAsDistance)
+{
+    const auto number = [](double value) {
+        char text[32];
+        std::snprintf(text, sizeof text, "%.3g", value);
+        return std::string(text);
+    };
+    switch (path) {
+    case AnimationPath::Translation: return number(maxError) + " m";
+    case AnimationPath::Rotation:
+        return rotationAsDistance ? number(maxError) + " m" : number(maxError * 180.0 / std::numbers::pi) + "\u00b0";
+    case AnimationPath::Scale: return number(maxError) + " (scale factor)";
+    case AnimationPath::Weights: return number(maxError) + " (weight)";
+    }
+    return number(maxError);
+}
+
+std::string describeMaxErrors(const std::vector<TrackStats>& tracks, bool rotationAsDistance)
+{
+    constexpr AnimationPath kPaths[] = {AnimationPath::Translation, AnimationPath::Rotation, AnimationPath::Scale,
+                                        AnimationPath::Weights};
+    std::string text;
+    for (AnimationPath path : kPaths) {
+        double worst = -1.0;
+        for (const TrackStats& track : tracks)
+            if (track.path == path)
+                worst = std::max(worst, track.maxError);
+        if (worst <= 0.0)
+            continue; // absent, or reproduced exactly
+        text += (text.empty() ? "" : ", ") + std::string(toString(path)) + " " +
+                formatMaxError(path, worst, rotationAsDistance);
+    }
+    return text.empty() ? "0 (exact)" : text;
 }
 
 } // namespace rigscope

@@ -82,4 +82,13 @@ struct FileStats {
 // Bytes of a track's sampler data: keys * 4 (float times) + keys * floatsPerKey * valueComponentBytes.
 std::uint64_t trackBytes(std::uint64_t keys, std::uint64_t floatsPerKey, std::uint64_t valueComponentBytes);
 
+// A track's maxError as a person reads it, with its unit: metres for translations (glTF's unit), degrees for
+// rotations (or metres when the rotation tolerance was an error distance), a factor for scales, a weight for
+// morph weights. E.g. "0.00123 m", "0.0573°", "0.002 (scale factor)".
+std::string formatMaxError(AnimationPath path, double maxError, bool rotationAsDistance);
+
+// The largest error per path over `tracks`, each with its unit (formatMaxError), e.g. "translation 0.00123 m,
+// rotation 0.0573°": totals never mix units into one number. "0 (exact)" when no track changed its curve.
+std::string describeMaxErrors(const std::vector<TrackStats>& tracks, bool rotationAsDistance);
+
 } // namespace rigscope

@@ -227,6 +227,18 @@ void TestPanels::optimizePanelOnTheSample()
     QVERIFY(panel.model()->stats().totals.keysAfter < lossless.totals.keysAfter);
     QCOMPARE(panel.model()->stats().totals.keysBefore, lossless.totals.keysBefore);
     QVERIFY(panel.model()->stats().totals.maxError > 0.0);
+    // Every error shown says its unit: metres, degrees, scale factor or weight, per track; per path on a clip.
+    OptimizeStatsModel* model = panel.model();
+    const QModelIndex clipRow = model->index(0, OptimizeStatsModel::MaxErrorColumn);
+    QVERIFY2(clipRow.data().toString().contains(QStringLiteral(" m")) ||
+                 clipRow.data().toString().contains(QChar(0x00b0)),
+             qPrintable(clipRow.data().toString()));
+    const QModelIndex firstTrack = model->index(0, OptimizeStatsModel::MaxErrorColumn, model->index(0, 0));
+    const QString trackError = firstTrack.data().toString();
+    QVERIFY2(trackError.endsWith(QStringLiteral(" m")) || trackError.endsWith(QChar(0x00b0)) ||
+                 trackError.endsWith(QStringLiteral("(scale factor)")) ||
+                 trackError.endsWith(QStringLiteral("(weight)")),
+             qPrintable(trackError));
 
     // Writing: cancelled, refused (the open file itself), then written.
     asked.saveAnswer.clear();

@@ -7,8 +7,9 @@ namespace {
 // internalId: 0 for a clip row, clip + 1 for a track row of that clip.
 constexpr quintptr kClipRow = 0;
 
-QVariant totalsData(const ReductionTotals& totals, int column)
+QVariant totalsData(const ClipStats& clip, int column, bool rotationAsDistance)
 {
+    const ReductionTotals& totals = clip.totals;
     switch (column) {
     case OptimizeStatsModel::KeysBeforeColumn: return qulonglong(totals.keysBefore);
     case OptimizeStatsModel::KeysAfterColumn: return qulonglong(totals.keysAfter);
@@ -18,12 +19,13 @@ QVariant totalsData(const ReductionTotals& totals, int column)
     case OptimizeStatsModel::BytesBeforeColumn: return qulonglong(totals.bytesBefore);
     case OptimizeStatsModel::BytesAfterColumn: return qulonglong(totals.bytesAfter);
     case OptimizeStatsModel::SavedColumn: return QString::number(totals.percentBytesSaved(), 'f', 1);
-    case OptimizeStatsModel::MaxErrorColumn: return QString::number(totals.maxError, 'g', 3);
+    case OptimizeStatsModel::MaxErrorColumn:
+        return QString::fromStdString(describeMaxErrors(clip.tracks, rotationAsDistance));
     default: return {};
     }
 }
 
-QVariant trackData(const TrackStats& track, int column)
+QVariant trackData(const TrackStats& track, int column, bool rotationAsDistance)
 {
     switch (column) {
     case OptimizeStatsModel::NameColumn:
@@ -43,7 +45,8 @@ QVariant trackData(const TrackStats& track, int column)
                    ? QString::number(0.0, 'f', 1)
                    : QString::number(100.0 * double(track.bytesBefore - track.bytesAfter) / double(track.bytesBefore),
                                      'f', 1);
-    case OptimizeStatsModel::MaxErrorColumn: return QString::number(track.maxError, 'g', 3);
+    case OptimizeStatsModel::MaxErrorColumn:
+        return QString::fromStdString(formatMaxError(track.path, track.maxError, rotationAsDistance));
     default: return {};
     }
 }
@@ -104,10 +107,10 @@ QVariant OptimizeStatsModel::data(const QModelIndex& index, int role) const
             return clip.name.empty() ? tr("(clip %1)").arg(index.row()) : QString::fromStdString(clip.name);
         if (index.column() == PathColumn)
             return tr("%n track(s)", nullptr, int(clip.totals.tracks));
-        return totalsData(clip.totals, index.column());
+        return totalsData(clip, index.column(), m_rotationAsDistance);
     }
     const ClipStats& clip = m_stats.clips[std::size_t(index.internalId() - 1)];
-    return trackData(clip.tracks[std::size_t(index.row())], index.column());
+    return trackData(clip.tracks[std::size_t(index.row())], index.column(), m_rotationAsDistance);
 }
 
 QVariant OptimizeStatsModel::headerData(int section, Qt::Orientation orientation, int role) const

@@ -32,6 +32,8 @@ public:
     using QAbstractItemModel::QAbstractItemModel;
 
     void setStats(FileStats stats);
+    // Whether rotation errors are displacements (an error distance was set) rather than angles: says the unit.
+    void setRotationErrorAsDistance(bool distance) { m_rotationAsDistance = distance; }
     const FileStats& stats() const { return m_stats; }
 
     QModelIndex index(int row, int column, const QModelIndex& parent = {}) const override;
@@ -42,6 +44,7 @@ public:
     QVariant headerData(int section, Qt::Orientation orientation, int role = Qt::DisplayRole) const override;
 
 private:
+    bool m_rotationAsDistance = false;
     FileStats m_stats;
 };
 

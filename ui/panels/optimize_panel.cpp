@@ -227,6 +227,13 @@ void OptimizePanel::startAnalysis()
         if (generation == m_generation && opened == m_document.opened()) {
             Analysis result = watcher->result();
             const ReductionTotals totals = result.stats.totals;
+            // The errors with their units, per path: a rotation's is a displacement when an error distance is set.
+            const bool rotationAsDistance = m_errorDistance->value() > 0.0;
+            std::vector<TrackStats> allTracks;
+            for (const ClipStats& clip : result.stats.clips)
+                allTracks.insert(allTracks.end(), clip.tracks.begin(), clip.tracks.end());
+            const QString maxErrors = QString::fromStdString(describeMaxErrors(allTracks, rotationAsDistance));
+            m_model->setRotationErrorAsDistance(rotationAsDistance);
             m_model->setStats(std::move(result.stats));
             m_chart->setBones(std::move(result.largest));
             m_optimized = std::make_shared<const Character>(std::move(result.optimized));
@@ -247,7 +254,7 @@ void OptimizePanel::startAnalysis()
                                     0, 'f', 1)
                                .arg(totals.bytesBefore)
                                .arg(totals.bytesAfter)
-                               .arg(totals.maxError, 0, 'g', 3);
+                               .arg(maxErrors);
             if (!result.measureError.isEmpty())
                 text += tr(" (file size not measured: %1)").arg(result.measureError);
             m_summary->setText(text);

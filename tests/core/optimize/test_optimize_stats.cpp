@@ -14,6 +14,7 @@ private Q_SLOTS:
     void totalsAddUp();
     void percentages();
     void characterTotalsAndNames();
+    void errorsCarryTheirUnits();
 };
 
 void TestOptimizeStats::trackBytes_data()
@@ -126,6 +127,31 @@ void TestOptimizeStats::characterTotalsAndNames()
     QCOMPARE(s.totals.keysAfter, std::uint64_t(12));
     QCOMPARE(s.totals.bytesBefore, std::uint64_t(6 * (3 * 4 + 9 * 4)));
     QCOMPARE(character.clips[0].channels[0].keyCount(), std::size_t(2));
+}
+
+void TestOptimizeStats::errorsCarryTheirUnits()
+{
+    QCOMPARE(formatMaxError(AnimationPath::Translation, 0.00123, false), std::string("0.00123 m"));
+    // Rotations are stored in radians and shown in degrees, or in metres when an error distance is set.
+    QCOMPARE(formatMaxError(AnimationPath::Rotation, 0.001, false), std::string("0.0573\u00b0"));
+    QCOMPARE(formatMaxError(AnimationPath::Rotation, 0.001, true), std::string("0.001 m"));
+    QCOMPARE(formatMaxError(AnimationPath::Scale, 0.002, false), std::string("0.002 (scale factor)"));
+    QCOMPARE(formatMaxError(AnimationPath::Weights, 0.01, false), std::string("0.01 (weight)"));
+
+    // Totals never mix units: one maximum per path that changed, in path order.
+    std::vector<TrackStats> tracks(4);
+    tracks[0].path = AnimationPath::Rotation;
+    tracks[0].maxError = 0.002;
+    tracks[1].path = AnimationPath::Translation;
+    tracks[1].maxError = 0.0005;
+    tracks[2].path = AnimationPath::Translation;
+    tracks[2].maxError = 0.0007;
+    tracks[3].path = AnimationPath::Scale; // reproduced exactly: not listed
+    QCOMPARE(describeMaxErrors(tracks, false), std::string("translation 0.0007 m, rotation 0.115\u00b0"));
+    QCOMPARE(describeMaxErrors({}, false), std::string("0 (exact)"));
+    tracks.resize(1);
+    tracks[0].maxError = 0.0;
+    QCOMPARE(describeMaxErrors(tracks, false), std::string("0 (exact)"));
 }
 
 QTEST_GUILESS_MAIN(TestOptimizeStats)
