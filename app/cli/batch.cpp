@@ -19,7 +19,6 @@
 #include <condition_variable>
 #include <cstdio>
 #include <cstring>
-#include <malloc.h>
 #include <mutex>
 #include <new>
 #include <thread>
@@ -129,26 +128,10 @@ FileResult runOne(const BatchCommand& command, const BatchFile& file)
     return result;
 }
 
-// Each file allocates its document and evaluation data (megabytes) and frees them at the end. By default
-// glibc serves such blocks with mmap and trims freed memory, so every file faulted all its pages in anew:
-// 37 % of a batch's CPU time was the kernel's page faults (perf), and faults and munmaps of threads of one
-// process contend on its address space, which two processes do not. Kept by the allocator, the pages of
-// one file are reused by the next on the same worker. The peak stays what the largest file needs per
-// worker (blocks are reused, not added to); the kernel gets the memory back when the batch exits.
-void keepFreedMemoryForTheNextFile()
-{
-    mallopt(M_MMAP_THRESHOLD, 32 << 20); // glibc's largest threshold (HEAP_MAX_SIZE / 2 on 64-bit)
-    mallopt(M_TRIM_THRESHOLD, 256 << 20);
-    // A worker's arena grows with mprotect, which blocks the other workers' page faults while it runs
-    // (318 calls of 133 us each over 40 files, strace -c); growing 16 MiB at a time makes that a few calls.
-    mallopt(M_TOP_PAD, 16 << 20);
-}
-
 // Runs every file on `jobs` threads and reports each result, in input order, as soon as it and all before
 // it are done. Returns the worst exit code.
 int runFiles(const BatchCommand& command, const QList<BatchFile>& files, int jobs, bool json)
 {
-    keepFreedMemoryForTheNextFile();
     std::vector<FileResult> results(std::size_t(files.size()));
     std::mutex mutex;
     std::condition_variable finished;

@@ -1,44 +1,138 @@
-// Large blocks are backed by transparent huge pages.
+// The executables' heap is backed by transparent huge pages, and keeps what it frees for the next use.
 //
-// Why: opening a production-size character touches a few hundred megabytes of fresh memory (the file's
-// bytes, tinygltf's copy of the binary chunk, the decoded vertex arrays). With 4 KiB pages every first touch
-// is a page fault, and under virtualisation a fault is expensive: loading a 54 MB, 446k-vertex GLB took
-// 41,000 faults and 0.75 s of CPU, against 6,300 faults and 0.18 s with huge pages (glibc's own
-// `glibc.malloc.hugetlb=1` tunable, measured with /usr/bin/time). That tunable can only be set from the
-// environment before start-up, so the executables ask for the same thing here: every block of at least
-// kLargeBlock bytes is madvise(MADV_HUGEPAGE)d before anything touches it. tinygltf's buffers benefit too:
-// the executable's operator new replaces the one the shared libraries call.
+// Why: loading a character touches megabytes of fresh memory (the file's bytes, tinygltf's copy of the
+// binary chunk and its JSON tree, the decoded arrays, the skinning data). Every first touch of a 4 KiB page
+// is a page fault, and under virtualisation a fault is expensive: 11-15 us each on the 2-core VM this was
+// measured on, where a 2 MiB huge page costs about 0.1-0.2 ms, i.e. 20-40 times less per byte. Opening the
+// 28k-vertex Xbot took 2,500 faults and more than half of its 50 ms of CPU in them; a 446k-vertex GLB took
+// 41,000 faults and 0.75 s. glibc can do this itself (the `glibc.malloc.hugetlb=1` tunable, with larger
+// `mmap_threshold` and `top_pad`), but tunables are read from the environment before start-up only, so the
+// executables set the same policy here:
 //
-// Only a hint: where transparent huge pages are disabled (or not built into the kernel), madvise fails and
-// nothing changes. Memory still comes from malloc and returns to free, so every other allocator behaviour
-// (and Valgrind's view of it) is unchanged. Sanitizer builds do not link this file: ASan replaces operator
-// new itself.
+// - At start-up (a constructor, before main): blocks below 32 MiB come from the heap instead of fresh
+//   mmaps, the heap grows 64 MiB at a time and keeps up to 128 MiB of freed memory, so a freed block's
+//   pages serve the next allocation instead of being faulted in again. A batch run reuses one file's pages
+//   for the next on the same worker (by default every file faulted all its pages in anew: 37 % of a
+//   batch's CPU time, and the faults and munmaps of threads of one process contend on its address space);
+//   growing a thread's arena 64 MiB at a time also makes its mprotect calls, which block the other
+//   threads' faults while they run, rare (318 calls of 133 us over 40 files before, strace -c).
+// - The heap is madvise(MADV_HUGEPAGE)d as it grows: operator new checks, at the cost of a comparison,
+//   whether the main heap's end moved past the part already advised. A block from a thread's arena
+//   advises that arena's heap (glibc aligns each such heap to its maximum size, 64 MiB on 64-bit systems).
+//   Blocks of 32 MiB and more are mmapped by malloc; their own whole huge pages are advised.
+//
+// All of it is a hint: where transparent huge pages are disabled or glibc lays out its heap differently,
+// madvise fails or advises memory that was never going to fault, and nothing else changes. Memory still
+// comes from malloc and returns to free, so every other allocator behaviour (and Valgrind's view of it) is
+// unchanged. Sanitizer and fuzzer builds do not link this file: their runtimes replace operator new.
+#include <atomic>
 #include <cstdint>
 #include <cstdlib>
 #include <new>
 
+#include <malloc.h>
 #include <sys/mman.h>
+#include <unistd.h>
 
 namespace {
 
-constexpr std::uintptr_t kHugePage = std::uintptr_t(2) << 20; // x86-64 and arm64 (4 KiB base pages)
-constexpr std::size_t kLargeBlock = 2 * kHugePage;            // the smallest block that always holds a whole huge page
+constexpr std::uintptr_t kHugePage = std::uintptr_t(2) << 20;        // x86-64 and arm64 (4 KiB base pages)
+constexpr std::size_t kMmapThreshold = std::size_t(32) << 20;        // glibc's largest (HEAP_MAX_SIZE / 2)
+constexpr std::uintptr_t kThreadHeapSize = std::uintptr_t(64) << 20; // glibc's HEAP_MAX_SIZE on 64-bit
+constexpr std::size_t kMaxThreadHeaps = 256;
 
-void adviseHugePages(void* block, std::size_t size)
+std::uintptr_t g_mainHeapBegin = 0;                         // set before main; 0 if unknown
+std::atomic<std::uintptr_t> g_mainHeapAdvised{0};           // the main heap is advised up to here
+std::atomic<std::uintptr_t> g_threadHeaps[kMaxThreadHeaps]; // bases of the thread heaps advised so far
+
+// Only the whole huge pages inside [begin, end): for a block in a mapping of its own.
+void adviseWholeHugePages(std::uintptr_t begin, std::uintptr_t end)
 {
-    const auto first = reinterpret_cast<std::uintptr_t>(block);
-    const std::uintptr_t begin = (first + kHugePage - 1) & ~(kHugePage - 1);
-    const std::uintptr_t end = (first + size) & ~(kHugePage - 1);
+    begin = (begin + kHugePage - 1) & ~(kHugePage - 1);
+    end &= ~(kHugePage - 1);
     if (end > begin)
         madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE); // a hint: failure is harmless
+}
+
+std::uintptr_t mainHeapEnd()
+{
+    return reinterpret_cast<std::uintptr_t>(sbrk(0)); // glibc answers sbrk(0) from its cache, no system call
+}
+
+// The heap grows by brk into a new mapping without the advice; advising all of the new part (not only its
+// whole huge pages) lets the kernel merge it with the advised part below, so the huge page that straddles
+// the old end becomes eligible too. After a trim the mark follows the end down.
+void followMainHeap(std::uintptr_t end)
+{
+    static const std::uintptr_t page = std::uintptr_t(sysconf(_SC_PAGESIZE));
+    std::uintptr_t advised = g_mainHeapAdvised.load(std::memory_order_relaxed);
+    while (end != advised) {
+        if (g_mainHeapAdvised.compare_exchange_weak(advised, end, std::memory_order_relaxed)) {
+            if (end > advised) {
+                const std::uintptr_t begin = advised & ~(page - 1);
+                madvise(reinterpret_cast<void*>(begin), ((end + page - 1) & ~(page - 1)) - begin, MADV_HUGEPAGE);
+            }
+            return;
+        }
+    }
+}
+
+void adviseThreadHeap(std::uintptr_t block)
+{
+    const std::uintptr_t base = block & ~(kThreadHeapSize - 1);
+    for (std::atomic<std::uintptr_t>& slot : g_threadHeaps) {
+        std::uintptr_t seen = slot.load(std::memory_order_relaxed);
+        if (seen == 0 && slot.compare_exchange_strong(seen, base, std::memory_order_relaxed)) {
+            // The whole reservation, including the part glibc has not made writable yet: mprotect keeps
+            // the advice when it opens more of it.
+            madvise(reinterpret_cast<void*>(base), kThreadHeapSize, MADV_HUGEPAGE);
+            return;
+        }
+        if (seen == base)
+            return;
+    }
+    // More heaps than slots: the rest keep 4 KiB pages.
+}
+
+void adviseBlock(void* block, std::size_t size)
+{
+    const auto address = reinterpret_cast<std::uintptr_t>(block);
+    if (size >= kMmapThreshold) {
+        adviseWholeHugePages(address, address + size); // malloc mmapped it on its own
+        return;
+    }
+    if (g_mainHeapBegin == 0)
+        return;
+    const std::uintptr_t end = mainHeapEnd();
+    if (address >= g_mainHeapBegin && address < end) {
+        if (end != g_mainHeapAdvised.load(std::memory_order_relaxed))
+            followMainHeap(end);
+    } else {
+        adviseThreadHeap(address);
+    }
+}
+
+__attribute__((constructor)) void configureHeap()
+{
+    mallopt(M_MMAP_THRESHOLD, int(kMmapThreshold));
+    mallopt(M_TOP_PAD, 64 << 20);
+    mallopt(M_TRIM_THRESHOLD, 128 << 20);
+    // Before any thread exists, the main arena is all of malloc's non-mmapped memory: the heap begins that
+    // far below the break.
+    const std::uintptr_t end = mainHeapEnd();
+    const std::size_t heap = mallinfo2().arena;
+    if (end == std::uintptr_t(-1) || heap == 0 || heap > end)
+        return;
+    g_mainHeapBegin = end - heap;
+    g_mainHeapAdvised.store(g_mainHeapBegin, std::memory_order_relaxed);
+    followMainHeap(end); // what start-up touched stays in 4 KiB pages; the rest of its huge page need not
 }
 
 void* allocate(std::size_t size)
 {
     for (;;) {
         if (void* block = std::malloc(size == 0 ? 1 : size)) {
-            if (size >= kLargeBlock)
-                adviseHugePages(block, size);
+            adviseBlock(block, size);
             return block;
         }
         // The standard's contract for operator new: call the new-handler until it gives up.
