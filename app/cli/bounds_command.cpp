@@ -13,13 +13,12 @@
 #include "app/cli/cli_command.h"
 #include "app/cli/cli_output.h"
 #include "core/animation/sample_times.h"
+#include "core/common/json_writer.h"
 #include "core/evaluation/clip_bounds.h"
 #include "core/io/character_import.h"
 #include "core/rig/clip_lookup.h"
 
 #include <QCommandLineParser>
-#include <QJsonArray>
-#include <QJsonObject>
 
 #include <algorithm>
 #include <cmath>
@@ -184,20 +183,36 @@ std::optional<std::vector<int>> findMeshes(const Character& character, const std
     return selection;
 }
 
-QJsonObject toJson(const Aabb& box)
+void write(JsonWriter& json, const glm::vec3& v)
 {
-    return QJsonObject{{QStringLiteral("min"), cli::toJson(box.min)}, {QStringLiteral("max"), cli::toJson(box.max)}};
+    json.vector3(double(v.x), double(v.y), double(v.z));
 }
 
-QJsonObject toJson(const Sphere& sphere)
+// {"aabb": {"min", "max"}, "sphere": {"center", "radius"}} as members of the object being written.
+void writeMembers(JsonWriter& json, const Aabb& box, const Sphere& sphere)
 {
-    return QJsonObject{{QStringLiteral("center"), cli::toJson(sphere.center)},
-                       {QStringLiteral("radius"), double(sphere.radius)}};
+    json.key("aabb");
+    json.beginObject();
+    json.key("min");
+    write(json, box.min);
+    json.key("max");
+    write(json, box.max);
+    json.endObject();
+    json.key("sphere");
+    json.beginObject();
+    json.key("center");
+    write(json, sphere.center);
+    json.key("radius");
+    json.value(double(sphere.radius));
+    json.endObject();
 }
 
-QJsonObject toJson(const Aabb& box, const Sphere& sphere)
+void writeVolumes(JsonWriter& json, std::string_view name, const Aabb& box, const Sphere& sphere)
 {
-    return QJsonObject{{QStringLiteral("aabb"), toJson(box)}, {QStringLiteral("sphere"), toJson(sphere)}};
+    json.key(name);
+    json.beginObject();
+    writeMembers(json, box, sphere);
+    json.endObject();
 }
 
 QString text(const glm::vec3& v)
@@ -304,26 +319,38 @@ int runBounds(const QStringList& arguments)
     }
 
     if (request.json) {
-        QJsonArray samples;
-        for (const FrameBounds& frame : bounds.frames)
-            samples.append(
-                QJsonObject{{QStringLiteral("time"), double(frame.time)},
-                            {QStringLiteral("aabb"), toJson(frame.box)},
-                            {QStringLiteral("sphere"), toJson(frame.sphere)},
-                            {QStringLiteral("outsideBindPose"), double(frame.outsideBindPose)},
-                            {QStringLiteral("character"), toJson(frame.character.box, frame.character.sphere)}});
-        QJsonObject root{{QStringLiteral("file"), request.file},
-                         {QStringLiteral("clip"), clip ? QJsonValue(QString::fromStdString(clip->name)) : QJsonValue()},
-                         {QStringLiteral("samples"), samples},
-                         {QStringLiteral("clipBounds"),
-                          [&] {
-                              QJsonObject clipBounds = toJson(bounds.box, bounds.sphere);
-                              clipBounds.insert(QStringLiteral("character"),
-                                                toJson(bounds.character.box, bounds.character.sphere));
-                              return clipBounds;
-                          }()},
-                         {QStringLiteral("bindPose"), toJson(evaluator.bindPose().box, evaluator.bindPose().sphere)}};
-        printJson(root);
+        // Written as text directly: with thousands of samples a QJsonObject tree was most of the output's
+        // cost (core/common/json_writer.h).
+        JsonWriter json;
+        json.beginObject();
+        json.key("file");
+        json.value(request.file.toStdString());
+        json.key("clip");
+        if (clip)
+            json.value(clip->name);
+        else
+            json.null();
+        json.key("samples");
+        json.beginArray();
+        for (const FrameBounds& frame : bounds.frames) {
+            json.beginObject();
+            json.key("time");
+            json.value(double(frame.time));
+            writeMembers(json, frame.box, frame.sphere);
+            json.key("outsideBindPose");
+            json.value(double(frame.outsideBindPose));
+            writeVolumes(json, "character", frame.character.box, frame.character.sphere);
+            json.endObject();
+        }
+        json.endArray();
+        json.key("clipBounds");
+        json.beginObject();
+        writeMembers(json, bounds.box, bounds.sphere);
+        writeVolumes(json, "character", bounds.character.box, bounds.character.sphere);
+        json.endObject();
+        writeVolumes(json, "bindPose", evaluator.bindPose().box, evaluator.bindPose().sphere);
+        json.endObject();
+        printJsonText(json.text());
         return ExitOk;
     }
 

@@ -58,6 +58,11 @@ void printJson(const QJsonObject& object)
     writeOut(json.constData(), static_cast<std::size_t>(json.size()));
 }
 
+void printJsonText(const std::string& json)
+{
+    writeOut(json.data(), json.size());
+}
+
 int finishStandardOutput(int exitCode)
 {
     errno = 0;

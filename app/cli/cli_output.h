@@ -11,6 +11,8 @@
 
 #include <glm/glm.hpp>
 
+#include <string>
+
 namespace rigscope::cli {
 
 // "rigscope-cli: <message>" on stderr, one line.
@@ -21,6 +23,8 @@ void printError(const Error& error);
 void printOut(const QString& text);
 // Writes the JSON document to stdout (indented), with a trailing newline.
 void printJson(const QJsonObject& object);
+// Writes JSON text made by a JsonWriter (core/common/json_writer.h) to stdout as it is.
+void printJsonText(const std::string& json);
 
 // Flushes stdout and checks that everything written to it arrived (a full disk behind "> file",
 // "> /dev/full", a closed pipe). When not, prints "rigscope-cli: cannot write to standard output: <the

@@ -1,1 +1,2 @@
 rigscope_add_test(NAME test_common_result SOURCES test_result.cpp)
+rigscope_add_test(NAME test_common_json_writer SOURCES test_json_writer.cpp)
