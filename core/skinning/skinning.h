@@ -61,16 +61,21 @@ void buildJointMatrices(const Skin& skin, std::span<const glm::mat4> worldMatric
 // blended matrix is singular, or whose result is zero, is written as zero.
 // Returns the box of the skinned positions, computed in the same pass (empty for an empty mesh).
 // Preconditions (asserted): jointMatrices.size() >= mesh.jointCount, outPositions.size() == 3 * vertices,
-// outNormals empty or 3 * vertices with mesh.normals present. Uses AVX2/FMA when the CPU has them
-// (chosen once at run time), SSE2 otherwise; both give the same results up to float rounding.
+// outNormals empty or 3 * vertices with mesh.normals present. Runs the best kernel of this CPU (chosen
+// once at run time). The AVX2 and AVX-512 kernels give the same bits; the portable one agrees with them up
+// to float rounding.
 Aabb computeSkinnedVertices(const SkinnedMeshData& mesh, std::span<const JointMatrix4x3> jointMatrices,
                             std::span<float> outPositions, std::span<float> outNormals = {});
 
-// The portable kernel behind computeSkinnedVertices, exposed so tests and benchmarks can compare both.
-Aabb computeSkinnedVerticesPortable(const SkinnedMeshData& mesh, std::span<const JointMatrix4x3> jointMatrices,
-                                    std::span<float> outPositions, std::span<float> outNormals = {});
-
-// True when computeSkinnedVertices runs the AVX2/FMA kernel on this CPU.
-bool skinningUsesAvx2();
+// The kernels, each able to run where the CPU has what the ones before it need. Avx512 skins positions
+// four vertices per step (with normals it runs the AVX2 kernel, whose normal transform is per vertex).
+enum class SkinningKernel { Portable, Avx2, Avx512 };
+SkinningKernel bestSkinningKernel(); // what computeSkinnedVertices runs
+bool skinningKernelAvailable(SkinningKernel kernel);
+const char* skinningKernelName(SkinningKernel kernel);
+// computeSkinnedVertices with a given kernel, for tests and benchmarks; `kernel` must be available.
+Aabb computeSkinnedVerticesWith(SkinningKernel kernel, const SkinnedMeshData& mesh,
+                                std::span<const JointMatrix4x3> jointMatrices, std::span<float> outPositions,
+                                std::span<float> outNormals = {});
 
 } // namespace rigscope

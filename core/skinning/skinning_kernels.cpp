@@ -192,10 +192,127 @@ __attribute__((target("avx2,fma"))) Aabb skinAvx2(const SkinnedMeshData& mesh, c
     return finishBox(l, h, p[0] + p[1] + p[2]);
 }
 
-bool detectAvx2()
+// GCC 12's avx512fintrin.h builds "undefined" registers from themselves (`__m512 __Y = __Y;`), which
+// -Wmaybe-uninitialized reports in every caller of the intrinsics that use them; the values are never read.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
+
+// Four vertices per step, each vertex's blended 4x3 matrix in one 512-bit register (12 of 16 lanes, the
+// matrices read with masked loads, which never touch memory past the 12 floats). Each register is
+// multiplied by its vertex's (x, y, z, 1) repeated per row; two shuffle-and-add stages sum the 4-lane
+// groups of all four registers at once, leaving row r of the four vertices in group r, and one permute
+// turns that into the output's x y z order: 12 floats, one masked store. Against the AVX2 kernel this
+// halves the loads and multiply-adds of the blend and replaces twelve horizontal adds by six operations.
+// The last (count % 4) vertices of a block go through the AVX2 kernel.
+// Per 4-lane group of x and y: (x0+x1, x2+x3, y0+y1, y2+y3).
+__attribute__((target("avx512f"))) inline __m512 pairSums(__m512 x, __m512 y)
+{
+    return _mm512_add_ps(_mm512_shuffle_ps(x, y, _MM_SHUFFLE(2, 0, 2, 0)),
+                         _mm512_shuffle_ps(x, y, _MM_SHUFFLE(3, 1, 3, 1)));
+}
+
+template <int K>
+__attribute__((target("avx512f,avx2,fma"))) inline void
+skinRangeAvx512(const KernelArgs& a, std::size_t begin, std::size_t& end4, __m512& lo, __m512& hi, __m512& poison)
+{
+    constexpr __mmask16 kRows = 0x0FFF;
+    const __m512 one = _mm512_set1_ps(1.0f);
+    // Lane 4r + c of vertex q's position register: component c of its position (lane 3: the 1).
+    const __m512i gather[4] = {_mm512_setr_epi32(0, 1, 2, 0, 0, 1, 2, 0, 0, 1, 2, 0, 0, 0, 0, 0),
+                               _mm512_setr_epi32(3, 4, 5, 0, 3, 4, 5, 0, 3, 4, 5, 0, 0, 0, 0, 0),
+                               _mm512_setr_epi32(6, 7, 8, 0, 6, 7, 8, 0, 6, 7, 8, 0, 0, 0, 0, 0),
+                               _mm512_setr_epi32(9, 10, 11, 0, 9, 10, 11, 0, 9, 10, 11, 0, 0, 0, 0, 0)};
+    // Output lane 3q + r takes row r of vertex q, which the sums hold in lane 4r + q.
+    const __m512i scatter = _mm512_setr_epi32(0, 4, 8, 1, 5, 9, 2, 6, 10, 3, 7, 11, 12, 13, 14, 15);
+    std::size_t v = begin;
+    for (; v + 4 <= end4; v += 4) {
+        const __m512 positions = _mm512_maskz_loadu_ps(kRows, a.positions + 3 * v);
+        __m512 t[4];
+        for (int q = 0; q < 4; ++q) {
+            const std::uint16_t* j = a.joints + 4 * (v + std::size_t(q));
+            const float* w = a.weights + 4 * (v + std::size_t(q));
+            __m512 r =
+                _mm512_mul_ps(_mm512_set1_ps(w[0]), _mm512_maskz_loadu_ps(kRows, a.matrices + 12 * std::size_t(j[0])));
+            for (int k = 1; k < K; ++k)
+                r = _mm512_fmadd_ps(_mm512_set1_ps(w[k]),
+                                    _mm512_maskz_loadu_ps(kRows, a.matrices + 12 * std::size_t(j[k])), r);
+            t[q] = _mm512_mul_ps(r, _mm512_mask_permutexvar_ps(one, 0x0777, gather[q], positions));
+        }
+        // Per 4-lane group: (a0+a1, a2+a3, b0+b1, b2+b3), then (a01+a23, b01+b23, c01+c23, d01+d23): the
+        // AVX2 kernel's horizontal adds in the same order, so both kernels give the same bits.
+        const __m512 sums = pairSums(pairSums(t[0], t[1]), pairSums(t[2], t[3]));
+        lo = _mm512_mask_min_ps(lo, kRows, lo, sums);
+        hi = _mm512_mask_max_ps(hi, kRows, hi, sums);
+        poison = _mm512_fmadd_ps(sums, _mm512_setzero_ps(), poison);
+        _mm512_mask_storeu_ps(a.outPositions + 3 * v, kRows, _mm512_permutexvar_ps(scatter, sums));
+    }
+    end4 = v;
+}
+
+__attribute__((target("avx512f,avx2,fma"))) Aabb skinAvx512(const SkinnedMeshData& mesh, const KernelArgs& a)
+{
+    __m512 lo = _mm512_set1_ps(std::numeric_limits<float>::max());
+    __m512 hi = _mm512_set1_ps(-std::numeric_limits<float>::max());
+    __m512 poison = _mm512_setzero_ps();
+    __m128 tailLo = _mm_set1_ps(std::numeric_limits<float>::max());
+    __m128 tailHi = _mm_set1_ps(-std::numeric_limits<float>::max());
+    __m128 tailPoison = _mm_setzero_ps();
+    for (std::size_t b = 0; b * kSkinBlock < a.count; ++b) {
+        const std::size_t begin = b * kSkinBlock, end = std::min(a.count, begin + kSkinBlock);
+        std::size_t done = begin + (end - begin) / 4 * 4;
+        switch (mesh.blockInfluences[b]) {
+        case 1:
+            skinRangeAvx512<1>(a, begin, done, lo, hi, poison);
+            skinRangeAvx2<1, false>(a, done, end, tailLo, tailHi, tailPoison);
+            break;
+        case 2:
+            skinRangeAvx512<2>(a, begin, done, lo, hi, poison);
+            skinRangeAvx2<2, false>(a, done, end, tailLo, tailHi, tailPoison);
+            break;
+        case 3:
+            skinRangeAvx512<3>(a, begin, done, lo, hi, poison);
+            skinRangeAvx2<3, false>(a, done, end, tailLo, tailHi, tailPoison);
+            break;
+        default:
+            skinRangeAvx512<4>(a, begin, done, lo, hi, poison);
+            skinRangeAvx2<4, false>(a, done, end, tailLo, tailHi, tailPoison);
+            break;
+        }
+    }
+    // Lane 4r + q holds row r: the box's coordinate r is the extreme of its group and of the tail's lane r.
+    alignas(64) float l[16], h[16], p[16];
+    alignas(16) float tl[4], th[4], tp[4];
+    _mm512_store_ps(l, lo);
+    _mm512_store_ps(h, hi);
+    _mm512_store_ps(p, poison);
+    _mm_store_ps(tl, tailLo);
+    _mm_store_ps(th, tailHi);
+    _mm_store_ps(tp, tailPoison);
+    float boxLo[3], boxHi[3], sum = tp[0] + tp[1] + tp[2];
+    for (int r = 0; r < 3; ++r) {
+        boxLo[r] = tl[r];
+        boxHi[r] = th[r];
+        for (int q = 0; q < 4; ++q) {
+            boxLo[r] = std::min(boxLo[r], l[4 * r + q]);
+            boxHi[r] = std::max(boxHi[r], h[4 * r + q]);
+            sum += p[4 * r + q];
+        }
+    }
+    return finishBox(boxLo, boxHi, sum);
+}
+
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic pop
+#endif
+
+SkinningKernel detectBestKernel()
 {
     __builtin_cpu_init();
-    return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+    if (!__builtin_cpu_supports("avx2") || !__builtin_cpu_supports("fma"))
+        return SkinningKernel::Portable;
+    return __builtin_cpu_supports("avx512f") ? SkinningKernel::Avx512 : SkinningKernel::Avx2;
 }
 
 #endif
@@ -224,39 +341,57 @@ void checkArguments(const SkinnedMeshData& mesh, std::span<const JointMatrix4x3>
 
 } // namespace
 
-bool skinningUsesAvx2()
+SkinningKernel bestSkinningKernel()
 {
 #if RIGSCOPE_SKINNING_X86
-    static const bool supported = detectAvx2();
-    return supported;
+    static const SkinningKernel best = detectBestKernel();
+    return best;
 #else
-    return false;
+    return SkinningKernel::Portable;
 #endif
 }
 
-Aabb computeSkinnedVerticesPortable(const SkinnedMeshData& mesh, std::span<const JointMatrix4x3> jointMatrices,
-                                    std::span<float> outPositions, std::span<float> outNormals)
+bool skinningKernelAvailable(SkinningKernel kernel)
 {
+    return int(kernel) <= int(bestSkinningKernel());
+}
+
+const char* skinningKernelName(SkinningKernel kernel)
+{
+    switch (kernel) {
+    case SkinningKernel::Portable: return "portable";
+    case SkinningKernel::Avx2: return "avx2+fma";
+    case SkinningKernel::Avx512: return "avx512f";
+    }
+    return "?";
+}
+
+Aabb computeSkinnedVerticesWith(SkinningKernel kernel, const SkinnedMeshData& mesh,
+                                std::span<const JointMatrix4x3> jointMatrices, std::span<float> outPositions,
+                                std::span<float> outNormals)
+{
+    assert(skinningKernelAvailable(kernel));
     checkArguments(mesh, jointMatrices, outPositions, outNormals);
     if (mesh.vertexCount() == 0)
         return {};
     const KernelArgs args = makeArgs(mesh, jointMatrices, outPositions, outNormals);
-    return outNormals.empty() ? skinPortable<false>(mesh, args) : skinPortable<true>(mesh, args);
+    const bool normals = !outNormals.empty();
+    switch (kernel) {
+#if RIGSCOPE_SKINNING_X86
+    case SkinningKernel::Avx512:
+        if (!normals) // the normals' inverse transpose is per vertex: the AVX2 kernel does it
+            return skinAvx512(mesh, args);
+        [[fallthrough]];
+    case SkinningKernel::Avx2: return normals ? skinAvx2<true>(mesh, args) : skinAvx2<false>(mesh, args);
+#endif
+    default: return normals ? skinPortable<true>(mesh, args) : skinPortable<false>(mesh, args);
+    }
 }
 
 Aabb computeSkinnedVertices(const SkinnedMeshData& mesh, std::span<const JointMatrix4x3> jointMatrices,
                             std::span<float> outPositions, std::span<float> outNormals)
 {
-#if RIGSCOPE_SKINNING_X86
-    if (skinningUsesAvx2()) {
-        checkArguments(mesh, jointMatrices, outPositions, outNormals);
-        if (mesh.vertexCount() == 0)
-            return {};
-        const KernelArgs args = makeArgs(mesh, jointMatrices, outPositions, outNormals);
-        return outNormals.empty() ? skinAvx2<false>(mesh, args) : skinAvx2<true>(mesh, args);
-    }
-#endif
-    return computeSkinnedVerticesPortable(mesh, jointMatrices, outPositions, outNormals);
+    return computeSkinnedVerticesWith(bestSkinningKernel(), mesh, jointMatrices, outPositions, outNormals);
 }
 
 } // namespace rigscope

@@ -52,32 +52,36 @@ Prepared* randomRig(int vertices)
     return r;
 }
 
-template <bool Portable> void skin(benchmark::State& state, Prepared& p, bool normals)
+void skin(benchmark::State& state, Prepared& p, SkinningKernel kernel, bool normals)
 {
     const SkinnedMeshData& mesh = p.meshes[0];
     std::vector<float> out(mesh.positions.size());
     std::vector<float> outNormals(normals ? mesh.normals.size() : 0);
     for (auto _ : state) {
-        const Aabb box = Portable ? computeSkinnedVerticesPortable(mesh, p.joints, out, outNormals)
-                                  : computeSkinnedVertices(mesh, p.joints, out, outNormals);
+        const Aabb box = computeSkinnedVerticesWith(kernel, mesh, p.joints, out, outNormals);
         benchmark::DoNotOptimize(box);
         benchmark::ClobberMemory();
     }
     state.SetItemsProcessed(int64_t(state.iterations()) * int64_t(mesh.vertexCount()));
     state.counters["vertices"] = double(mesh.vertexCount());
+    state.SetLabel(skinningKernelName(kernel));
+}
+
+// BM_Skin/<kernel>/<label> for every kernel this CPU runs; BM_SkinNormals/<label> with the best one.
+void registerKernels(const std::string& label, Prepared* p, bool withNormals)
+{
+    for (SkinningKernel kernel : {SkinningKernel::Portable, SkinningKernel::Avx2, SkinningKernel::Avx512})
+        if (skinningKernelAvailable(kernel))
+            benchmark::RegisterBenchmark(("BM_Skin/" + std::string(skinningKernelName(kernel)) + "/" + label).c_str(),
+                                         [p, kernel](benchmark::State& s) { skin(s, *p, kernel, false); });
+    if (withNormals)
+        benchmark::RegisterBenchmark(("BM_SkinNormals/" + label).c_str(),
+                                     [p](benchmark::State& s) { skin(s, *p, bestSkinningKernel(), true); });
 }
 
 void registerRandom(const std::string& label, int vertices)
 {
-    Prepared* p = randomRig(vertices);
-    benchmark::RegisterBenchmark(("BM_Skin/random" + label).c_str(), [p](benchmark::State& s) {
-        skin<false>(s, *p, false);
-        s.SetLabel(skinningUsesAvx2() ? "avx2+fma" : "portable");
-    });
-    benchmark::RegisterBenchmark(("BM_SkinPortable/random" + label).c_str(),
-                                 [p](benchmark::State& s) { skin<true>(s, *p, false); });
-    benchmark::RegisterBenchmark(("BM_SkinNormals/random" + label).c_str(),
-                                 [p](benchmark::State& s) { skin<false>(s, *p, true); });
+    registerKernels("random" + label, randomRig(vertices), true);
 }
 
 std::string assetsDir()
@@ -103,9 +107,7 @@ void registerFile(const std::string& label, const std::string& path)
     std::sort(p->meshes.begin(), p->meshes.end(),
               [](const SkinnedMeshData& a, const SkinnedMeshData& b) { return a.vertexCount() > b.vertexCount(); });
     pose(*p, 0.3f);
-    benchmark::RegisterBenchmark(("BM_Skin/" + label).c_str(), [p](benchmark::State& s) { skin<false>(s, *p, false); });
-    benchmark::RegisterBenchmark(("BM_SkinPortable/" + label).c_str(),
-                                 [p](benchmark::State& s) { skin<true>(s, *p, false); });
+    registerKernels(label, p, false);
 }
 
 } // namespace

@@ -11,6 +11,7 @@
 #include <QtTest>
 
 #include <cmath>
+#include <cstring>
 
 using namespace rigscope;
 
@@ -59,9 +60,17 @@ std::vector<glm::mat4> poseWorld(const Character& character, const Clip* clip, f
     return world;
 }
 
-using Kernel = Aabb (*)(const SkinnedMeshData&, std::span<const JointMatrix4x3>, std::span<float>, std::span<float>);
+// Every kernel this CPU can run (the portable one everywhere; AVX2 and AVX-512 where present).
+std::vector<SkinningKernel> availableKernels()
+{
+    std::vector<SkinningKernel> kernels;
+    for (SkinningKernel kernel : {SkinningKernel::Portable, SkinningKernel::Avx2, SkinningKernel::Avx512})
+        if (skinningKernelAvailable(kernel))
+            kernels.push_back(kernel);
+    return kernels;
+}
 
-// Compares both kernels with the reference on every skinned mesh of the character; returns the worst
+// Compares every kernel with the reference on every skinned mesh of the character; returns the worst
 // position error relative to the extent of the mesh.
 void compareWithReference(const Character& character, const Clip* clip, float time, bool withNormals)
 {
@@ -78,17 +87,21 @@ void compareWithReference(const Character& character, const Clip* clip, float ti
             refBox.extend(p);
         const float scale = std::max(1.0f, glm::length(refBox.size()));
         const bool normals = withNormals && !mesh.normals.empty();
-        for (Kernel kernel : {Kernel(&computeSkinnedVertices), Kernel(&computeSkinnedVerticesPortable)}) {
+        for (SkinningKernel kernel : availableKernels()) {
             std::vector<float> positions(3 * mesh.vertexCount(), NAN);
             std::vector<float> outNormals(normals ? 3 * mesh.vertexCount() : 0, NAN);
-            const Aabb box = kernel(mesh, joints, positions, outNormals);
+            const Aabb box = computeSkinnedVerticesWith(kernel, mesh, joints, positions, outNormals);
             Aabb ownBox;
             for (std::size_t v = 0; v < mesh.vertexCount(); ++v) {
                 const glm::vec3 p(positions[3 * v], positions[3 * v + 1], positions[3 * v + 2]);
                 ownBox.extend(p);
                 const float error = glm::length(p - ref.positions[v]);
                 if (!(error <= 2e-5f * scale))
-                    QFAIL(qPrintable(QStringLiteral("vertex %1: error %2 (scale %3)").arg(v).arg(error).arg(scale)));
+                    QFAIL(qPrintable(QStringLiteral("%1 kernel, vertex %2: error %3 (scale %4)")
+                                         .arg(QLatin1String(skinningKernelName(kernel)))
+                                         .arg(v)
+                                         .arg(error)
+                                         .arg(scale)));
                 if (normals) {
                     const glm::vec3 n(outNormals[3 * v], outNormals[3 * v + 1], outNormals[3 * v + 2]);
                     if (!(glm::length(n - ref.normals[v]) <= 1e-4f))
@@ -161,13 +174,45 @@ private Q_SLOTS:
             QVERIFY(std::abs(out[i] - mesh.positions[i]) < 1e-4f);
     }
 
+    void vectorKernelsGiveTheSameBits_data()
+    {
+        QTest::addColumn<int>("seed");
+        QTest::addColumn<int>("vertices");
+        for (int vertices : {1, 3, 4, 5, 31, 32, 33, 127, 1000, 4099})
+            QTest::newRow(qPrintable(QStringLiteral("%1 vertices").arg(vertices))) << 40 + vertices << vertices;
+    }
+    void vectorKernelsGiveTheSameBits()
+    {
+        // The AVX-512 kernel adds in the AVX2 kernel's order: a machine's instruction set never changes a
+        // number (the GUI skins with normals, which takes the AVX2 path, and must show what the CLI prints).
+        if (!skinningKernelAvailable(SkinningKernel::Avx512))
+            QSKIP("this CPU has no AVX-512");
+        QFETCH(int, seed);
+        QFETCH(int, vertices);
+        test::RandomRigOptions options;
+        options.seed = std::uint32_t(seed);
+        options.vertexCount = vertices;
+        options.jointCount = 1 + seed % 50;
+        const Character character = test::makeRandomCharacter(options);
+        const std::vector<glm::mat4> world = poseWorld(character, &character.clips[0], 0.61f);
+        const SkinnedMeshData mesh = buildSkinnedMeshData(character).at(0);
+        std::vector<JointMatrix4x3> joints(mesh.jointCount);
+        buildJointMatrices(character.skins[std::size_t(mesh.skin)], world, joints);
+        std::vector<float> avx2(mesh.positions.size()), avx512(mesh.positions.size());
+        const Aabb box2 = computeSkinnedVerticesWith(SkinningKernel::Avx2, mesh, joints, avx2);
+        const Aabb box512 = computeSkinnedVerticesWith(SkinningKernel::Avx512, mesh, joints, avx512);
+        QVERIFY(std::memcmp(avx2.data(), avx512.data(), avx2.size() * sizeof(float)) == 0);
+        QCOMPARE(box512.min, box2.min);
+        QCOMPARE(box512.max, box2.max);
+    }
+
     void emptyMesh()
     {
         SkinnedMeshData mesh;
         const std::vector<JointMatrix4x3> joints(1);
         std::vector<float> out;
-        QVERIFY(computeSkinnedVertices(mesh, joints, out).isEmpty());
-        QVERIFY(computeSkinnedVerticesPortable(mesh, joints, out).isEmpty());
+        for (SkinningKernel kernel : availableKernels())
+            QVERIFY(computeSkinnedVerticesWith(kernel, mesh, joints, out).isEmpty());
     }
 
     void sampleCharacter()
