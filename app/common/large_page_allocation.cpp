@@ -125,7 +125,13 @@ __attribute__((constructor)) void configureHeap()
         return;
     g_mainHeapBegin = end - heap;
     g_mainHeapAdvised.store(g_mainHeapBegin, std::memory_order_relaxed);
-    followMainHeap(end); // what start-up touched stays in 4 KiB pages; the rest of its huge page need not
+    followMainHeap(end);
+    // The heap begins inside a huge page that its mapping does not wholly cover, so nothing there can get
+    // one: without this, the first megabytes allocated (the file's bytes) took 4 KiB faults. A block of
+    // one huge page, kept and never touched, moves the next allocations past that page's end; it costs
+    // address space only.
+    static void* const skipped = std::malloc(kHugePage);
+    (void)skipped;
 }
 
 void* allocate(std::size_t size)

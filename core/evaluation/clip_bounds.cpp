@@ -43,6 +43,8 @@ struct ShellStore {
     std::vector<std::uint32_t> count; // per frame
     std::vector<double> rho;          // per frame: every point not in the shell is within rho of the centre
     std::vector<glm::vec3> center;    // per frame: the frame's own sphere centre
+    PointBuffer support;              // per frame: the support points of its own sphere (up to 4, 12 floats)
+    std::vector<std::uint8_t> supportCount;
 
     void resize(std::size_t frames, std::size_t shell)
     {
@@ -51,8 +53,23 @@ struct ShellStore {
         count.assign(frames, 0);
         rho.assign(frames, 0.0);
         center.assign(frames, glm::vec3(0.0f));
+        support.resize(12 * frames);
+        supportCount.assign(frames, 0);
+    }
+
+    std::span<const float> shell(std::size_t f) const
+    {
+        return {points.data() + 3 * perFrame * f, 3 * std::size_t(count[f])};
     }
 };
+
+void recordSupport(std::span<const float> xyz, std::span<const std::uint32_t> support, std::size_t f, ShellStore& store)
+{
+    float* out = store.support.data() + 12 * f;
+    for (std::size_t s = 0; s < support.size(); ++s)
+        std::copy_n(xyz.data() + 3 * std::size_t(support[s]), 3, out + 3 * s);
+    store.supportCount[f] = std::uint8_t(support.size());
+}
 
 constexpr std::size_t kShellBins = 64;
 using Scratch = std::vector<std::uint32_t>; // kShellBins + 1 histogram bins
@@ -135,21 +152,25 @@ bool appendOutside(std::span<const float> xyz, const Sphere& sphere, PointBuffer
     return any;
 }
 
-// Packs every frame's shell to the front of the store, in frame order: the first working set of the clip
-// sphere, without copying it anywhere else (on 600 frames that is megabytes).
-PointBuffer compactShells(ShellStore& store)
+// The support points of every frame's own sphere: points of the union, and the ones most likely to
+// define the clip sphere, so its first working set.
+PointBuffer gatherSupports(const ShellStore& store)
 {
-    std::size_t packed = 0;
-    for (std::size_t f = 0; f < store.count.size(); ++f) {
-        const std::size_t begin = 3 * store.perFrame * f, size = 3 * std::size_t(store.count[f]);
-        if (begin != packed)
-            std::copy_n(store.points.begin() + std::ptrdiff_t(begin), size,
-                        store.points.begin() + std::ptrdiff_t(packed)); // packed <= begin: a forward move
-        packed += size;
-    }
-    PointBuffer points = std::move(store.points);
-    points.resize(packed); // keeps the capacity: shells re-collected later are appended without reallocating
+    PointBuffer points;
+    for (std::size_t f = 0; f < store.supportCount.size(); ++f)
+        points.insert(points.end(), store.support.begin() + std::ptrdiff_t(12 * f),
+                      store.support.begin() + std::ptrdiff_t(12 * f + 3 * store.supportCount[f]));
     return points;
+}
+
+// True when every point of a frame whose own sphere is `own` is inside `clip` (the own sphere holds them
+// all, measured from its float centre in double).
+bool insideByOwnSphere(const Sphere& own, const Sphere& clip)
+{
+    if (own.isEmpty())
+        return true;
+    const double d = glm::length(glm::dvec3(own.center) - glm::dvec3(clip.center));
+    return d + double(own.radius) * (1.0 + kDistanceSlack) <= double(clip.radius);
 }
 
 } // namespace
@@ -166,7 +187,9 @@ ClipBounds computeClipBounds(const CharacterEvaluation& evaluation, const FrameE
     FrameEvaluator probe(evaluation, frameOptions);
     const PosedFrame layout = probe.makeFrame();
     const bool separateCharacter = layout.characterPositions().size() != layout.selectedPositions().size();
-    const std::size_t shell = std::clamp(kShellPointBudget / frames, kMinShellPerFrame, kMaxShellPerFrame);
+    const std::size_t shell = options.shellPointsPerFrame > 0
+                                  ? std::size_t(options.shellPointsPerFrame)
+                                  : std::clamp(kShellPointBudget / frames, kMinShellPerFrame, kMaxShellPerFrame);
     ShellStore selected, character;
     selected.resize(frames, shell);
     if (separateCharacter)
@@ -193,9 +216,12 @@ ClipBounds computeClipBounds(const CharacterEvaluation& evaluation, const FrameE
                     continue;
                 collectShell(frame.selectedPositions(), bounds.sphere, f, selected,
                              selected.points.data() + 3 * selected.perFrame * f, scratch);
-                if (separateCharacter)
+                recordSupport(frame.selectedPositions(), evaluator.selectedSupport(), f, selected);
+                if (separateCharacter) {
                     collectShell(frame.characterPositions(), bounds.character.sphere, f, character,
                                  character.points.data() + 3 * character.perFrame * f, scratch);
+                    recordSupport(frame.characterPositions(), evaluator.characterSupport(), f, character);
+                }
             }
         }
     };
@@ -221,37 +247,68 @@ ClipBounds computeClipBounds(const CharacterEvaluation& evaluation, const FrameE
         return result;
     }
 
-    PointBuffer selectedPoints = compactShells(selected);
-    PointBuffer characterPoints = separateCharacter ? compactShells(character) : PointBuffer{};
+    // The clip spheres, lazily: first the exact sphere of the frames' support points only. Then, in
+    // rounds, every frame whose own sphere sticks out of the clip sphere has its shell scanned (one
+    // vectorised pass, no skinning: the shell was kept) and the shell points really outside join the
+    // working set, which is solved again. Once no shell point is outside, a frame is certified by its own
+    // sphere or by its shell's rho; only a frame certified by neither is skinned again: its points outside
+    // are absorbed, and its shell is taken anew around the clip sphere's centre (so the next rounds
+    // certify it without skinning it again). A grown sphere may have moved off frames inside before, so
+    // the rounds repeat until nothing changes. The working set stays the points that matter: on 600
+    // frames of Xbot a few thousand, where all the shells hold 600,000.
+    PointBuffer selectedPoints = gatherSupports(selected);
+    PointBuffer characterPoints = separateCharacter ? gatherSupports(character) : PointBuffer{};
     result.sphere = computeMinimalSphere(selectedPoints);
-    result.character.sphere = separateCharacter ? computeMinimalSphere(characterPoints) : result.sphere;
+    if (separateCharacter)
+        result.character.sphere = computeMinimalSphere(characterPoints);
 
-    // Certify every frame against the clip spheres. A frame that its shell cannot certify is skinned again:
-    // its points outside the sphere are absorbed, and its shell is taken anew around the clip sphere's
-    // centre (so the next rounds certify it without skinning it again), the shell points joining the
-    // working set so that the certificate's "shell inside the sphere" stays true. A grown sphere may have
-    // moved off frames certified before, so the round repeats until nothing changes.
     PosedFrame frame = probe.makeFrame();
     Scratch scratch(kShellBins + 1);
+    PointBuffer candidates;
+    const auto ownSphere = [&](bool ofCharacter, std::size_t f) -> const Sphere& {
+        return ofCharacter ? result.frames[f].character.sphere : result.frames[f].sphere;
+    };
+    // Adds the shell points outside `sphere` of the frames sticking out of it; true if any (then `sphere`
+    // is solved again).
+    const auto absorbShells = [&](const ShellStore& store, bool ofCharacter, Sphere& sphere, PointBuffer& points) {
+        const std::size_t before = points.size();
+        const detail::ScanCenter center = detail::makeScanCenter(sphere.center.x, sphere.center.y, sphere.center.z);
+        // Float distances at or below it are inside for sure; the few beyond are measured in double.
+        const float threshold = detail::insideThreshold(double(sphere.radius) * double(sphere.radius), center);
+        for (std::size_t f = 0; f < frames; ++f) {
+            if (insideByOwnSphere(ownSphere(ofCharacter, f), sphere))
+                continue;
+            const std::span<const float> kept = store.shell(f);
+            candidates.resize(kept.size());
+            const std::size_t n = detail::collectBeyond(kept, center.cf, threshold, candidates.data(), kept.size() / 3);
+            appendOutside(std::span<const float>(candidates.data(), 3 * n), sphere, points);
+        }
+        if (points.size() == before)
+            return false;
+        sphere = computeMinimalSphere(points);
+        return true;
+    };
     const auto recertify = [&](std::span<const float> xyz, std::size_t f, ShellStore& store, Sphere& sphere,
                                PointBuffer& points) {
-        const std::size_t before = points.size();
-        appendOutside(xyz, sphere, points);
-        const std::size_t outside = points.size() - before;
-        points.resize(points.size() + 3 * store.perFrame); // the new shell is written in place at the end
-        collectShell(xyz, sphere, f, store, points.data() + before + outside, scratch);
-        points.resize(before + outside + 3 * store.count[f]);
-        const bool grew = outside > 0;
+        const bool grew = appendOutside(xyz, sphere, points);
+        collectShell(xyz, sphere, f, store, store.points.data() + 3 * store.perFrame * f, scratch);
         if (grew)
             sphere = computeMinimalSphere(points);
         return grew;
     };
     for (bool changed = true; changed;) {
-        changed = false;
+        changed = absorbShells(selected, false, result.sphere, selectedPoints);
+        if (separateCharacter)
+            changed = absorbShells(character, true, result.character.sphere, characterPoints) || changed;
+        if (changed)
+            continue; // every shell is checked against the grown spheres before anything is skinned
         for (std::size_t f = 0; f < frames; ++f) {
-            const bool selectedOk = certified(selected, f, result.sphere);
-            const bool characterOk = !separateCharacter || certified(character, f, result.character.sphere);
-            if (selectedOk && characterOk)
+            const bool selectedBad =
+                !insideByOwnSphere(ownSphere(false, f), result.sphere) && !certified(selected, f, result.sphere);
+            const bool characterBad = separateCharacter &&
+                                      !insideByOwnSphere(ownSphere(true, f), result.character.sphere) &&
+                                      !certified(character, f, result.character.sphere);
+            if (!selectedBad && !characterBad)
                 continue;
             if (options.stop.stop_requested()) {
                 result.cancelled = true;
@@ -259,9 +316,9 @@ ClipBounds computeClipBounds(const CharacterEvaluation& evaluation, const FrameE
             }
             probe.evaluate(clip, times[f], frame);
             ++result.reskinnedFrames;
-            if (!selectedOk)
+            if (selectedBad)
                 changed = recertify(frame.selectedPositions(), f, selected, result.sphere, selectedPoints) || changed;
-            if (!characterOk)
+            if (characterBad)
                 changed =
                     recertify(frame.characterPositions(), f, character, result.character.sphere, characterPoints) ||
                     changed;

@@ -3,14 +3,15 @@
 // clip, for the selected skinned meshes and for the whole character, with each frame's own bounds.
 //
 // Exact without skinning frames twice in the common case. Each frame is skinned once (in parallel over
-// frames); besides its own bounds it keeps a small "shell": the points farther than rho_f from its own
-// sphere's centre c_f (at most a few hundred), every other point being provably within rho_f of c_f. The
-// clip sphere C = (c, R) is the exact minimal sphere of all shells. A frame is then certified without its
-// points: its shell is inside C by construction, and the rest of it is inside ball(c_f, rho_f), which is
-// inside C when |c - c_f| + rho_f <= R. Only a frame that fails this test is skinned again and its points
-// outside C absorbed (then every frame is checked again against the grown sphere), so the result is the
-// exact minimal sphere of the union of the sampled frames' vertices, as a brute force over all of them
-// would give (tests compare both).
+// frames); besides its own bounds it keeps its sphere's support points and a small "shell": the points
+// farther than rho_f from its own sphere's centre c_f (at most a few thousand), every other point being
+// provably within rho_f of c_f. The clip sphere C = (c, R) starts as the exact minimal sphere of all the
+// frames' support points. A frame is certified without its points when its own sphere is inside C, or
+// when its shell points are inside C and |c - c_f| + rho_f <= R. Shell points outside C join the working
+// set (C is solved again, in rounds, until none is outside); only a frame that neither test certifies is
+// skinned again and its points outside C absorbed (then every frame is checked again against the grown
+// sphere), so the result is the exact minimal sphere of the union of the sampled frames' vertices, as a
+// brute force over all of them would give (tests compare both).
 //
 // Deterministic for any thread count: frames are evaluated in fixed blocks of consecutive samples, each
 // block starting its spheres cold, so no result depends on which thread ran which block.
@@ -26,6 +27,10 @@ namespace rigscope {
 struct ClipBoundsOptions {
     int threads = 0;      // worker threads; 0: one per hardware thread
     std::stop_token stop; // checked between frames: once requested, the result is returned cancelled
+    // Shell points kept per frame; 0: automatic (up to 2,048, less over very many frames). Smaller shells
+    // certify fewer frames, which are then skinned again: the result is the same, only slower (tests use
+    // it to exercise that path).
+    int shellPointsPerFrame = 0;
 };
 
 struct ClipBounds {

@@ -80,6 +80,15 @@ public:
     // of the sphere's rounding, and exactly the same after resetWarmStart().
     const FrameBounds& evaluate(const Clip* clip, float time, PosedFrame& frame);
 
+    // The support points of the last evaluate()'s spheres: indices into frame.selectedPositions() and
+    // frame.characterPositions() (0 to 4 points on each sphere's boundary that define it).
+    std::span<const std::uint32_t> selectedSupport() const { return m_selectedSphere.supportIndices(); }
+    std::span<const std::uint32_t> characterSupport() const
+    {
+        return m_totalFloats == m_selectedFloats ? m_selectedSphere.supportIndices()
+                                                 : m_characterSphere.supportIndices();
+    }
+
     // Forgets the spheres' warm start, so the next frame's result depends on that frame alone (clip bounds
     // reset it at fixed frame blocks to give identical results for any thread count).
     void resetWarmStart();

@@ -65,15 +65,19 @@ private Q_SLOTS:
         QTest::addColumn<int>("samples");
         QTest::addColumn<bool>("rigid");
         QTest::addColumn<int>("vertices");
-        QTest::newRow("1 mesh, 25 frames") << 1 << 8 << 25 << false << 700;
-        QTest::newRow("2 meshes, 60 frames") << 2 << 9 << 60 << false << 700;
-        QTest::newRow("with a carried rigid box") << 2 << 10 << 40 << true << 700;
-        QTest::newRow("3 frames") << 1 << 12 << 3 << true << 700;
-        QTest::newRow("one frame") << 1 << 13 << 1 << false << 700;
+        QTest::addColumn<int>("shell"); // shell points per frame, 0: automatic
+        QTest::newRow("1 mesh, 25 frames") << 1 << 8 << 25 << false << 700 << 0;
+        QTest::newRow("2 meshes, 60 frames") << 2 << 9 << 60 << false << 700 << 0;
+        QTest::newRow("with a carried rigid box") << 2 << 10 << 40 << true << 700 << 0;
+        QTest::newRow("3 frames") << 1 << 12 << 3 << true << 700 << 0;
+        QTest::newRow("one frame") << 1 << 13 << 1 << false << 700 << 0;
         // Above 16,384 points a frame's shell threshold comes from a sampled histogram.
-        QTest::newRow("sampled shells, 2 x 20,001 vertices") << 2 << 14 << 30 << true << 20001;
+        QTest::newRow("sampled shells, 2 x 20,001 vertices") << 2 << 14 << 30 << true << 20001 << 0;
         // 2,500 frames leave 1,600 shell points per frame.
-        QTest::newRow("2,500 frames") << 1 << 15 << 2500 << false << 700;
+        QTest::newRow("2,500 frames") << 1 << 15 << 2500 << false << 700 << 0;
+        // Shells too small to certify most frames: the frames are skinned again, the result must not change.
+        QTest::newRow("tiny shells: frames skinned again") << 2 << 16 << 80 << false << 700 << 2;
+        QTest::newRow("tiny shells with a rigid box") << 2 << 17 << 50 << true << 3000 << 3;
     }
     void exactAgainstBruteForce()
     {
@@ -82,12 +86,17 @@ private Q_SLOTS:
         QFETCH(int, samples);
         QFETCH(bool, rigid);
         QFETCH(int, vertices);
+        QFETCH(int, shell);
         Character character = test::evaluationCharacter(meshes, std::uint32_t(seed), vertices);
         if (rigid)
             test::addRigidBox(character, character.skins[0].joints[3], glm::vec3(0.0f, 0.0f, 30.0f), 2.0f);
         const CharacterEvaluation evaluation(character);
         const std::vector<float> times = evenSampleTimes(character.clips[0].duration(), samples);
-        const ClipBounds clip = computeClipBounds(evaluation, {}, &character.clips[0], times);
+        ClipBoundsOptions options;
+        options.shellPointsPerFrame = shell;
+        const ClipBounds clip = computeClipBounds(evaluation, {}, &character.clips[0], times, options);
+        if (shell > 0)
+            QVERIFY2(clip.reskinnedFrames > 0, "the row must exercise the skinning-again path");
         QCOMPARE(clip.frames.size(), times.size());
         QVERIFY(clip.finite);
         const BruteForce all = bruteForce(evaluation, {}, &character.clips[0], times);
