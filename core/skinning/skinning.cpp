@@ -23,8 +23,10 @@ void appendPrimitive(const Primitive& primitive, SkinnedMeshData& out, bool with
         std::array<std::pair<float, std::uint16_t>, 4> influences;
         for (int k = 0; k < 4; ++k)
             influences[k] = {std::max(primitive.weights[v][k], 0.0f), primitive.joints[v][k]};
-        std::stable_sort(influences.begin(), influences.end(),
-                         [](const auto& a, const auto& b) { return a.first > b.first; });
+        // A stable insertion sort of four: std::stable_sort would allocate a temporary buffer per vertex.
+        for (std::size_t i = 1; i < influences.size(); ++i)
+            for (std::size_t k = i; k > 0 && influences[k].first > influences[k - 1].first; --k)
+                std::swap(influences[k], influences[k - 1]);
         for (int k = 0; k < 4; ++k) {
             const bool used = influences[k].first > 0.0f;
             out.joints.push_back(used ? influences[k].second : influences[0].second);
