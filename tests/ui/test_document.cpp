@@ -45,6 +45,7 @@ private Q_SLOTS:
     void initTestCase();
     void init();
     void dirtyFollowsTheUndoStack();
+    void destroyingAnEditedDocumentEmitsNothing();
     void brokenFileKeepsTheCharacter_data();
     void brokenFileKeepsTheCharacter();
     void windowReportsABrokenFileInOneLine();
@@ -108,6 +109,19 @@ void TestDocument::dirtyFollowsTheUndoStack()
     QVERIFY(!doc.isDirty());
     QCOMPARE(doc.undoStack()->count(), 0);
     QCOMPARE(doc.selectedJoint(), -1);
+}
+
+void TestDocument::destroyingAnEditedDocumentEmitsNothing()
+{
+    // QUndoStack clears itself when destroyed, which emits cleanChanged; the document must not pass it on
+    // as dirtyChanged while it (and the window owning it) is being destroyed.
+    auto* doc = new CharacterDocument;
+    doc->setCharacter(test::makeUiTestRig(), QStringLiteral("rig.glb"));
+    editMapping(*doc);
+    QVERIFY(doc->isDirty());
+    QSignalSpy dirty(doc, &CharacterDocument::dirtyChanged);
+    delete doc;
+    QCOMPARE(dirty.count(), 0);
 }
 
 void TestDocument::brokenFileKeepsTheCharacter_data()

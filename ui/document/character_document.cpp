@@ -9,6 +9,13 @@ CharacterDocument::CharacterDocument(QObject* parent) : QObject(parent)
     connect(&m_undoStack, &QUndoStack::cleanChanged, this, [this](bool clean) { Q_EMIT dirtyChanged(!clean); });
 }
 
+CharacterDocument::~CharacterDocument()
+{
+    // The connection would otherwise live until ~QObject, after m_undoStack's destructor has emitted
+    // cleanChanged into this half-destroyed document (found by UBSan's vptr check in MainWindow's slot).
+    m_undoStack.disconnect(this);
+}
+
 Result<void> CharacterDocument::load(const QString& path)
 {
     Result<OpenedFile> opened = openCharacterFile(path.toStdString());

@@ -24,6 +24,9 @@ class CharacterDocument : public QObject {
     Q_OBJECT
 public:
     explicit CharacterDocument(QObject* parent = nullptr);
+    // Emits nothing: the undo stack's last cleanChanged (QUndoStack clears itself when destroyed) would
+    // otherwise reach dirtyChanged's receivers while their owner (e.g. MainWindow) is being destroyed.
+    ~CharacterDocument() override;
 
     // Opens `path` on the calling thread (tests, the command line); the GUI opens through DocumentLoader.
     // On success the character, a fresh smart mapping and an empty undo stack replace the current ones and

@@ -75,6 +75,9 @@ ViewportWidget::ViewportWidget(CharacterDocument& document, const AnimationContr
 
 ViewportWidget::~ViewportWidget()
 {
+    // ~QOpenGLWidget destroys the context after this body: its aboutToBeDestroyed must not call releaseGl()
+    // on the members destroyed by then (UBSan: member call on a QOpenGLWidget).
+    disconnect(m_contextGoing);
     // The context may already be gone (aboutToBeDestroyed released everything) or never have existed.
     if (m_glReady && context()) {
         makeCurrent();
@@ -221,7 +224,8 @@ void ViewportWidget::replaceCharacter()
 void ViewportWidget::initializeGL()
 {
     initializeOpenGLFunctions();
-    connect(context(), &QOpenGLContext::aboutToBeDestroyed, this, [this] {
+    disconnect(m_contextGoing); // a new context after re-parenting; the old one is gone
+    m_contextGoing = connect(context(), &QOpenGLContext::aboutToBeDestroyed, this, [this] {
         makeCurrent();
         releaseGl();
         doneCurrent();

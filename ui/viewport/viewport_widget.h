@@ -150,6 +150,7 @@ private:
     QString m_glError;
     std::unique_ptr<QOpenGLShaderProgram> m_meshProgram;
     std::unique_ptr<QOpenGLShaderProgram> m_lineProgram;
+    QMetaObject::Connection m_contextGoing; // the context's aboutToBeDestroyed: released in ~ViewportWidget
     std::vector<GpuMesh> m_gpuMeshes;
     unsigned m_lineVao = 0;
     unsigned m_lineVbo = 0;

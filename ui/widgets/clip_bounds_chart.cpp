@@ -13,10 +13,11 @@
 namespace rigscope::ui {
 
 ClipBoundsChart::ClipBoundsChart(QWidget* parent)
-    : QChartView(parent), m_radius(new QLineSeries), m_outside(new QLineSeries), m_cursor(new QLineSeries),
+    : QChartView(new QChart, parent), m_radius(new QLineSeries), m_outside(new QLineSeries), m_cursor(new QLineSeries),
       m_time(new QValueAxis), m_metres(new QValueAxis), m_percent(new QValueAxis)
 {
-    auto* chart = new QChart;
+    // The chart goes to the constructor: setChart() would release (not delete) QChartView's default chart.
+    QChart* chart = this->chart();
     chart->setMargins(QMargins(2, 2, 2, 2));
     // The axis titles name both lines and their units; a legend would take the little height a dock has.
     chart->legend()->hide();
@@ -53,7 +54,6 @@ ClipBoundsChart::ClipBoundsChart(QWidget* parent)
     }
     m_outside->attachAxis(m_time);
     m_outside->attachAxis(m_percent);
-    setChart(chart);
     setRenderHint(QPainter::Antialiasing);
     setMinimumSize(320, 150);
     setToolTip(tr("Click or drag to seek"));

@@ -20,10 +20,12 @@ constexpr int kNameWidth = 110; // pixels of a bone name label before it is elid
 } // namespace
 
 ReductionChart::ReductionChart(QWidget* parent)
-    : QChartView(parent), m_series(new QHorizontalBarSeries), m_before(new QBarSet(tr("keys before"))),
+    : QChartView(new QChart, parent), m_series(new QHorizontalBarSeries), m_before(new QBarSet(tr("keys before"))),
       m_after(new QBarSet(tr("keys after"))), m_names(new QBarCategoryAxis), m_keys(new QValueAxis)
 {
-    auto* chart = new QChart;
+    // The chart goes to the constructor: setChart() would release (not delete) QChartView's default chart,
+    // which LeakSanitizer reported with its titles and text documents.
+    QChart* chart = this->chart();
     chart->setMargins(QMargins(2, 2, 2, 2));
     chart->legend()->setAlignment(Qt::AlignTop);
     m_before->setColor(QColor(0xb0, 0xb0, 0xb0));
@@ -44,7 +46,6 @@ ReductionChart::ReductionChart(QWidget* parent)
     chart->addAxis(m_keys, Qt::AlignBottom);
     m_series->attachAxis(m_names);
     m_series->attachAxis(m_keys);
-    setChart(chart);
     setRenderHint(QPainter::Antialiasing);
     setMinimumSize(340, 200);
     connect(m_series, &QHorizontalBarSeries::hovered, this, &ReductionChart::showHovered);
