@@ -17,6 +17,10 @@ constexpr std::size_t kBlockFrames = 16;           // frames per deterministic b
 constexpr float kShellStart = 0.75f;               // points beyond this fraction of a frame's radius are shell
 constexpr std::size_t kShellPointBudget = 4000000; // shell points kept over all frames, per target
 constexpr std::size_t kMaxShellPerFrame = 2048;
+// Frames of more points than kExactHistogramPoints take their threshold from a sample aimed at half the
+// budget: they keep about 512 points with this cap, and a store twice the size would be mostly untouched
+// address space that huge pages clear anyway (15 MB on 600 frames of Xbot, 8-10 ms of its run).
+constexpr std::size_t kMaxShellPerSampledFrame = 1024;
 constexpr std::size_t kMinShellPerFrame = 16;
 // Float squared distances from a float centre carry a relative error below 4 * 2^-24; widening rho by a
 // millionth keeps "every unstored point is within rho" true in exact arithmetic.
@@ -187,9 +191,12 @@ ClipBounds computeClipBounds(const CharacterEvaluation& evaluation, const FrameE
     FrameEvaluator probe(evaluation, frameOptions);
     const PosedFrame layout = probe.makeFrame();
     const bool separateCharacter = layout.characterPositions().size() != layout.selectedPositions().size();
+    const bool sampledFrames = layout.selectedPositions().size() / 3 > kExactHistogramPoints &&
+                               layout.characterPositions().size() / 3 > kExactHistogramPoints;
     const std::size_t shell = options.shellPointsPerFrame > 0
                                   ? std::size_t(options.shellPointsPerFrame)
-                                  : std::clamp(kShellPointBudget / frames, kMinShellPerFrame, kMaxShellPerFrame);
+                                  : std::clamp(kShellPointBudget / frames, kMinShellPerFrame,
+                                               sampledFrames ? kMaxShellPerSampledFrame : kMaxShellPerFrame);
     ShellStore selected, character;
     selected.resize(frames, shell);
     if (separateCharacter)
