@@ -155,6 +155,16 @@ void MinimalSphereContext::reset()
     m_supportCount = 0;
 }
 
+void MinimalSphereContext::seed(std::span<const std::uint32_t> indices, std::size_t pointCount)
+{
+    m_supportCount = 0;
+    for (std::uint32_t index : indices)
+        if (index < pointCount && m_supportCount < 4)
+            m_support[m_supportCount++] = index;
+    m_lastPointCount = pointCount;
+    m_warm = m_supportCount > 0;
+}
+
 Sphere computeMinimalSphere(std::span<const float> xyz, const Aabb& box, MinimalSphereContext& context)
 {
     assert(xyz.size() % 3 == 0);

@@ -53,6 +53,12 @@ class MinimalSphereContext {
 public:
     // Forgets the warm start (the next call starts cold).
     void reset();
+    // Replaces the warm start by fixed point indices (up to 4 are kept; indices not below pointCount are
+    // dropped): the next call on a set of pointCount points starts its working set there. A start that
+    // depends on nothing but the seed keeps the result a function of the point set alone, as reset() does,
+    // at a fraction of a cold start's cost when the seed's points are near the sphere's boundary (the
+    // support points of another pose of the same mesh: a character's extremities stay its extremities).
+    void seed(std::span<const std::uint32_t> indices, std::size_t pointCount);
 
     // Indices (into the last point set) of the support points of the last sphere: 0 to 4 points on its
     // boundary whose convex hull contains its centre; the sphere is the minimal one of these points.

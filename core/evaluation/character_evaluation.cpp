@@ -67,6 +67,7 @@ CharacterEvaluation::CharacterEvaluation(const Character& character)
     }
     MinimalSphereContext cold;
     m_bindPose.sphere = computeMinimalSphere(placed, m_bindPose.box, cold);
+    m_bindSupport.assign(cold.supportIndices().begin(), cold.supportIndices().end());
 }
 
 std::size_t CharacterEvaluation::skinnedVertexCount() const

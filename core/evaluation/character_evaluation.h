@@ -61,6 +61,9 @@ public:
     // 0.01 that the joints do not carry, so this box is 100x too small there: that is the real error such
     // an engine makes, and what the bind-pose comparison reports.
     const BoundsPair& bindPose() const { return m_bindPose; }
+    // The support points of the bind-pose sphere: indices into the skinned meshes' vertices, concatenated
+    // in skinnedMeshes() order (what frame evaluators start their spheres from, FrameEvaluator).
+    const std::vector<std::uint32_t>& bindPoseSupport() const { return m_bindSupport; }
 
     // Per node: 1 when it is a joint of some skin.
     const std::vector<std::uint8_t>& isJoint() const { return m_isJoint; }
@@ -73,6 +76,7 @@ private:
     std::vector<std::uint8_t> m_isJoint;
     std::size_t m_maxJoints = 0;
     BoundsPair m_bindPose;
+    std::vector<std::uint32_t> m_bindSupport;
 };
 
 } // namespace rigscope

@@ -40,20 +40,38 @@ template <typename T> struct UninitialisedAllocator : std::allocator<T> {
 };
 using PointBuffer = std::vector<float, UninitialisedAllocator<float>>;
 
-// The shells of one point set (the selected meshes, or the whole character) over every frame.
+// The shells of one point set (the selected meshes, or the whole character) over every frame, packed
+// densely into one buffer: at each block a worker continues in its current chunk while a block's largest
+// shells still fit, else it takes the next chunk (one block's worth), so the buffer never overflows and
+// memory is touched only where shells are written. Fixed slots of the largest shell per frame were mostly
+// unwritten, and the heap's huge pages (app/common/large_page_allocation.cpp) cleared the gaps all the
+// same. The buffer is allocated by the calling thread: the main heap gets huge pages, a worker's arena
+// grows a page at a time and mostly does not (packing the shells in per-worker chunks cost more than it
+// saved).
+struct ShellCursor {
+    float* at = nullptr;
+    float* end = nullptr;
+};
+
 struct ShellStore {
-    std::size_t perFrame = 0;
-    PointBuffer points;               // frame f's shell at [3 * perFrame * f, ...) until compactShells()
+    std::size_t perFrame = 0;         // shell points kept at most per frame
+    std::size_t chunkFloats = 0;      // one block's largest shells
+    PointBuffer storage;              // a chunk per block at most
+    std::atomic<std::size_t> used{0}; // floats of `storage` handed out in chunks
+    std::vector<const float*> points; // per frame: its shell (in storage, or in `redone`)
     std::vector<std::uint32_t> count; // per frame
     std::vector<double> rho;          // per frame: every point not in the shell is within rho of the centre
     std::vector<glm::vec3> center;    // per frame: the frame's own sphere centre
     PointBuffer support;              // per frame: the support points of its own sphere (up to 4, 12 floats)
     std::vector<std::uint8_t> supportCount;
+    std::vector<std::unique_ptr<float[]>> redone; // shells taken anew for frames skinned again
 
-    void resize(std::size_t frames, std::size_t shell)
+    void resize(std::size_t frames, std::size_t blocks, std::size_t shell)
     {
         perFrame = shell;
-        points.resize(3 * shell * frames); // not zeroed: only the first count[f] points of a frame are read
+        chunkFloats = 3 * shell * kBlockFrames;
+        storage.resize(chunkFloats * blocks); // not zeroed: only what the shells write is ever read
+        points.assign(frames, nullptr);
         count.assign(frames, 0);
         rho.assign(frames, 0.0);
         center.assign(frames, glm::vec3(0.0f));
@@ -61,10 +79,16 @@ struct ShellStore {
         supportCount.assign(frames, 0);
     }
 
-    std::span<const float> shell(std::size_t f) const
+    // Called by a worker at the start of each block.
+    void beginBlock(ShellCursor& cursor)
     {
-        return {points.data() + 3 * perFrame * f, 3 * std::size_t(count[f])};
+        if (std::size_t(cursor.end - cursor.at) >= chunkFloats)
+            return;
+        cursor.at = storage.data() + used.fetch_add(chunkFloats, std::memory_order_relaxed);
+        cursor.end = cursor.at + chunkFloats;
     }
+
+    std::span<const float> shell(std::size_t f) const { return {points[f], 3 * std::size_t(count[f])}; }
 };
 
 void recordSupport(std::span<const float> xyz, std::span<const std::uint32_t> support, std::size_t f, ShellStore& store)
@@ -81,23 +105,24 @@ using Scratch = std::vector<std::uint32_t>; // kShellBins + 1 histogram bins
 constexpr std::size_t kExactHistogramPoints = 16384;
 constexpr std::size_t kSampleStride = 16;
 
-// Writes to `out` the points of `xyz` farthest from `sphere`'s centre (at most store.perFrame) as frame f's
-// shell, and records its size, rho and centre in `store`.
+// Writes to `out` (room for store.perFrame points) the points of `xyz` farthest from `sphere`'s centre as
+// frame f's shell, and records where it is, its size, rho and centre in `store`. Returns the floats written.
 // A histogram of the squared distances (bins linear in d^2 between kShellStart^2 r^2 and r^2) picks the
 // lowest threshold expected to keep the shell within its budget, then one vectorised pass copies the points
 // beyond it. On large frames the histogram is a 1/16 sample, so the threshold aims at half the budget.
 // Neither the sampling nor rounding at a bin edge can make the result wrong: whatever the threshold, every
 // point not stored is within it (rho), which is all the certificate needs; a shell that overflows
 // certifies nothing, and its frame is skinned again at certification.
-void collectShell(std::span<const float> xyz, const Sphere& sphere, std::size_t f, ShellStore& store, float* out,
-                  Scratch& bins)
+std::size_t collectShell(std::span<const float> xyz, const Sphere& sphere, std::size_t f, ShellStore& store,
+                         float* out, Scratch& bins)
 {
+    store.points[f] = out;
     if (sphere.isEmpty()) {
         // No points: nothing to certify (rho = -infinity passes any test).
         store.count[f] = 0;
         store.rho[f] = -std::numeric_limits<double>::infinity();
         store.center[f] = sphere.center;
-        return;
+        return 0;
     }
     const float c[3] = {sphere.center.x, sphere.center.y, sphere.center.z};
     const float r2 = sphere.radius * sphere.radius;
@@ -130,6 +155,7 @@ void collectShell(std::span<const float> xyz, const Sphere& sphere, std::size_t 
     store.rho[f] =
         overflow ? std::numeric_limits<double>::infinity() : std::sqrt(double(threshold)) * (1.0 + kDistanceSlack);
     store.center[f] = sphere.center;
+    return 3 * std::size_t(store.count[f]);
 }
 
 bool certified(const ShellStore& store, std::size_t f, const Sphere& clip)
@@ -197,12 +223,15 @@ ClipBounds computeClipBounds(const CharacterEvaluation& evaluation, const FrameE
                                   ? std::size_t(options.shellPointsPerFrame)
                                   : std::clamp(kShellPointBudget / frames, kMinShellPerFrame,
                                                sampledFrames ? kMaxShellPerSampledFrame : kMaxShellPerFrame);
-    ShellStore selected, character;
-    selected.resize(frames, shell);
-    if (separateCharacter)
-        character.resize(frames, shell);
-
+    // A shell never holds more points than its set has (slots any larger would be address space that huge
+    // pages clear all the same: 30 MB on 600 frames of RobotExpressive's 1,108 vertices).
+    const auto shellOf = [&](std::span<const float> xyz) { return std::clamp<std::size_t>(xyz.size() / 3, 1, shell); };
     const std::size_t blocks = (frames + kBlockFrames - 1) / kBlockFrames;
+    ShellStore selected, character;
+    selected.resize(frames, blocks, shellOf(layout.selectedPositions()));
+    if (separateCharacter)
+        character.resize(frames, blocks, shellOf(layout.characterPositions()));
+
     const unsigned hardware = std::max(1u, std::thread::hardware_concurrency());
     const std::size_t threads =
         std::clamp<std::size_t>(options.threads > 0 ? std::size_t(options.threads) : hardware, 1, blocks);
@@ -212,8 +241,12 @@ ClipBounds computeClipBounds(const CharacterEvaluation& evaluation, const FrameE
         FrameEvaluator evaluator(evaluation, frameOptions);
         PosedFrame frame = evaluator.makeFrame();
         Scratch scratch(kShellBins + 1);
+        ShellCursor selectedCursor, characterCursor;
         for (std::size_t b; (b = nextBlock.fetch_add(1)) < blocks;) {
             evaluator.resetWarmStart();
+            selected.beginBlock(selectedCursor);
+            if (separateCharacter)
+                character.beginBlock(characterCursor);
             for (std::size_t f = b * kBlockFrames; f < std::min(frames, (b + 1) * kBlockFrames); ++f) {
                 if (options.stop.stop_requested())
                     return;
@@ -221,12 +254,12 @@ ClipBounds computeClipBounds(const CharacterEvaluation& evaluation, const FrameE
                 result.frames[f] = bounds;
                 if (!bounds.finite)
                     continue;
-                collectShell(frame.selectedPositions(), bounds.sphere, f, selected,
-                             selected.points.data() + 3 * selected.perFrame * f, scratch);
+                selectedCursor.at +=
+                    collectShell(frame.selectedPositions(), bounds.sphere, f, selected, selectedCursor.at, scratch);
                 recordSupport(frame.selectedPositions(), evaluator.selectedSupport(), f, selected);
                 if (separateCharacter) {
-                    collectShell(frame.characterPositions(), bounds.character.sphere, f, character,
-                                 character.points.data() + 3 * character.perFrame * f, scratch);
+                    characterCursor.at += collectShell(frame.characterPositions(), bounds.character.sphere, f,
+                                                       character, characterCursor.at, scratch);
                     recordSupport(frame.characterPositions(), evaluator.characterSupport(), f, character);
                 }
             }
@@ -298,7 +331,8 @@ ClipBounds computeClipBounds(const CharacterEvaluation& evaluation, const FrameE
     const auto recertify = [&](std::span<const float> xyz, std::size_t f, ShellStore& store, Sphere& sphere,
                                PointBuffer& points) {
         const bool grew = appendOutside(xyz, sphere, points);
-        collectShell(xyz, sphere, f, store, store.points.data() + 3 * store.perFrame * f, scratch);
+        store.redone.emplace_back(new float[3 * store.perFrame]);
+        collectShell(xyz, sphere, f, store, store.redone.back().get(), scratch);
         if (grew)
             sphere = computeMinimalSphere(points);
         return grew;

@@ -75,6 +75,7 @@ FrameEvaluator::FrameEvaluator(const CharacterEvaluation& evaluation, FrameEvalu
 
     if (all) {
         m_bindPose = evaluation.bindPose();
+        m_seed = evaluation.bindPoseSupport();
     } else {
         // The selection's own bind pose: the stored shapes placed by their nodes' rest matrices.
         std::vector<glm::mat4> world(m_local.size());
@@ -88,7 +89,9 @@ FrameEvaluator::FrameEvaluator(const CharacterEvaluation& evaluation, FrameEvalu
         }
         MinimalSphereContext cold;
         m_bindPose.sphere = computeMinimalSphere(placed, m_bindPose.box, cold);
+        m_seed.assign(cold.supportIndices().begin(), cold.supportIndices().end());
     }
+    resetWarmStart();
 }
 
 std::size_t FrameEvaluator::selectedVertexCount() const
@@ -112,8 +115,9 @@ PosedFrame FrameEvaluator::makeFrame() const
 
 void FrameEvaluator::resetWarmStart()
 {
-    m_selectedSphere.reset();
-    m_characterSphere.reset();
+    // Selected vertices come first in the character's positions, so the seed's indices hold for both.
+    m_selectedSphere.seed(m_seed, m_selectedFloats / 3);
+    m_characterSphere.seed(m_seed, m_totalFloats / 3);
 }
 
 const FrameBounds& FrameEvaluator::evaluate(const Clip* clip, float time, PosedFrame& frame)

@@ -90,7 +90,9 @@ public:
     }
 
     // Forgets the spheres' warm start, so the next frame's result depends on that frame alone (clip bounds
-    // reset it at fixed frame blocks to give identical results for any thread count).
+    // reset it at fixed frame blocks to give identical results for any thread count). The spheres then start
+    // from the bind-pose sphere's support points, as a new evaluator does: on 600 frames of Xbot that costs
+    // a few scans of the vertices where a cold start (from the points touching the box) took 170 us.
     void resetWarmStart();
 
 private:
@@ -99,6 +101,7 @@ private:
     std::vector<int> m_selection;
     std::vector<int> m_order; // skinned meshes in buffer order: the selection first
     BoundsPair m_bindPose;
+    std::vector<std::uint32_t> m_seed; // the bind-pose sphere's support points (indices into the selection)
     std::vector<Transform> m_local;
     std::vector<JointMatrix4x3> m_joints;
     const Clip* m_cursorClip = nullptr;

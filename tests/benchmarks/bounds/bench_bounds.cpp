@@ -78,13 +78,34 @@ void sphereWarm(benchmark::State& state, Frames& f)
 void sphereCold(benchmark::State& state, Frames& f)
 {
     std::size_t i = 0;
+    double scans = 0.0;
     for (auto _ : state) {
         MinimalSphereContext context;
         const Sphere s = computeMinimalSphere(f.positions[i], f.boxes[i], context);
         benchmark::DoNotOptimize(s);
+        scans += context.lastScans();
         i = (i + 1) % f.positions.size();
     }
     reportVertices(state, f);
+    state.counters["scans/frame"] = scans / double(state.iterations());
+}
+
+// Started from the bind-pose sphere's support points, as a frame evaluator's first frame (and each block
+// of the clip bounds) is.
+void sphereSeeded(benchmark::State& state, Frames& f)
+{
+    MinimalSphereContext context;
+    std::size_t i = 0;
+    double scans = 0.0;
+    for (auto _ : state) {
+        context.seed(f.evaluation->bindPoseSupport(), f.positions[i].size() / 3);
+        const Sphere s = computeMinimalSphere(f.positions[i], f.boxes[i], context);
+        benchmark::DoNotOptimize(s);
+        scans += context.lastScans();
+        i = (i + 1) % f.positions.size();
+    }
+    reportVertices(state, f);
+    state.counters["scans/frame"] = scans / double(state.iterations());
 }
 
 template <int Kind> void approximation(benchmark::State& state, Frames& f)
@@ -190,6 +211,7 @@ void registerAll(const std::string& label, std::unique_ptr<Frames> owned)
     add("BM_PoseAndSkinFrame", skinFrame);
     add("BM_ExactSphereWarm", sphereWarm);
     add("BM_ExactSphereCold", sphereCold);
+    add("BM_ExactSphereSeeded", sphereSeeded);
     add("BM_BoxCenterSphere", approximation<0>);
     add("BM_BoxHalfDiagonalSphere", approximation<1>);
     add("BM_IncrementalGrowSphere", approximation<2>);

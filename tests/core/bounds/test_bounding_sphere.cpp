@@ -276,6 +276,45 @@ private Q_SLOTS:
         QVERIFY(context.supportIndices().empty());
     }
 
+    // A seeded start gives the exact sphere whatever the seed: good indices (another pose's support),
+    // poor ones (interior points), indices past the set (dropped) and none (a cold start); the same seed
+    // gives the same bits every time, and good indices settle in one scan.
+    void seededStart()
+    {
+        std::mt19937 random(5);
+        std::uniform_real_distribution<double> u(-1.0, 1.0);
+        Points p;
+        for (int i = 0; i < 8000; ++i)
+            add(p, u(random), 1.5 * u(random), 0.5 * u(random));
+        const std::uint32_t n = std::uint32_t(p.size() / 3);
+        const Aabb box = computeAabb(p);
+        MinimalSphereContext cold;
+        const Sphere reference = computeMinimalSphere(p, box, cold);
+        const std::vector<std::uint32_t> support(cold.supportIndices().begin(), cold.supportIndices().end());
+        const std::vector<std::vector<std::uint32_t>> seeds = {
+            support, {0, 1, 2}, {n, n + 7, 1}, {}, {0, 1, 2, 3, 4, 5, 6}};
+        for (const std::vector<std::uint32_t>& seed : seeds) {
+            MinimalSphereContext context;
+            context.seed(seed, n);
+            const Sphere a = computeMinimalSphere(p, box, context);
+            verifyExact(p, a, context);
+            QVERIFY(std::abs(a.radius - reference.radius) <= 1e-5f * reference.radius);
+            context.seed(seed, n);
+            const Sphere b = computeMinimalSphere(p, box, context);
+            QCOMPARE(b.radius, a.radius);
+            QCOMPARE(b.center, a.center);
+        }
+        MinimalSphereContext fromSupport;
+        fromSupport.seed(support, n);
+        computeMinimalSphere(p, box, fromSupport);
+        QCOMPARE(fromSupport.lastScans(), 1);
+        // A seed for a set of another size is not used on this one.
+        MinimalSphereContext otherSize;
+        otherSize.seed(support, n + 1);
+        QVERIFY(computeMinimalSphere(p, box, otherSize).radius > 0.0f);
+        verifyExact(p, computeMinimalSphere(p, box, otherSize), otherSize);
+    }
+
     void deterministic()
     {
         std::mt19937 random(11);
