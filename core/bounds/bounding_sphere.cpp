@@ -153,6 +153,7 @@ void MinimalSphereContext::reset()
 {
     m_warm = false;
     m_supportCount = 0;
+    m_maximaValid = false;
 }
 
 void MinimalSphereContext::seed(std::span<const std::uint32_t> indices, std::size_t pointCount)
@@ -163,6 +164,7 @@ void MinimalSphereContext::seed(std::span<const std::uint32_t> indices, std::siz
             m_support[m_supportCount++] = index;
     m_lastPointCount = pointCount;
     m_warm = m_supportCount > 0;
+    m_maximaValid = false;
 }
 
 Sphere computeMinimalSphere(std::span<const float> xyz, const Aabb& box, MinimalSphereContext& context)
@@ -171,6 +173,7 @@ Sphere computeMinimalSphere(std::span<const float> xyz, const Aabb& box, Minimal
     const std::size_t n = xyz.size() / 3;
     context.m_lastScans = 0;
     context.m_lastFallback = false;
+    context.m_maximaValid = false;
     if (n == 0) {
         context.m_supportCount = 0;
         context.m_warm = false;
@@ -227,6 +230,7 @@ Sphere computeMinimalSphere(std::span<const float> xyz, const Aabb& box, Minimal
 
     SupportBall ball;
     MoveToFront<MinimalSphereContext::Entry> mtf{working, ball, kRecursionTolerance * scale2};
+    context.m_blockMax.resize(detail::scanBlocks(n));
     double farthest2 = 0.0;
     std::uint32_t far = 0;
     // Solves the ball of the working set, then finds the point farthest outside it. Only points that may lie
@@ -238,7 +242,8 @@ Sphere computeMinimalSphere(std::span<const float> xyz, const Aabb& box, Minimal
         const detail::ScanCenter center = detail::makeScanCenter(
             origin[0] + ball.center()[0], origin[1] + ball.center()[1], origin[2] + ball.center()[2]);
         far = 0;
-        farthest2 = detail::farthestAbove(xyz, center, detail::insideThreshold(ball.radius2(), center), far);
+        farthest2 = detail::farthestAbove(xyz, center, detail::insideThreshold(ball.radius2(), center), far,
+                                          context.m_blockMax.data());
         ++context.m_lastScans;
     };
     bool converged = false;
@@ -275,6 +280,8 @@ Sphere computeMinimalSphere(std::span<const float> xyz, const Aabb& box, Minimal
     context.m_supportCount = mtf.supportCount;
     context.m_lastPointCount = n;
     context.m_warm = true;
+    // The last scan was from the final ball's centre, which finish() rounds to float as the scan did.
+    context.m_maximaValid = true;
     return finish(origin, ball.center(), ball.radius2(), farthest2);
 }
 

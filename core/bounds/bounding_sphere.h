@@ -67,6 +67,14 @@ public:
     int lastScans() const { return m_lastScans; }
     // True when the last call needed the whole-set move-to-front fallback.
     bool lastUsedFallback() const { return m_lastFallback; }
+    // The last call's final scan: the largest float squared distance from the returned sphere's centre in
+    // each block of detail::kScanBlock consecutive points (empty when that call made no scan). A later pass
+    // over the same points from that centre can skip the blocks that cannot matter to it (the clip
+    // bounds' shells: on Xbot most of a frame's blocks lie well inside its sphere).
+    std::span<const float> lastBlockMaxima() const
+    {
+        return m_maximaValid ? std::span<const float>(m_blockMax) : std::span<const float>{};
+    }
 
 private:
     friend Sphere computeMinimalSphere(std::span<const float>, const Aabb&, MinimalSphereContext&);
@@ -76,6 +84,8 @@ private:
     };
     std::vector<Entry> m_working;
     std::vector<std::uint32_t> m_order; // fallback shuffle
+    std::vector<float> m_blockMax;      // per block of the last scan
+    bool m_maximaValid = false;
     std::uint32_t m_support[4] = {0, 0, 0, 0};
     std::size_t m_supportCount = 0;
     std::size_t m_lastPointCount = 0;

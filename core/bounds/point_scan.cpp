@@ -13,7 +13,8 @@ namespace rigscope::detail {
 
 namespace {
 
-constexpr std::size_t kBlock = 64; // points per block (a multiple of 8)
+constexpr std::size_t kBlock = kScanBlock; // points per block (a multiple of 8)
+static_assert(kBlock % 8 == 0);
 // Relative slack for float rounding of a squared distance: three products, two sums and the subtraction
 // cost a few 2^-24; 1e-5 is far above that and still skips all but a thin shell of points.
 constexpr double kSlack = 1e-5;
@@ -195,12 +196,15 @@ float farthestThreshold(float maxFloat2, const ScanCenter& center)
     return t;
 }
 
-double farthestAbove(std::span<const float> xyz, const ScanCenter& center, float threshold, std::uint32_t& index)
+double farthestAbove(std::span<const float> xyz, const ScanCenter& center, float threshold, std::uint32_t& index,
+                     float* maxima)
 {
     const std::size_t n = xyz.size() / 3;
     const float* p = xyz.data();
     double best = -1.0;
     forEachBlockMax(xyz, center, [&](std::size_t b, float blockMax) {
+        if (maxima)
+            maxima[b] = blockMax;
         if (blockMax <= threshold)
             return;
         const std::size_t end = std::min(n, (b + 1) * kBlock);
@@ -236,27 +240,57 @@ std::size_t countOutside(std::span<const float> xyz, const float* lo, const floa
     return outside;
 }
 
-std::size_t collectBeyond(std::span<const float> xyz, const float* cf, float threshold, float* out,
-                          std::size_t capacity)
+namespace {
+
+// collectBeyond over points [begin, end), appending at out[3 * stored]; returns the new count, or
+// capacity + 1 on overflow.
+std::size_t collectRange(const float* p, std::size_t begin, std::size_t end, const float* cf, float threshold,
+                         float* out, std::size_t stored, std::size_t capacity)
 {
-    const std::size_t n = xyz.size() / 3;
-    const float* p = xyz.data();
-    std::size_t stored = 0, i = 0;
+    std::size_t i = begin;
 #if RIGSCOPE_SCAN_X86
     if (hasAvx2()) {
-        stored = collectBeyondAvx2(p, n / 8, cf, threshold, out, capacity);
-        if (stored > capacity)
-            return stored;
-        i = n / 8 * 8;
+        const std::size_t groups = (end - begin) / 8;
+        const std::size_t got = collectBeyondAvx2(p + 3 * begin, groups, cf, threshold, out + 3 * stored, capacity - stored);
+        if (got > capacity - stored)
+            return capacity + 1;
+        stored += got;
+        i = begin + 8 * groups;
     }
 #endif
-    for (; i < n; ++i) {
+    for (; i < end; ++i) {
         const float dx = p[3 * i] - cf[0], dy = p[3 * i + 1] - cf[1], dz = p[3 * i + 2] - cf[2];
         if (dx * dx + dy * dy + dz * dz > threshold) {
             if (stored == capacity)
                 return capacity + 1;
             std::copy_n(p + 3 * i, 3, out + 3 * stored++);
         }
+    }
+    return stored;
+}
+
+} // namespace
+
+std::size_t collectBeyond(std::span<const float> xyz, const float* cf, float threshold, float* out,
+                          std::size_t capacity, std::span<const float> maxima)
+{
+    const std::size_t n = xyz.size() / 3;
+    if (maxima.size() != scanBlocks(n))
+        return collectRange(xyz.data(), 0, n, cf, threshold, out, 0, capacity);
+    // Runs of consecutive blocks that may hold points beyond the threshold, each in one call.
+    std::size_t stored = 0;
+    for (std::size_t b = 0; b < maxima.size();) {
+        if (blockBelow(maxima[b], threshold)) {
+            ++b;
+            continue;
+        }
+        std::size_t e = b + 1;
+        while (e < maxima.size() && !blockBelow(maxima[e], threshold))
+            ++e;
+        stored = collectRange(xyz.data(), b * kBlock, std::min(n, e * kBlock), cf, threshold, out, stored, capacity);
+        if (stored > capacity)
+            return stored;
+        b = e;
     }
     return stored;
 }

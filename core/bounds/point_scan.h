@@ -11,6 +11,15 @@
 
 namespace rigscope::detail {
 
+// Points per block of the scans (block maxima are kept per block of this many consecutive points).
+constexpr std::size_t kScanBlock = 64;
+
+// How many blocks a set of `points` points has.
+constexpr std::size_t scanBlocks(std::size_t points)
+{
+    return (points + kScanBlock - 1) / kScanBlock;
+}
+
 struct ScanCenter {
     double c[3];   // the centre, absolute coordinates
     float cf[3];   // the centre rounded to float (what the float pass measures from)
@@ -31,16 +40,29 @@ float farthestThreshold(float maxFloat2, const ScanCenter& center);
 
 // Among the points whose block's float maximum exceeds `threshold`, the one farthest from c, measured in
 // double: returns its squared distance and sets `index`; -1 when every block is at or below the threshold.
-double farthestAbove(std::span<const float> xyz, const ScanCenter& center, float threshold, std::uint32_t& index);
+// When `maxima` is given (scanBlocks(points) floats) it receives every block's float maximum.
+double farthestAbove(std::span<const float> xyz, const ScanCenter& center, float threshold, std::uint32_t& index,
+                     float* maxima = nullptr);
+
+// True when no point of a block whose float maximum from cf (as farthestAbove measures it) is `blockMax`
+// can have a float squared distance from cf above `threshold` (however the vector and scalar passes
+// round): such a block can be skipped by a pass that looks for points beyond the threshold.
+inline bool blockBelow(float blockMax, float threshold)
+{
+    // The passes differ by a few float roundings of the same sum (2^-22 relative at most); 1e-5 is far above.
+    return blockMax < threshold * (1.0f - 1e-5f);
+}
 
 // Points with a coordinate below lo[k] or above hi[k] (an empty box, lo > hi, has every point outside).
 std::size_t countOutside(std::span<const float> xyz, const float* lo, const float* hi);
 
 // Copies to `out` (up to `capacity` points, xyz each) the points whose float squared distance from cf
 // exceeds `threshold`, in input order. Returns how many it copied, or capacity + 1 when more points lie
-// beyond the threshold than fit (then `out` holds the first `capacity` of them).
+// beyond the threshold than fit (then `out` holds the first `capacity` of them). With `maxima` (the block
+// maxima farthestAbove measured from the same cf, scanBlocks(points) of them) the blocks that blockBelow()
+// the threshold are not read.
 std::size_t collectBeyond(std::span<const float> xyz, const float* cf, float threshold, float* out,
-                          std::size_t capacity);
+                          std::size_t capacity, std::span<const float> maxima = {});
 
 // The exactly farthest point from c (squared distance, -1 for no points).
 double farthestPoint(std::span<const float> xyz, const ScanCenter& center, std::uint32_t& index);

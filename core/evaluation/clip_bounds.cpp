@@ -7,6 +7,7 @@
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <thread>
 
 namespace rigscope {
@@ -113,8 +114,11 @@ constexpr std::size_t kSampleStride = 16;
 // Neither the sampling nor rounding at a bin edge can make the result wrong: whatever the threshold, every
 // point not stored is within it (rho), which is all the certificate needs; a shell that overflows
 // certifies nothing, and its frame is skinned again at certification.
-std::size_t collectShell(std::span<const float> xyz, const Sphere& sphere, std::size_t f, ShellStore& store,
-                         float* out, Scratch& bins)
+// `maxima`: the block maxima of the scan that gave `sphere` (MinimalSphereContext::lastBlockMaxima), or
+// empty; the blocks they put wholly inside the histogram's range are not read, and neither are the blocks
+// wholly inside the threshold (the same points and bins either way).
+std::size_t collectShell(std::span<const float> xyz, const Sphere& sphere, std::span<const float> maxima,
+                         std::size_t f, ShellStore& store, float* out, Scratch& bins)
 {
     store.points[f] = out;
     if (sphere.isEmpty()) {
@@ -132,15 +136,28 @@ std::size_t collectShell(std::span<const float> xyz, const Sphere& sphere, std::
     const std::size_t n = xyz.size() / 3;
     const bool sampled = n > kExactHistogramPoints;
     const std::size_t groupStep = sampled ? 8 * kSampleStride : 1, groupSize = sampled ? 8 : 1;
+    if (maxima.size() != detail::scanBlocks(n))
+        maxima = {};
     std::uint32_t* counts = bins.data();
     std::fill(counts, counts + kShellBins + 1, 0u);
-    for (std::size_t first = 0; first < n; first += groupStep) {
-        for (std::size_t i = first; i < std::min(n, first + groupSize); ++i) {
+    const auto count = [&](std::size_t begin, std::size_t end) {
+        for (std::size_t i = begin; i < end; ++i) {
             const float dx = xyz[3 * i] - c[0], dy = xyz[3 * i + 1] - c[1], dz = xyz[3 * i + 2] - c[2];
             const float d2 = dx * dx + dy * dy + dz * dz;
             if (d2 > low)
                 ++counts[std::min<std::size_t>(kShellBins, std::size_t((d2 - low) * perBin))];
         }
+    };
+    for (std::size_t b = 0; b * detail::kScanBlock < n; ++b) {
+        if (!maxima.empty() && detail::blockBelow(maxima[b], low))
+            continue;
+        const std::size_t begin = b * detail::kScanBlock, end = std::min(n, begin + detail::kScanBlock);
+        if (!sampled) {
+            count(begin, end);
+            continue;
+        }
+        for (std::size_t first = (begin + groupStep - 1) / groupStep * groupStep; first < end; first += groupStep)
+            count(first, std::min(end, first + groupSize));
     }
     // From the outermost bin inwards, as far as the (sampled) budget allows.
     const std::size_t budget = sampled ? store.perFrame / (2 * kSampleStride) : store.perFrame;
@@ -149,7 +166,7 @@ std::size_t collectShell(std::span<const float> xyz, const Sphere& sphere, std::
         kept += counts[--bin];
     // Never above r^2: with the outer bins over budget, the shell is the points outside the sphere itself.
     const float threshold = std::min(low + float(bin) * binWidth, r2);
-    const std::size_t stored = detail::collectBeyond(xyz, c, threshold, out, store.perFrame);
+    const std::size_t stored = detail::collectBeyond(xyz, c, threshold, out, store.perFrame, maxima);
     const bool overflow = stored > store.perFrame;
     store.count[f] = std::uint32_t(std::min(stored, store.perFrame));
     store.rho[f] =
@@ -215,22 +232,21 @@ ClipBounds computeClipBounds(const CharacterEvaluation& evaluation, const FrameE
         return result;
 
     FrameEvaluator probe(evaluation, frameOptions);
-    const PosedFrame layout = probe.makeFrame();
-    const bool separateCharacter = layout.characterPositions().size() != layout.selectedPositions().size();
-    const bool sampledFrames = layout.selectedPositions().size() / 3 > kExactHistogramPoints &&
-                               layout.characterPositions().size() / 3 > kExactHistogramPoints;
+    const std::size_t selectedCount = probe.selectedVertexCount(), characterCount = probe.characterVertexCount();
+    const bool separateCharacter = characterCount != selectedCount;
+    const bool sampledFrames = selectedCount > kExactHistogramPoints && characterCount > kExactHistogramPoints;
     const std::size_t shell = options.shellPointsPerFrame > 0
                                   ? std::size_t(options.shellPointsPerFrame)
                                   : std::clamp(kShellPointBudget / frames, kMinShellPerFrame,
                                                sampledFrames ? kMaxShellPerSampledFrame : kMaxShellPerFrame);
     // A shell never holds more points than its set has (slots any larger would be address space that huge
     // pages clear all the same: 30 MB on 600 frames of RobotExpressive's 1,108 vertices).
-    const auto shellOf = [&](std::span<const float> xyz) { return std::clamp<std::size_t>(xyz.size() / 3, 1, shell); };
+    const auto shellOf = [&](std::size_t points) { return std::clamp<std::size_t>(points, 1, shell); };
     const std::size_t blocks = (frames + kBlockFrames - 1) / kBlockFrames;
     ShellStore selected, character;
-    selected.resize(frames, blocks, shellOf(layout.selectedPositions()));
+    selected.resize(frames, blocks, shellOf(selectedCount));
     if (separateCharacter)
-        character.resize(frames, blocks, shellOf(layout.characterPositions()));
+        character.resize(frames, blocks, shellOf(characterCount));
 
     const unsigned hardware = std::max(1u, std::thread::hardware_concurrency());
     const std::size_t threads =
@@ -254,12 +270,14 @@ ClipBounds computeClipBounds(const CharacterEvaluation& evaluation, const FrameE
                 result.frames[f] = bounds;
                 if (!bounds.finite)
                     continue;
-                selectedCursor.at +=
-                    collectShell(frame.selectedPositions(), bounds.sphere, f, selected, selectedCursor.at, scratch);
+                selectedCursor.at += collectShell(frame.selectedPositions(), bounds.sphere,
+                                                  evaluator.selectedBlockMaxima(), f, selected, selectedCursor.at,
+                                                  scratch);
                 recordSupport(frame.selectedPositions(), evaluator.selectedSupport(), f, selected);
                 if (separateCharacter) {
-                    characterCursor.at += collectShell(frame.characterPositions(), bounds.character.sphere, f,
-                                                       character, characterCursor.at, scratch);
+                    characterCursor.at += collectShell(frame.characterPositions(), bounds.character.sphere,
+                                                       evaluator.characterBlockMaxima(), f, character,
+                                                       characterCursor.at, scratch);
                     recordSupport(frame.characterPositions(), evaluator.characterSupport(), f, character);
                 }
             }
@@ -302,7 +320,7 @@ ClipBounds computeClipBounds(const CharacterEvaluation& evaluation, const FrameE
     if (separateCharacter)
         result.character.sphere = computeMinimalSphere(characterPoints);
 
-    PosedFrame frame = probe.makeFrame();
+    std::optional<PosedFrame> frame; // made at the first frame skinned again (most clips need none)
     Scratch scratch(kShellBins + 1);
     PointBuffer candidates;
     const auto ownSphere = [&](bool ofCharacter, std::size_t f) -> const Sphere& {
@@ -332,7 +350,7 @@ ClipBounds computeClipBounds(const CharacterEvaluation& evaluation, const FrameE
                                PointBuffer& points) {
         const bool grew = appendOutside(xyz, sphere, points);
         store.redone.emplace_back(new float[3 * store.perFrame]);
-        collectShell(xyz, sphere, f, store, store.redone.back().get(), scratch);
+        collectShell(xyz, sphere, {}, f, store, store.redone.back().get(), scratch);
         if (grew)
             sphere = computeMinimalSphere(points);
         return grew;
@@ -355,13 +373,15 @@ ClipBounds computeClipBounds(const CharacterEvaluation& evaluation, const FrameE
                 result.cancelled = true;
                 return result;
             }
-            probe.evaluate(clip, times[f], frame);
+            if (!frame)
+                frame = probe.makeFrame();
+            probe.evaluate(clip, times[f], *frame);
             ++result.reskinnedFrames;
             if (selectedBad)
-                changed = recertify(frame.selectedPositions(), f, selected, result.sphere, selectedPoints) || changed;
+                changed = recertify(frame->selectedPositions(), f, selected, result.sphere, selectedPoints) || changed;
             if (characterBad)
                 changed =
-                    recertify(frame.characterPositions(), f, character, result.character.sphere, characterPoints) ||
+                    recertify(frame->characterPositions(), f, character, result.character.sphere, characterPoints) ||
                     changed;
         }
     }

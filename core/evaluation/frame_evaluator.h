@@ -67,6 +67,7 @@ public:
     const CharacterEvaluation& evaluation() const { return *m_evaluation; }
     const std::vector<int>& selection() const { return m_selection; }
     std::size_t selectedVertexCount() const;
+    std::size_t characterVertexCount() const { return m_totalFloats / 3; } // skinned and attached rigid
     // The bind-pose bounds of the selection (the evaluation's own when everything is selected).
     const BoundsPair& bindPose() const { return m_bindPose; }
 
@@ -87,6 +88,15 @@ public:
     {
         return m_totalFloats == m_selectedFloats ? m_selectedSphere.supportIndices()
                                                  : m_characterSphere.supportIndices();
+    }
+
+    // The block maxima of the last evaluate()'s spheres' final scans (MinimalSphereContext::lastBlockMaxima),
+    // measured from those spheres' centres; empty for a frame that was not finite.
+    std::span<const float> selectedBlockMaxima() const { return m_selectedSphere.lastBlockMaxima(); }
+    std::span<const float> characterBlockMaxima() const
+    {
+        return m_totalFloats == m_selectedFloats ? m_selectedSphere.lastBlockMaxima()
+                                                 : m_characterSphere.lastBlockMaxima();
     }
 
     // Forgets the spheres' warm start, so the next frame's result depends on that frame alone (clip bounds

@@ -2,6 +2,7 @@
 // and the engine approximations, on degenerate and random point sets.
 
 #include "core/bounds/bounding_sphere.h"
+#include "core/bounds/point_scan.h"
 #include "tests/core/bounds/sphere_checks.h"
 
 #include <QtTest>
@@ -306,8 +307,15 @@ private Q_SLOTS:
         }
         MinimalSphereContext fromSupport;
         fromSupport.seed(support, n);
-        computeMinimalSphere(p, box, fromSupport);
+        const Sphere seeded = computeMinimalSphere(p, box, fromSupport);
         QCOMPARE(fromSupport.lastScans(), 1);
+        // The final scan's block maxima are kept, measured from the returned centre: none exceeds the
+        // radius (in float, with its rounding); a new seed forgets them.
+        QCOMPARE(fromSupport.lastBlockMaxima().size(), detail::scanBlocks(n));
+        for (float m : fromSupport.lastBlockMaxima())
+            QVERIFY(m <= seeded.radius * seeded.radius * (1.0f + 1e-5f));
+        fromSupport.seed(support, n);
+        QVERIFY(fromSupport.lastBlockMaxima().empty());
         // A seed for a set of another size is not used on this one.
         MinimalSphereContext otherSize;
         otherSize.seed(support, n + 1);

@@ -1,10 +1,13 @@
 // collectBeyond, the shell pass of the clip bounds: the points beyond a threshold, in input order, with
-// the vector kernel's groups of eight and the scalar tail agreeing, and overflow reported as capacity + 1.
+// the vector kernel's groups of eight and the scalar tail agreeing, and overflow reported as capacity + 1;
+// the block maxima farthestAbove keeps, and collectBeyond skipping blocks by them without changing a bit.
 
 #include "core/bounds/point_scan.h"
 
 #include <QTest>
 
+#include <algorithm>
+#include <cmath>
 #include <random>
 #include <vector>
 
@@ -77,6 +80,48 @@ private Q_SLOTS:
         QCOMPARE(detail::collectBeyond(xyz, c, 0.8f, out.data(), beyondCount), beyondCount);
         QCOMPARE(detail::collectBeyond(xyz, c, 0.8f, out.data(), beyondCount - 1), beyondCount);
         QCOMPARE(detail::collectBeyond(xyz, c, 0.8f, out.data(), 0), std::size_t(1));
+    }
+
+    // The maxima are every block's largest float squared distance (a plain loop agrees), and collecting with
+    // them gives the same points in the same order, overflow included, for thresholds that skip no block,
+    // some or all; maxima of the wrong length are ignored.
+    void blockMaximaSkipNothingThatMatters()
+    {
+        // A cloud with a dense core and a few far points, so that most blocks lie well inside.
+        std::vector<float> xyz = randomPoints(5003, 13);
+        for (std::size_t i = 0; i < xyz.size(); ++i)
+            xyz[i] *= (i / 3) % 97 == 0 ? 3.0f : 0.5f;
+        const detail::ScanCenter center = detail::makeScanCenter(0.01, -0.02, 0.03);
+        const std::size_t n = xyz.size() / 3, blocks = detail::scanBlocks(n);
+        std::vector<float> maxima(blocks, -1.0f);
+        std::uint32_t index = 0;
+        detail::farthestAbove(xyz, center, 0.0f, index, maxima.data());
+        for (std::size_t b = 0; b < blocks; ++b) {
+            float expected = 0.0f;
+            for (std::size_t i = b * detail::kScanBlock; i < std::min(n, (b + 1) * detail::kScanBlock); ++i) {
+                const float dx = xyz[3 * i] - center.cf[0], dy = xyz[3 * i + 1] - center.cf[1],
+                            dz = xyz[3 * i + 2] - center.cf[2];
+                expected = std::max(expected, dx * dx + dy * dy + dz * dz);
+            }
+            QVERIFY(std::abs(maxima[b] - expected) <= 1e-6f * expected);
+        }
+        int skipping = 0;
+        for (float threshold : {-1.0f, 0.1f, 0.5f, 0.74f, 2.0f, 30.0f}) {
+            std::vector<float> plain(xyz.size()), skipped(xyz.size());
+            const std::size_t a = detail::collectBeyond(xyz, center.cf, threshold, plain.data(), n);
+            const std::size_t b = detail::collectBeyond(xyz, center.cf, threshold, skipped.data(), n, maxima);
+            QCOMPARE(b, a);
+            QVERIFY(std::equal(plain.begin(), plain.begin() + std::ptrdiff_t(3 * a), skipped.begin()));
+            if (a > 1) {
+                QCOMPARE(detail::collectBeyond(xyz, center.cf, threshold, skipped.data(), a - 1, maxima), a);
+                QCOMPARE(detail::collectBeyond(xyz, center.cf, threshold, skipped.data(), a, maxima), a);
+            }
+            skipping += int(std::count_if(maxima.begin(), maxima.end(),
+                                          [&](float m) { return detail::blockBelow(m, threshold); })) > 0;
+            const std::span<const float> shortMaxima(maxima.data(), blocks - 1);
+            QCOMPARE(detail::collectBeyond(xyz, center.cf, threshold, skipped.data(), n, shortMaxima), a);
+        }
+        QVERIFY(skipping >= 3); // the case is one where blocks really are skipped
     }
 };
 
