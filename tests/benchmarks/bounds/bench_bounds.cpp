@@ -1,8 +1,8 @@
-// Per-frame cost of the exact minimal sphere (warm-started frame after frame, and cold) against skinning
-// the same frame and against the engine approximations, and how much tighter the exact sphere is
-// (counters: mean and worst approximation radius / exact radius over the frames). Also one whole frame of
-// the frame evaluator on one core (pose, skin, box, sphere, fraction outside) and the clip bounds of 600
-// frames on 1 and 2 threads.
+// Per-frame cost of the exact minimal sphere (warm-started frame after frame, cold, and seeded from the
+// bind pose's support points) against skinning the same frame and against the engine approximations, and
+// how much tighter the exact sphere is (counters: mean and worst approximation radius / exact radius over
+// the frames). Also one whole frame of the frame evaluator on one core (pose, skin, box, sphere, fraction
+// outside) and the clip bounds of 600 frames on 1 and 2 threads.
 //   rigscope_bench_bounds --benchmark_min_time=1
 // Extra characters (e.g. the 446k-vertex one of tests/benchmarks/tools/make_big_character):
 //   RIGSCOPE_BENCH_FILES=big.glb:other.glb rigscope_bench_bounds
@@ -60,12 +60,16 @@ void reportVertices(benchmark::State& state, const Frames& f)
     state.counters["vertices"] = double(f.evaluator->selectedVertexCount());
 }
 
-void sphereWarm(benchmark::State& state, Frames& f)
+// The exact sphere of frame after frame, each started as `start` prepares the context: warm (from the
+// last frame's support points), cold (from the points touching the box) or seeded (from the bind-pose
+// sphere's support points, as a frame evaluator's first frame and each block of the clip bounds are).
+template <typename Start> void exactSphere(benchmark::State& state, Frames& f, Start start)
 {
     MinimalSphereContext context;
     std::size_t i = 0;
     double scans = 0.0;
     for (auto _ : state) {
+        start(context, f.positions[i].size() / 3);
         const Sphere s = computeMinimalSphere(f.positions[i], f.boxes[i], context);
         benchmark::DoNotOptimize(s);
         scans += context.lastScans();
@@ -73,39 +77,23 @@ void sphereWarm(benchmark::State& state, Frames& f)
     }
     reportVertices(state, f);
     state.counters["scans/frame"] = scans / double(state.iterations());
+}
+
+void sphereWarm(benchmark::State& state, Frames& f)
+{
+    exactSphere(state, f, [](MinimalSphereContext&, std::size_t) {});
 }
 
 void sphereCold(benchmark::State& state, Frames& f)
 {
-    std::size_t i = 0;
-    double scans = 0.0;
-    for (auto _ : state) {
-        MinimalSphereContext context;
-        const Sphere s = computeMinimalSphere(f.positions[i], f.boxes[i], context);
-        benchmark::DoNotOptimize(s);
-        scans += context.lastScans();
-        i = (i + 1) % f.positions.size();
-    }
-    reportVertices(state, f);
-    state.counters["scans/frame"] = scans / double(state.iterations());
+    exactSphere(state, f, [](MinimalSphereContext& context, std::size_t) { context.reset(); });
 }
 
-// Started from the bind-pose sphere's support points, as a frame evaluator's first frame (and each block
-// of the clip bounds) is.
 void sphereSeeded(benchmark::State& state, Frames& f)
 {
-    MinimalSphereContext context;
-    std::size_t i = 0;
-    double scans = 0.0;
-    for (auto _ : state) {
-        context.seed(f.evaluation->bindPoseSupport(), f.positions[i].size() / 3);
-        const Sphere s = computeMinimalSphere(f.positions[i], f.boxes[i], context);
-        benchmark::DoNotOptimize(s);
-        scans += context.lastScans();
-        i = (i + 1) % f.positions.size();
-    }
-    reportVertices(state, f);
-    state.counters["scans/frame"] = scans / double(state.iterations());
+    exactSphere(state, f, [&](MinimalSphereContext& context, std::size_t points) {
+        context.seed(f.evaluation->bindPoseSupport(), points);
+    });
 }
 
 template <int Kind> void approximation(benchmark::State& state, Frames& f)

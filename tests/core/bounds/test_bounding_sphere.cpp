@@ -21,6 +21,19 @@ void add(Points& p, double x, double y, double z)
     p.insert(p.end(), {float(x), float(y), float(z)});
 }
 
+// `count` points uniform in the box of half extents `half` around the origin.
+Points uniformBox(std::uint32_t seed, int count, glm::dvec3 half)
+{
+    std::mt19937 random(seed);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    Points p;
+    for (int i = 0; i < count; ++i) {
+        const double x = u(random), y = u(random), z = u(random);
+        add(p, half.x * x, half.y * y, half.z * z);
+    }
+    return p;
+}
+
 Points cospherical(std::mt19937& random, int count, glm::dvec3 c, double r)
 {
     std::normal_distribution<double> normal;
@@ -229,11 +242,7 @@ private Q_SLOTS:
     // fewer scans of the set.
     void warmStart()
     {
-        std::mt19937 random(3);
-        std::uniform_real_distribution<double> u(-1.0, 1.0);
-        Points base;
-        for (int i = 0; i < 20000; ++i)
-            add(base, u(random), 2.0 * u(random), 0.5 * u(random));
+        const Points base = uniformBox(3, 20000, {1.0, 2.0, 0.5});
         MinimalSphereContext warm;
         int warmScans = 0, coldScans = 0;
         Points frame(base.size());
@@ -282,11 +291,7 @@ private Q_SLOTS:
     // gives the same bits every time, and good indices settle in one scan.
     void seededStart()
     {
-        std::mt19937 random(5);
-        std::uniform_real_distribution<double> u(-1.0, 1.0);
-        Points p;
-        for (int i = 0; i < 8000; ++i)
-            add(p, u(random), 1.5 * u(random), 0.5 * u(random));
+        const Points p = uniformBox(5, 8000, {1.0, 1.5, 0.5});
         const std::uint32_t n = std::uint32_t(p.size() / 3);
         const Aabb box = computeAabb(p);
         MinimalSphereContext cold;
@@ -325,11 +330,7 @@ private Q_SLOTS:
 
     void deterministic()
     {
-        std::mt19937 random(11);
-        std::uniform_real_distribution<double> u(-1.0, 1.0);
-        Points p;
-        for (int i = 0; i < 5000; ++i)
-            add(p, u(random), u(random), u(random));
+        const Points p = uniformBox(11, 5000, {1.0, 1.0, 1.0});
         const Sphere a = computeMinimalSphere(p);
         const Sphere b = computeMinimalSphere(p);
         QCOMPARE(a.radius, b.radius);
