@@ -39,19 +39,40 @@ bool isIdArray(std::string_view key)
     return key == "children" || key == "joints" || key == "nodes";
 }
 
+// A place in the JSON ("meshes[0].primitives[0].indices"), spelled out only when a check fails: the walk
+// visits every value of the file, and building each one's place as a string was most of its cost.
+struct Place {
+    const Place* parent = nullptr; // null: the top level
+    std::string_view key;          // a member's name, or empty for an array element
+    std::size_t index = 0;         // an array element's index
+
+    Place member(std::string_view name) const { return {this, name, 0}; }
+    Place element(std::size_t i) const { return {this, {}, i}; }
+
+    std::string text() const
+    {
+        if (!parent)
+            return {};
+        std::string s = parent->text();
+        if (key.empty())
+            return s + "[" + std::to_string(index) + "]";
+        return s.empty() ? std::string(key) : s + "." + std::string(key);
+    }
+};
+
 struct Walker {
     std::string error; // empty while everything is fine
     std::string place;
 
-    bool fail(std::string at, std::string message)
+    bool fail(const Place& at, std::string message)
     {
-        place = std::move(at);
+        place = at.text();
         error = std::move(message);
         return false;
     }
 
     // Checks one number that must be an integer in [0, limit].
-    bool checkInteger(const Json& v, const std::string& at, std::uint64_t limit, const char* limitName)
+    bool checkInteger(const Json& v, const Place& at, std::uint64_t limit, const char* limitName)
     {
         if (v.is_number_unsigned()) {
             const std::uint64_t u = v.get<std::uint64_t>();
@@ -72,14 +93,14 @@ struct Walker {
         return true; // other types are tinygltf's to reject
     }
 
-    bool walk(const Json& v, const std::string& at, bool inSparse, bool idValues)
+    bool walk(const Json& v, const Place& at, bool inSparse, bool idValues)
     {
         if (v.is_object()) {
             for (auto it = v.begin(); it != v.end(); ++it) {
                 const std::string& key = it.key();
                 if (key == "extras" || key == "extensions")
                     continue; // free-form data: depth is bounded already, values are not ours to judge
-                const std::string child = at.empty() ? key : at + "." + key;
+                const Place child = at.member(key);
                 const Json& value = it.value();
                 if (value.is_number()) {
                     bool ok = true;
@@ -101,19 +122,18 @@ struct Walker {
                 if (targetsArray) {
                     // morph targets: an array of attribute maps
                     for (std::size_t i = 0; i < value.size(); ++i)
-                        if (!walk(value[i], child + "[" + std::to_string(i) + "]", inSparse, true))
+                        if (!walk(value[i], child.element(i), inSparse, true))
                             return false;
                 }
                 if (isIdArray(key) && value.is_array()) {
                     for (std::size_t i = 0; i < value.size(); ++i)
-                        if (value[i].is_number() &&
-                            !checkInteger(value[i], child + "[" + std::to_string(i) + "]", INT_MAX, "INT_MAX"))
+                        if (value[i].is_number() && !checkInteger(value[i], child.element(i), INT_MAX, "INT_MAX"))
                             return false;
                 }
             }
         } else if (v.is_array()) {
             for (std::size_t i = 0; i < v.size(); ++i)
-                if (!walk(v[i], at + "[" + std::to_string(i) + "]", inSparse, false))
+                if (!walk(v[i], at.element(i), inSparse, false))
                     return false;
         }
         return true;
@@ -346,7 +366,7 @@ Result<void> preflightGltfJson(std::string_view json, const PreflightOptions& op
         return makeError("JSON", "top level is not an object");
 
     Walker walker;
-    if (!walker.walk(root, {}, false, false))
+    if (!walker.walk(root, Place{}, false, false))
         return makeError(walker.place, walker.error);
     if (Result<void> r = checkWhatTinygltfWouldReport(root, options); !r)
         return r;
