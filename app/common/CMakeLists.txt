@@ -9,5 +9,6 @@ target_link_libraries(rigscope_large_pages PRIVATE rigscope_warnings)
 function(rigscope_use_large_pages target)
   if(NOT RIGSCOPE_SANITIZE AND NOT RIGSCOPE_BUILD_FUZZERS)
     target_link_libraries(${target} PRIVATE rigscope_large_pages)
+    target_compile_definitions(${target} PRIVATE RIGSCOPE_LARGE_PAGES=1) # for its test
   endif()
 endfunction()

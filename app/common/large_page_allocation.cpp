@@ -20,6 +20,10 @@
 //   whether the main heap's end moved past the part already advised. A block from a thread's arena
 //   advises that arena's heap (glibc aligns each such heap to its maximum size, 64 MiB on 64-bit systems).
 //   Blocks of 32 MiB and more are mmapped by malloc; their own whole huge pages are advised.
+// - A thread heap's first huge page never gets one: glibc writes the heap's header there before any advice.
+//   The first block operator new sees in a new thread heap parks the rest of that page (kept, untouched),
+//   so the thread's allocations lie beyond it. Before, each batch worker and each clip-bounds worker
+//   faulted its first 2 MiB in 4 KiB pages: five test characters with --jobs 2 took 1,444 faults, now 440.
 //
 // All of it is a hint: where transparent huge pages are disabled or glibc lays out its heap differently,
 // madvise fails or advises memory that was never going to fault, and nothing else changes. Memory still
@@ -77,7 +81,8 @@ void followMainHeap(std::uintptr_t end)
     }
 }
 
-void adviseThreadHeap(std::uintptr_t block)
+// True when `block` is the first seen of a new thread heap (which this call advised).
+bool adviseThreadHeap(std::uintptr_t block)
 {
     const std::uintptr_t base = block & ~(kThreadHeapSize - 1);
     for (std::atomic<std::uintptr_t>& slot : g_threadHeaps) {
@@ -86,30 +91,32 @@ void adviseThreadHeap(std::uintptr_t block)
             // The whole reservation, including the part glibc has not made writable yet: mprotect keeps
             // the advice when it opens more of it.
             madvise(reinterpret_cast<void*>(base), kThreadHeapSize, MADV_HUGEPAGE);
-            return;
+            return true;
         }
         if (seen == base)
-            return;
+            return false;
     }
     // More heaps than slots: the rest keep 4 KiB pages.
+    return false;
 }
 
-void adviseBlock(void* block, std::size_t size)
+// True when `block` is the first block of a new thread heap.
+bool adviseBlock(void* block, std::size_t size)
 {
     const auto address = reinterpret_cast<std::uintptr_t>(block);
     if (size >= kMmapThreshold) {
         adviseWholeHugePages(address, address + size); // malloc mmapped it on its own
-        return;
+        return false;
     }
     if (g_mainHeapBegin == 0)
-        return;
+        return false;
     const std::uintptr_t end = mainHeapEnd();
     if (address >= g_mainHeapBegin && address < end) {
         if (end != g_mainHeapAdvised.load(std::memory_order_relaxed))
             followMainHeap(end);
-    } else {
-        adviseThreadHeap(address);
+        return false;
     }
+    return adviseThreadHeap(address);
 }
 
 __attribute__((constructor)) void configureHeap()
@@ -134,12 +141,46 @@ __attribute__((constructor)) void configureHeap()
     (void)skipped;
 }
 
+std::atomic<void*> g_parked[2 * kMaxThreadHeaps]; // kept reachable: blocks never freed (below)
+std::atomic<std::size_t> g_parkedCount{0};
+
+void park(void* block)
+{
+    const std::size_t slot = g_parkedCount.fetch_add(1, std::memory_order_relaxed);
+    if (slot < 2 * kMaxThreadHeaps)
+        g_parked[slot].store(block, std::memory_order_relaxed);
+}
+
+// `block`, of `size` bytes, is the first seen of a new thread heap. glibc wrote the heap's header (and
+// the first small blocks of the thread, which Qt takes with malloc) into the heap's first huge page before
+// the advice, so that page is made of 4 KiB pages for good: a batch worker took 512 faults of 4 KiB there,
+// about 6 ms. A block over the rest of that page, and `block` itself when it reaches into it, are kept and
+// never touched (address space only), so this allocation and the next ones lie beyond it.
+void* leaveFirstHugePage(void* block, std::size_t size)
+{
+    const auto address = reinterpret_cast<std::uintptr_t>(block);
+    const std::uintptr_t firstPageEnd = (address & ~(kThreadHeapSize - 1)) + kHugePage;
+    // A block larger than a few huge pages is kept where it is: moving it would cost its size in address
+    // space of a 64 MiB heap to save at most one huge page of 4 KiB faults.
+    if (address >= firstPageEnd || size > 4 * kHugePage)
+        return block;
+    if (address + size < firstPageEnd)
+        if (void* rest = std::malloc(firstPageEnd - (address + size)))
+            park(rest);
+    void* moved = std::malloc(size == 0 ? 1 : size);
+    if (!moved)
+        return block;
+    park(block);
+    return moved;
+}
+
 void* allocate(std::size_t size)
 {
     for (;;) {
         if (void* block = std::malloc(size == 0 ? 1 : size)) {
-            adviseBlock(block, size);
-            return block;
+            if (!adviseBlock(block, size))
+                return block;
+            return leaveFirstHugePage(block, size);
         }
         // The standard's contract for operator new: call the new-handler until it gives up.
         std::new_handler handler = std::get_new_handler();

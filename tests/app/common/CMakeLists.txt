@@ -1,0 +1,2 @@
+rigscope_add_test(NAME test_app_large_page_allocation SOURCES test_large_page_allocation.cpp LIBS Qt6::Test)
+rigscope_use_large_pages(test_app_large_page_allocation)
