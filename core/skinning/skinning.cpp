@@ -52,6 +52,16 @@ void updateBlockInfluences(SkinnedMeshData& mesh)
         std::uint8_t& block = mesh.blockInfluences[v / kSkinBlock];
         block = std::max(block, used);
     }
+    mesh.blockRigid.assign(mesh.blockInfluences.size(), 0);
+    for (std::size_t b = 0; (b + 1) * kSkinBlock <= n; ++b) {
+        const std::size_t first = b * kSkinBlock;
+        bool rigid = true;
+        for (std::size_t v = first; v < first + kSkinBlock && rigid; ++v)
+            rigid = mesh.weights[4 * v] == 1.0f && mesh.weights[4 * v + 1] == 0.0f &&
+                    mesh.weights[4 * v + 2] == 0.0f && mesh.weights[4 * v + 3] == 0.0f &&
+                    mesh.joints[4 * v] == mesh.joints[4 * first];
+        mesh.blockRigid[b] = std::uint8_t(rigid);
+    }
 }
 
 std::vector<SkinnedMeshData> buildSkinnedMeshData(const Character& character)

@@ -24,7 +24,10 @@ struct JointMatrix4x3 {
 // Influences are stored sorted by decreasing weight; a zero weight's joint index repeats the vertex's
 // first joint, so every index is valid. Each block of kSkinBlock consecutive vertices records how many
 // influences its vertices use at most, so the kernel skips the zero weights after that count without a
-// branch per vertex. Code that edits the arrays must call updateBlockInfluences() afterwards.
+// branch per vertex. A block whose every vertex has weight 1 on one and the same joint (a rigid segment:
+// robots, armour, props; 87 % of Xbot's vertices) is marked rigid, and the AVX-512 kernel transforms it
+// sixteen vertices at a time by that joint's matrix alone. Code that edits the arrays must call
+// updateBlockInfluences() afterwards.
 constexpr std::size_t kSkinBlock = 32;
 
 struct SkinnedMeshData {
@@ -37,6 +40,7 @@ struct SkinnedMeshData {
     std::vector<float> weights;         // 4 per vertex, decreasing, summing to 1 as imported
     std::vector<std::uint32_t> indices; // triangle list into the concatenated vertices (triangle primitives only)
     std::vector<std::uint8_t> blockInfluences; // per block of kSkinBlock vertices: its largest influence count (1-4)
+    std::vector<std::uint8_t> blockRigid;      // per block: 1 when it is kSkinBlock vertices of weight 1 on one joint
     // skin.joints.size(): the size of the joint matrix span to pass. Not 16-bit: a skin may list more joints
     // than JOINTS_0 can address (65,536 and more), and the span must still hold them all.
     std::size_t jointCount = 0;
@@ -44,7 +48,7 @@ struct SkinnedMeshData {
     std::size_t vertexCount() const { return positions.size() / 3; }
 };
 
-// Recomputes mesh.blockInfluences from mesh.weights.
+// Recomputes mesh.blockInfluences and mesh.blockRigid from mesh.weights and mesh.joints.
 void updateBlockInfluences(SkinnedMeshData& mesh);
 
 // One SkinnedMeshData per node that instances a skinned mesh, in node order. Primitives of such a mesh

@@ -251,6 +251,79 @@ skinRangeAvx512(const KernelArgs& a, std::size_t begin, std::size_t& end4, __m51
     end4 = v;
 }
 
+// Permutation indices (for _mm512_permutex2var_ps) between 16 points stored x y z x y z... in three
+// registers and the same points as one register per coordinate, in two steps each way.
+struct RigidShuffles {
+    alignas(64) std::int32_t split[3][2][16]; // coordinate c: (first 32 floats -> t), (t, last 16 -> c's values)
+    alignas(64) std::int32_t join[3][2][16];  // output register k: (x, y -> u), (u, z -> floats 16k...16k+15)
+};
+
+constexpr RigidShuffles makeRigidShuffles()
+{
+    RigidShuffles s{};
+    for (int c = 0; c < 3; ++c)
+        for (int i = 0; i < 16; ++i) {
+            const int source = 3 * i + c;
+            s.split[c][0][i] = source < 32 ? source : 0;
+            s.split[c][1][i] = source < 32 ? i : 16 + source - 32;
+        }
+    for (int k = 0; k < 3; ++k)
+        for (int l = 0; l < 16; ++l) {
+            const int f = 16 * k + l, v = f / 3, component = f % 3;
+            s.join[k][0][l] = component == 0 ? v : component == 1 ? 16 + v : 0;
+            s.join[k][1][l] = component == 2 ? 16 + v : l;
+        }
+    return s;
+}
+
+constexpr RigidShuffles kRigidShuffles = makeRigidShuffles();
+
+__attribute__((target("avx512f"))) inline __m512i index(const std::int32_t* lanes)
+{
+    return _mm512_load_si512(static_cast<const void*>(lanes));
+}
+
+// A rigid block (every vertex of weight 1 on one joint): sixteen vertices per step, one register per
+// coordinate, transformed by the joint's matrix alone. Each output coordinate is computed as the blending
+// kernels compute it for such a vertex (their blended matrix is 1 * M = M exactly): (m0 x + m1 y) +
+// (m2 z + m3), products and sums rounded one by one (the _round_ forms are never fused into FMAs), so
+// the positions and the box have the same bits. 12 multiplies and 9 adds per 16 vertices, against 4 x 12
+// multiply-adds and a transform per vertex in the blending loop.
+__attribute__((target("avx512f"))) inline void skinRigidBlockAvx512(const KernelArgs& a, std::size_t begin,
+                                                                    __m512* lo, __m512* hi, __m512& poison)
+{
+    constexpr int kRound = _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC;
+    const float* m = a.matrices + 12 * std::size_t(a.joints[4 * begin]);
+    __m512 row[3][4];
+    for (int r = 0; r < 3; ++r)
+        for (int k = 0; k < 4; ++k)
+            row[r][k] = _mm512_set1_ps(m[4 * r + k]);
+    for (std::size_t v = begin; v < begin + kSkinBlock; v += 16) {
+        const float* in = a.positions + 3 * v;
+        const __m512 first = _mm512_loadu_ps(in), second = _mm512_loadu_ps(in + 16), third = _mm512_loadu_ps(in + 32);
+        __m512 p[3];
+        for (int c = 0; c < 3; ++c) {
+            const __m512 t = _mm512_permutex2var_ps(first, index(kRigidShuffles.split[c][0]), second);
+            p[c] = _mm512_permutex2var_ps(t, index(kRigidShuffles.split[c][1]), third);
+        }
+        __m512 out[3];
+        for (int r = 0; r < 3; ++r) {
+            const __m512 xy = _mm512_add_round_ps(_mm512_mul_round_ps(row[r][0], p[0], kRound),
+                                                  _mm512_mul_round_ps(row[r][1], p[1], kRound), kRound);
+            const __m512 zw = _mm512_add_round_ps(_mm512_mul_round_ps(row[r][2], p[2], kRound), row[r][3], kRound);
+            out[r] = _mm512_add_round_ps(xy, zw, kRound);
+            lo[r] = _mm512_min_ps(lo[r], out[r]);
+            hi[r] = _mm512_max_ps(hi[r], out[r]);
+            poison = _mm512_fmadd_ps(out[r], _mm512_setzero_ps(), poison);
+        }
+        float* o = a.outPositions + 3 * v;
+        for (int k = 0; k < 3; ++k) {
+            const __m512 u = _mm512_permutex2var_ps(out[0], index(kRigidShuffles.join[k][0]), out[1]);
+            _mm512_storeu_ps(o + 16 * k, _mm512_permutex2var_ps(u, index(kRigidShuffles.join[k][1]), out[2]));
+        }
+    }
+}
+
 __attribute__((target("avx512f,avx2,fma"))) Aabb skinAvx512(const SkinnedMeshData& mesh, const KernelArgs& a)
 {
     __m512 lo = _mm512_set1_ps(std::numeric_limits<float>::max());
@@ -259,8 +332,17 @@ __attribute__((target("avx512f,avx2,fma"))) Aabb skinAvx512(const SkinnedMeshDat
     __m128 tailLo = _mm_set1_ps(std::numeric_limits<float>::max());
     __m128 tailHi = _mm_set1_ps(-std::numeric_limits<float>::max());
     __m128 tailPoison = _mm_setzero_ps();
+    __m512 rigidLo[3], rigidHi[3], rigidPoison = _mm512_setzero_ps();
+    for (int r = 0; r < 3; ++r) {
+        rigidLo[r] = _mm512_set1_ps(std::numeric_limits<float>::max());
+        rigidHi[r] = _mm512_set1_ps(-std::numeric_limits<float>::max());
+    }
     for (std::size_t b = 0; b * kSkinBlock < a.count; ++b) {
         const std::size_t begin = b * kSkinBlock, end = std::min(a.count, begin + kSkinBlock);
+        if (mesh.blockRigid[b]) {
+            skinRigidBlockAvx512(a, begin, rigidLo, rigidHi, rigidPoison);
+            continue;
+        }
         std::size_t done = begin + (end - begin) / 4 * 4;
         switch (mesh.blockInfluences[b]) {
         case 1:
@@ -290,10 +372,19 @@ __attribute__((target("avx512f,avx2,fma"))) Aabb skinAvx512(const SkinnedMeshDat
     _mm_store_ps(tl, tailLo);
     _mm_store_ps(th, tailHi);
     _mm_store_ps(tp, tailPoison);
+    // The rigid blocks' extremes, one register per coordinate (GCC 12's _mm512_reduce_* trip -Wuninitialized).
+    alignas(64) float rl[3][16], rh[3][16], rp[16];
+    _mm512_store_ps(rp, rigidPoison);
     float boxLo[3], boxHi[3], sum = tp[0] + tp[1] + tp[2];
+    for (int i = 0; i < 16; ++i)
+        sum += rp[i];
     for (int r = 0; r < 3; ++r) {
-        boxLo[r] = tl[r];
-        boxHi[r] = th[r];
+        _mm512_store_ps(rl[r], rigidLo[r]);
+        _mm512_store_ps(rh[r], rigidHi[r]);
+        boxLo[r] = *std::min_element(rl[r], rl[r] + 16);
+        boxHi[r] = *std::max_element(rh[r], rh[r] + 16);
+        boxLo[r] = std::min(boxLo[r], tl[r]);
+        boxHi[r] = std::max(boxHi[r], th[r]);
         for (int q = 0; q < 4; ++q) {
             boxLo[r] = std::min(boxLo[r], l[4 * r + q]);
             boxHi[r] = std::max(boxHi[r], h[4 * r + q]);
@@ -333,6 +424,7 @@ void checkArguments(const SkinnedMeshData& mesh, std::span<const JointMatrix4x3>
            (outNormals.size() == mesh.positions.size() && mesh.normals.size() == outNormals.size()));
     assert(mesh.joints.size() == 4 * mesh.vertexCount() && mesh.weights.size() == 4 * mesh.vertexCount());
     assert(mesh.blockInfluences.size() == (mesh.vertexCount() + kSkinBlock - 1) / kSkinBlock);
+    assert(mesh.blockRigid.size() == mesh.blockInfluences.size());
     (void)mesh;
     (void)jointMatrices;
     (void)outPositions;

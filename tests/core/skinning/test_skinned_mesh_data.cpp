@@ -76,6 +76,24 @@ private Q_SLOTS:
         }
         updateBlockInfluences(mesh);
         QCOMPARE(mesh.blockInfluences, (std::vector<std::uint8_t>{1, 3}));
+        // The first block is rigid (weight 1 on joint 0 throughout); the second is not.
+        QCOMPARE(mesh.blockRigid, (std::vector<std::uint8_t>{1, 0}));
+        // A single vertex on another joint, or a weight just under 1, makes a block not rigid; so does
+        // being the short last block.
+        mesh.joints[4 * 7] = 1;
+        updateBlockInfluences(mesh);
+        QCOMPARE(mesh.blockRigid, (std::vector<std::uint8_t>{0, 0}));
+        mesh.joints[4 * 7] = 0;
+        mesh.weights[4 * 9] = std::nextafter(1.0f, 0.0f);
+        updateBlockInfluences(mesh);
+        QCOMPARE(mesh.blockRigid, (std::vector<std::uint8_t>{0, 0}));
+        mesh.weights[4 * 9] = 1.0f;
+        for (int k = 0; k < 3; ++k)
+            mesh.positions.push_back(0.0f);
+        mesh.joints.insert(mesh.joints.end(), {0, 0, 0, 0});
+        mesh.weights.insert(mesh.weights.end(), {1.0f, 0.0f, 0.0f, 0.0f});
+        updateBlockInfluences(mesh);
+        QCOMPARE(mesh.blockRigid, (std::vector<std::uint8_t>{1, 0, 0}));
     }
 
     void primitivesConcatenated()

@@ -3,6 +3,7 @@
 
 #include "core/animation/pose.h"
 #include "core/io/character_import.h"
+#include "core/bounds/bounding_sphere.h"
 #include "core/skinning/skinning.h"
 #include "tests/core/skinning/random_rig.h"
 #include "tests/support/test_support.h"
@@ -58,6 +59,41 @@ std::vector<glm::mat4> poseWorld(const Character& character, const Clip* clip, f
         pose.restPose(local);
     pose.computeWorldMatrices(local, world);
     return world;
+}
+
+// The first skinned mesh of a random rig (its joint count follows the seed) and its joint matrices at `time`
+// of the rig's clip.
+struct PosedMesh {
+    Character character;
+    SkinnedMeshData mesh;
+    std::vector<JointMatrix4x3> joints;
+};
+
+PosedMesh posedRandomMesh(int seed, int vertices, float time)
+{
+    test::RandomRigOptions options;
+    options.seed = std::uint32_t(seed);
+    options.vertexCount = vertices;
+    options.jointCount = 1 + seed % 50;
+    PosedMesh posed{test::makeRandomCharacter(options), {}, {}};
+    const std::vector<glm::mat4> world = poseWorld(posed.character, &posed.character.clips[0], time);
+    posed.mesh = buildSkinnedMeshData(posed.character).at(0);
+    posed.joints.resize(posed.mesh.jointCount);
+    buildJointMatrices(posed.character.skins[std::size_t(posed.mesh.skin)], world, posed.joints);
+    return posed;
+}
+
+// Skins `mesh` with the AVX2 and the AVX-512 kernels (both available) into `avx2`, checking they give the
+// same bits, positions and box.
+void verifySameBits(const SkinnedMeshData& mesh, std::span<const JointMatrix4x3> joints, std::vector<float>& avx2)
+{
+    std::vector<float> avx512(mesh.positions.size());
+    avx2.assign(mesh.positions.size(), 0.0f);
+    const Aabb box2 = computeSkinnedVerticesWith(SkinningKernel::Avx2, mesh, joints, avx2);
+    const Aabb box512 = computeSkinnedVerticesWith(SkinningKernel::Avx512, mesh, joints, avx512);
+    QVERIFY(std::memcmp(avx2.data(), avx512.data(), avx2.size() * sizeof(float)) == 0);
+    QCOMPARE(box512.min, box2.min);
+    QCOMPARE(box512.max, box2.max);
 }
 
 // Every kernel this CPU can run (the portable one everywhere; AVX2 and AVX-512 where present).
@@ -189,21 +225,53 @@ private Q_SLOTS:
             QSKIP("this CPU has no AVX-512");
         QFETCH(int, seed);
         QFETCH(int, vertices);
-        test::RandomRigOptions options;
-        options.seed = std::uint32_t(seed);
-        options.vertexCount = vertices;
-        options.jointCount = 1 + seed % 50;
-        const Character character = test::makeRandomCharacter(options);
-        const std::vector<glm::mat4> world = poseWorld(character, &character.clips[0], 0.61f);
-        const SkinnedMeshData mesh = buildSkinnedMeshData(character).at(0);
-        std::vector<JointMatrix4x3> joints(mesh.jointCount);
-        buildJointMatrices(character.skins[std::size_t(mesh.skin)], world, joints);
-        std::vector<float> avx2(mesh.positions.size()), avx512(mesh.positions.size());
-        const Aabb box2 = computeSkinnedVerticesWith(SkinningKernel::Avx2, mesh, joints, avx2);
-        const Aabb box512 = computeSkinnedVerticesWith(SkinningKernel::Avx512, mesh, joints, avx512);
-        QVERIFY(std::memcmp(avx2.data(), avx512.data(), avx2.size() * sizeof(float)) == 0);
-        QCOMPARE(box512.min, box2.min);
-        QCOMPARE(box512.max, box2.max);
+        const PosedMesh posed = posedRandomMesh(seed, vertices, 0.61f);
+        std::vector<float> avx2;
+        verifySameBits(posed.mesh, posed.joints, avx2);
+    }
+
+    // Rigid blocks (weight 1 on one joint, as 87 % of Xbot's vertices) take the AVX-512 kernel's
+    // sixteen-wide path: the same bits as the AVX2 kernel, which blends them, for any mix of rigid and
+    // blended blocks and a short tail; the portable kernel agrees up to rounding.
+    void rigidBlocksGiveTheSameBits_data() { vectorKernelsGiveTheSameBits_data(); }
+    void rigidBlocksGiveTheSameBits()
+    {
+        QFETCH(int, seed);
+        QFETCH(int, vertices);
+        PosedMesh posed = posedRandomMesh(seed, vertices, 0.43f);
+        SkinnedMeshData& mesh = posed.mesh;
+        const std::vector<JointMatrix4x3>& joints = posed.joints;
+        // Every other block becomes rigid, each on its own joint.
+        for (std::size_t v = 0; v < mesh.vertexCount(); ++v) {
+            const std::size_t block = v / kSkinBlock;
+            if (block % 2 != 0)
+                continue;
+            const std::uint16_t joint = std::uint16_t(block % mesh.jointCount);
+            for (int k = 0; k < 4; ++k) {
+                mesh.joints[4 * v + std::size_t(k)] = joint;
+                mesh.weights[4 * v + std::size_t(k)] = k == 0 ? 1.0f : 0.0f;
+            }
+        }
+        updateBlockInfluences(mesh);
+        const std::size_t rigid = std::size_t(std::count(mesh.blockRigid.begin(), mesh.blockRigid.end(), 1));
+        QCOMPARE(rigid, mesh.vertexCount() / kSkinBlock / 2 + (mesh.vertexCount() / kSkinBlock) % 2);
+        if (!skinningKernelAvailable(SkinningKernel::Avx512))
+            QSKIP("this CPU has no AVX-512");
+        std::vector<float> avx2;
+        verifySameBits(mesh, joints, avx2);
+        std::vector<float> portable(mesh.positions.size());
+        const Aabb boxPortable = computeSkinnedVerticesWith(SkinningKernel::Portable, mesh, joints, portable);
+        const Aabb box2 = computeAabb(avx2);
+        const float scale = glm::length(box2.max - box2.min) + 1.0f;
+        for (std::size_t i = 0; i < portable.size(); ++i)
+            QVERIFY(std::abs(portable[i] - avx2[i]) <= 1e-5f * scale);
+        QVERIFY(glm::length(boxPortable.min - box2.min) <= 1e-5f * scale);
+        // A non-finite joint matrix poisons the box from a rigid block too.
+        if (rigid > 0) {
+            std::vector<JointMatrix4x3> bad = joints;
+            bad[std::size_t(mesh.joints[0])].rows[0][3] = std::numeric_limits<float>::infinity();
+            QVERIFY(!isFinite(computeSkinnedVerticesWith(SkinningKernel::Avx512, mesh, bad, avx2)));
+        }
     }
 
     void emptyMesh()
