@@ -19,8 +19,8 @@ constexpr float kShellStart = 0.75f;               // points beyond this fractio
 constexpr std::size_t kShellPointBudget = 4000000; // shell points kept over all frames, per target
 constexpr std::size_t kMaxShellPerFrame = 2048;
 // Frames of more points than kExactHistogramPoints take their threshold from a sample aimed at half the
-// budget: they keep about 512 points with this cap, and a store twice the size would be mostly untouched
-// address space that huge pages clear anyway (15 MB on 600 frames of Xbot, 8-10 ms of its run).
+// budget: they keep about 512 points with this cap. A cap of 512 (about 256 points) certified too few
+// frames: the 446k-vertex character's 600 frames skinned 224 frames twice instead of 90.
 constexpr std::size_t kMaxShellPerSampledFrame = 1024;
 constexpr std::size_t kMinShellPerFrame = 16;
 // Float squared distances from a float centre carry a relative error below 4 * 2^-24; widening rho by a
@@ -46,9 +46,7 @@ using PointBuffer = std::vector<float, UninitialisedAllocator<float>>;
 // shells still fit, else it takes the next chunk (one block's worth), so the buffer never overflows and
 // memory is touched only where shells are written. Fixed slots of the largest shell per frame were mostly
 // unwritten, and the heap's huge pages (app/common/large_page_allocation.cpp) cleared the gaps all the
-// same. The buffer is allocated by the calling thread: the main heap gets huge pages, a worker's arena
-// grows a page at a time and mostly does not (packing the shells in per-worker chunks cost more than it
-// saved).
+// same. One buffer, allocated once by the calling thread, so the workers allocate nothing per block.
 struct ShellCursor {
     float* at = nullptr;
     float* end = nullptr;

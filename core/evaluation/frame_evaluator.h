@@ -101,8 +101,8 @@ public:
 
     // Forgets the spheres' warm start, so the next frame's result depends on that frame alone (clip bounds
     // reset it at fixed frame blocks to give identical results for any thread count). The spheres then start
-    // from the bind-pose sphere's support points, as a new evaluator does: on 600 frames of Xbot that costs
-    // a few scans of the vertices where a cold start (from the points touching the box) took 170 us.
+    // from the bind-pose sphere's support points, as a new evaluator does: on Xbot that is one scan of the
+    // vertices (8 us) where a cold start (from the points touching the box) took 170 us.
     void resetWarmStart();
 
 private:
