@@ -304,7 +304,7 @@ bool MainWindow::reload()
         return false;
     // No unsaved-edits question: the edits are carried over, and the ones that cannot be are named after.
     m_reloader->prepare();
-    startOpening(path, m_reloader->pendingAlgorithm());
+    startOpening(path, m_reloader->pendingRequest());
     return true;
 }
 
@@ -331,13 +331,13 @@ void MainWindow::reportReload(const QString& path)
                  report.kept.isEmpty() ? QString() : tr(" Kept: %1.").arg(report.kept.join(QStringLiteral(", ")))));
 }
 
-void MainWindow::startOpening(const QString& path, MappingAlgorithm algorithm)
+void MainWindow::startOpening(const QString& path, const MappingRequest& request)
 {
     m_statusLabel->setText(tr("Opening %1…").arg(QFileInfo(path).fileName()));
     m_openProgress->setRange(0, 0); // busy until the file is open (the status text names the stage)
     m_openProgress->setVisible(true);
     m_cancelOpen->setVisible(true);
-    m_loader->open(path, algorithm);
+    m_loader->open(path, request);
 }
 
 bool MainWindow::openFileAndWait(const QString& path, int timeoutMs)

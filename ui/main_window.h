@@ -16,6 +16,7 @@
 // Every question to the user goes through a UserInteraction, so tests can answer without blocking.
 
 #include "core/mapping/bone_mapping.h"
+#include "core/session/resolve_mapping.h"
 #include "ui/document/user_interaction.h"
 
 #include <QMainWindow>
@@ -106,7 +107,7 @@ private:
     void restoreLayout();
     void saveLayout();
     void showOpened(const QString& path);
-    void startOpening(const QString& path, MappingAlgorithm algorithm = MappingAlgorithm::Smart);
+    void startOpening(const QString& path, const MappingRequest& request = {});
     void reportReload(const QString& path);
 
     std::unique_ptr<UserInteraction> m_interaction;

@@ -12,6 +12,7 @@
 #include "core/profile/mapping_profile.h"
 #include "core/profile/profile_apply.h"
 #include "core/profile/profile_json.h"
+#include "core/session/resolve_mapping.h"
 
 #include <QFileInfo>
 
@@ -77,6 +78,10 @@ QJsonObject toJson(const MapRun& run, const QString& file, const QString& profil
         entry.insert(QStringLiteral("tier"), human ? QJsonValue(tierOf(*human)) : QJsonValue());
         entry.insert(QStringLiteral("confidence"), roundedConfidence(human ? bone.confidence : 0.0f));
         entry.insert(QStringLiteral("setByHand"), bone.setByHand);
+        entry.insert(QStringLiteral("source"), !human                ? QJsonValue()
+                                               : bone.setByHand      ? QJsonValue(QStringLiteral("hand"))
+                                               : bone.declaredByFile ? QJsonValue(QStringLiteral("file"))
+                                                                     : QJsonValue(QStringLiteral("mapper")));
         bones.append(entry);
     }
     QJsonArray missing;
@@ -146,7 +151,9 @@ QString toTable(const MapRun& run, const QString& file)
         const std::optional<HumanBone> human = bone.human();
         const QString type = human ? qs(toString(*human)) : QStringLiteral("-");
         const QString confidence = human ? QString::number(roundedConfidence(bone.confidence), 'f', 3) +
-                                               (bone.setByHand ? QStringLiteral(" (by hand)") : QString())
+                                               (bone.setByHand        ? QStringLiteral(" (by hand)")
+                                                : bone.declaredByFile ? QStringLiteral(" (file)")
+                                                                      : QString())
                                          : QString();
         QString line = QStringLiteral("%1  %2  %3  %4")
                            .arg(int(i), 4)
@@ -306,50 +313,21 @@ int runMap(const QStringList& arguments)
         }
         profile = std::move(imported->profile);
     }
-    Result<std::optional<VrmHumanoid>> ownHumanoid = readVrmHumanoid(*document);
-    if (!ownHumanoid) {
-        printError(namingFile(ownHumanoid.error(), path));
-        return ExitInvalidInput;
-    }
-
     MapRun run;
     run.character = std::move(*character);
-    run.mapping = mapBones(run.character, *algorithm, 0);
+    Result<DeclaredMapping> declared = readDeclaredMapping(*document, run.character, 0);
+    if (!declared) {
+        printError(namingFile(declared.error(), path));
+        return ExitInvalidInput;
+    }
+    MappingRequest request;
+    request.algorithm = *algorithm;
+    request.ignoreDeclaration = parser.isSet(ignoreExtrasOption);
+    run.mapping = resolveMapping(run.character, *declared, request);
     run.findings = run.mapping.findings;
-    if (!run.character.skins.empty() && !parser.isSet(ignoreExtrasOption)) {
-        Result<std::vector<std::optional<HumanBone>>> extras = readHumanBoneExtras(*document, 0);
-        if (!extras) {
-            printError(namingFile(extras.error(), path));
-            return ExitInvalidInput;
-        }
-        if (std::any_of(extras->begin(), extras->end(), [](const auto& bone) { return bone.has_value(); })) {
-            const ExtrasApplyReport used = applyBoneTypeExtras(*extras, run.mapping);
-            run.findings.push_back("the file's own \"boneType\" extras were used for " + std::to_string(used.applied) +
-                                   " joints (--ignore-extras maps from scratch)");
-        }
-    }
-    if (*ownHumanoid && !run.character.skins.empty() && !parser.isSet(ignoreExtrasOption)) {
-        // The file declares its own humanoid: that is the mapping; where the mapper reads it otherwise is a finding.
-        std::vector<std::string> notes;
-        BoneMapping declared = mappingFromVrm(**ownHumanoid, run.character, 0, notes);
-        const std::vector<int>& joints = run.character.skins[0].joints;
-        int disagreements = 0;
-        for (std::size_t j = 0; j < declared.bones.size(); ++j) {
-            const std::optional<HumanBone> vrm = declared.bones[j].human(), mapped = run.mapping.bones[j].human();
-            if (vrm == mapped || (!vrm && !mapped))
-                continue;
-            ++disagreements;
-            const std::string name = run.character.nodes[std::size_t(joints[j])].name;
-            notes.push_back("VRM humanoid: '" + name + "' is " + (vrm ? std::string(toString(*vrm)) : "none") +
-                            ", the " + toString(*algorithm) + " mapper says " +
-                            (mapped ? std::string(toString(*mapped)) : "none"));
-        }
-        declared.algorithm = run.mapping.algorithm;
-        run.mapping = std::move(declared);
-        run.findings.push_back("the file's own VRM humanoid is the mapping (" + std::to_string(disagreements) +
-                               " disagreements with the mapper; --ignore-extras maps from scratch)");
-        run.findings.insert(run.findings.end(), notes.begin(), notes.end());
-    }
+    if (!declared->empty() && !request.ignoreDeclaration)
+        run.findings.push_back(std::string("--ignore-extras maps from scratch, without the file's ") +
+                               toString(declared->by));
     run.seedOnly = types == QLatin1String("seed");
     if (run.seedOnly) {
         for (BoneAssignment& bone : run.mapping.bones) {

@@ -25,6 +25,9 @@ struct BoneAssignment {
     // A second-tier bone (upper chest, jaw, eyes, fingers; tier 2 only): set only when `type` is not. Last, so
     // that {type, confidence, setByHand} initialisers keep their meaning.
     std::optional<HumanBone> secondTier = std::nullopt;
+    // The file itself declares this bone (its VRM humanoid or "boneType" extras; see core/session/resolve_mapping.h):
+    // neither a mapper's guess nor an artist's edit. Reverting such a bone to auto returns it to the file's value.
+    bool declaredByFile = false;
 
     // The bone in the full set, whichever tier it is in; nullopt when the bone has none.
     std::optional<HumanBone> human() const { return type ? std::optional<HumanBone>(toHumanBone(*type)) : secondTier; }
@@ -39,6 +42,7 @@ struct BoneAssignment {
 struct BoneMapping {
     int skin = 0; // index into Character::skins
     MappingAlgorithm algorithm = MappingAlgorithm::Smart;
+    bool declarationIgnored = false;   // mapped from scratch although the file declares a mapping (resolve_mapping.h)
     std::vector<BoneAssignment> bones; // parallel to skins[skin].joints
     std::vector<std::string> findings; // human-readable: missing types, ambiguous choices, side conflicts
 

@@ -13,8 +13,13 @@ OpenedCharacter::OpenedCharacter(GltfDocument file_, Character character_)
     bindPoseCheck = checkBindPose(evaluation, rest);
 }
 
+BoneMapping OpenedCharacter::resolveMapping(const MappingRequest& request) const
+{
+    return rigscope::resolveMapping(character, declaredMapping, request);
+}
+
 Result<OpenedFile> openCharacterFile(const std::string& path, std::stop_token stop, const OpenProgress& progress,
-                                     MappingAlgorithm algorithm)
+                                     const MappingRequest& request)
 {
     const auto report = [&](int stage, const char* what) {
         if (progress)
@@ -39,11 +44,15 @@ Result<OpenedFile> openCharacterFile(const std::string& path, std::stop_token st
         return cancelled();
     report(3, "preparing the evaluation data");
     auto opened = std::make_shared<OpenedCharacter>(std::move(document).value(), std::move(character).value());
+    Result<DeclaredMapping> declared = readDeclaredMapping(opened->file, opened->character, 0);
+    if (!declared)
+        return declared.error();
+    opened->declaredMapping = std::move(*declared);
     if (stop.stop_requested())
         return cancelled();
     report(4, "mapping the bones");
     OpenedFile result;
-    result.mapping = mapBones(opened->character, algorithm, 0);
+    result.mapping = opened->resolveMapping(request);
     result.character = std::move(opened);
     if (stop.stop_requested())
         return cancelled();

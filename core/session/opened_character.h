@@ -10,6 +10,7 @@
 #include "core/io/gltf_document.h"
 #include "core/mapping/bone_mapping.h"
 #include "core/rig/character.h"
+#include "core/session/resolve_mapping.h"
 
 #include <functional>
 #include <memory>
@@ -31,6 +32,11 @@ struct OpenedCharacter {
     Character character;
     CharacterEvaluation evaluation;
     BindPoseCheck bindPoseCheck; // does the bind box engines cull with hold the rest-pose mesh, and if not, why
+    DeclaredMapping declaredMapping; // what the file itself says the first skin's bones are (often nothing)
+
+    // The mapping of `request.skin` by the one rule of core/session/resolve_mapping.h: the declared bones, the
+    // mapper for the rest. Every "automatic" answer (opening, re-mapping, Revert to Auto, reload) is this.
+    BoneMapping resolveMapping(const MappingRequest& request) const;
 };
 
 using OpenedCharacterPtr = std::shared_ptr<const OpenedCharacter>;
@@ -41,14 +47,15 @@ using OpenProgress = std::function<void(int stage, const char* what)>;
 
 struct OpenedFile {
     OpenedCharacterPtr character;
-    BoneMapping mapping; // the automatic mapping (smart mapper) of the character's first skin
+    BoneMapping mapping; // the resolved mapping of the character's first skin (OpenedCharacter::resolveMapping)
 };
 
-// Reads, imports, evaluates and maps `path`. Checks `stop` between the stages; a stop request gives the
-// Error "opening cancelled" and nothing else (the partial work is dropped). Safe to run on any thread.
+// Reads, imports, evaluates and maps `path` (the file's declared mapping first, then `request.algorithm`). Checks
+// `stop` between the stages; a stop request gives the Error "opening cancelled" and nothing else (the partial work
+// is dropped). A malformed declared mapping (VRM humanoid, boneType extras) is an Error, as in rigscope-cli map.
+// Safe to run on any thread.
 Result<OpenedFile> openCharacterFile(const std::string& path, std::stop_token stop = {},
-                                     const OpenProgress& progress = {},
-                                     MappingAlgorithm algorithm = MappingAlgorithm::Smart);
+                                     const OpenProgress& progress = {}, const MappingRequest& request = {});
 
 // The same steps for a character built in memory (no file behind it).
 OpenedFile openCharacter(Character character, MappingAlgorithm algorithm = MappingAlgorithm::Smart);

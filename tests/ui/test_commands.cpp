@@ -1,14 +1,19 @@
 // The undo commands: AssignBoneType (assign, displace, undo, redo, no merging), RemapBones (keeps hand
 // edits, undo restores exactly), ApplyMappingProfile (applies by name, report in the findings, undo).
 
+#include "core/io/character_import.h"
+#include "core/profile/mapping_extras.h"
 #include "tests/support/test_support.h"
 #include "tests/ui/ui_test_rig.h"
 #include "ui/commands/apply_mapping_profile.h"
 #include "ui/commands/assign_bone_type.h"
 #include "ui/commands/remap_bones.h"
+#include "ui/commands/revert_bone_to_auto.h"
 #include "ui/document/character_document.h"
 
+#include <QDir>
 #include <QSignalSpy>
+#include <QTemporaryDir>
 #include <QtTest>
 
 using namespace rigscope;
@@ -21,8 +26,8 @@ bool sameMapping(const BoneMapping& a, const BoneMapping& b)
     if (a.algorithm != b.algorithm || a.skin != b.skin || a.findings != b.findings || a.bones.size() != b.bones.size())
         return false;
     for (std::size_t i = 0; i < a.bones.size(); ++i)
-        if (a.bones[i].type != b.bones[i].type || a.bones[i].confidence != b.bones[i].confidence ||
-            a.bones[i].setByHand != b.bones[i].setByHand)
+        if (a.bones[i].human() != b.bones[i].human() || a.bones[i].confidence != b.bones[i].confidence ||
+            a.bones[i].setByHand != b.bones[i].setByHand || a.bones[i].declaredByFile != b.bones[i].declaredByFile)
             return false;
     return true;
 }
@@ -40,6 +45,8 @@ private Q_SLOTS:
     void remapKeepsHandEdits();
     void remapUndoRestoresExactly();
     void keepHandEditsRule();
+    void keepHandEditsCoversTheSecondTier();
+    void fileBonesComeFirstAndRevertToTheFile();
     void applyProfile();
     void applyProfileWithNothingMatching();
 
@@ -135,7 +142,7 @@ void TestCommands::remapKeepsHandEdits()
     QCOMPARE(doc.mapping().algorithm, MappingAlgorithm::Smart);
     doc.undoStack()->push(new AssignBoneType(doc, 10, HumanoidBoneType::ToeLeft));
     QSignalSpy reset(&doc, &CharacterDocument::mappingReset);
-    doc.undoStack()->push(new RemapBones(doc, MappingAlgorithm::Meep));
+    doc.undoStack()->push(new RemapBones(doc, MappingRequest{MappingAlgorithm::Meep}));
     QCOMPARE(reset.count(), 1);
     QCOMPARE(doc.mapping().algorithm, MappingAlgorithm::Meep);
     QCOMPARE(doc.mapping().bones[10].type, std::optional(HumanoidBoneType::ToeLeft));
@@ -151,9 +158,11 @@ void TestCommands::remapUndoRestoresExactly()
 {
     CharacterDocument& doc = *m_document;
     const BoneMapping before = doc.mapping();
-    doc.undoStack()->push(new RemapBones(doc, MappingAlgorithm::Meep));
+    doc.undoStack()->push(new RemapBones(doc, MappingRequest{MappingAlgorithm::Meep}));
     const BoneMapping after = doc.mapping();
-    QVERIFY(sameMapping(after, RemapBones::keepHandEdits(before, mapBones(doc.character(), MappingAlgorithm::Meep))));
+    // No hand edits: the re-map is exactly the meep mapper's answer.
+    QVERIFY(sameMapping(after, mapBones(doc.character(), MappingAlgorithm::Meep)));
+    QVERIFY(!sameMapping(after, before));
     doc.undoStack()->undo();
     QVERIFY(sameMapping(doc.mapping(), before));
     doc.undoStack()->redo();
@@ -182,6 +191,75 @@ void TestCommands::keepHandEditsRule()
     BoneMapping other = fresh;
     other.bones.pop_back();
     QCOMPARE(RemapBones::keepHandEdits(previous, other).bones.size(), std::size_t(2));
+}
+
+void TestCommands::keepHandEditsCoversTheSecondTier()
+{
+    // A jaw and a finger set by hand survive a re-map, and the mapper's bones of the same type lose it: one jaw.
+    BoneMapping previous;
+    previous.bones.resize(4);
+    previous.bones[0].setHuman(HumanBone::Jaw);
+    previous.bones[0].setByHand = true;
+    previous.bones[2].setHuman(HumanBone::IndexProximalLeft);
+    previous.bones[2].setByHand = true;
+    BoneMapping fresh;
+    fresh.bones.resize(4);
+    fresh.bones[0].setHuman(HumanBone::Head);
+    fresh.bones[1].setHuman(HumanBone::Jaw);
+    fresh.bones[3].setHuman(HumanBone::IndexProximalLeft);
+    const BoneMapping merged = RemapBones::keepHandEdits(previous, fresh);
+    QCOMPARE(merged.bones[0].human(), std::optional(HumanBone::Jaw));
+    QCOMPARE(merged.bones[1].human(), std::nullopt);
+    QCOMPARE(merged.bones[2].human(), std::optional(HumanBone::IndexProximalLeft));
+    QCOMPARE(merged.bones[3].human(), std::nullopt);
+    QCOMPARE(merged.jointOf(HumanBone::Jaw), 0);
+}
+
+void TestCommands::fileBonesComeFirstAndRevertToTheFile()
+{
+    // The sample with boneType extras that swap its hips and spine against the mapper.
+    Result<GltfDocument> sample = readGltfDocument(test::samplePath().toStdString());
+    QVERIFY(sample.ok());
+    Result<Character> character = importCharacter(*sample);
+    QVERIFY(character.ok());
+    const BoneMapping mapped = mapBones(*character);
+    const int hips = mapped.jointOf(HumanoidBoneType::Hips), spine = mapped.jointOf(HumanoidBoneType::Spine);
+    QVERIFY(hips >= 0 && spine >= 0);
+    BoneMapping declared = mapped;
+    for (BoneAssignment& bone : declared.bones)
+        bone = BoneAssignment{};
+    declared.bones[std::size_t(hips)].setHuman(HumanBone::Spine);
+    declared.bones[std::size_t(spine)].setHuman(HumanBone::Hips);
+    QTemporaryDir folder;
+    const QString path = QDir(folder.path()).filePath(QStringLiteral("declared.glb"));
+    QVERIFY(writeMappingExtras(*sample, declared, path.toStdString()).ok());
+
+    CharacterDocument doc;
+    QVERIFY(doc.load(path).ok());
+    QCOMPARE(doc.mapping().bones[std::size_t(hips)].human(), std::optional(HumanBone::Spine));
+    QVERIFY(doc.mapping().bones[std::size_t(hips)].declaredByFile);
+    QCOMPARE(doc.mapping().jointOf(HumanBone::Hips), spine);
+
+    // Hand edit, then Revert to Auto: back to the file's bone, not the mapper's.
+    doc.undoStack()->push(new AssignBoneType(doc, hips, HumanBone::Head));
+    QVERIFY(doc.mapping().bones[std::size_t(hips)].setByHand);
+    doc.undoStack()->push(new RevertBoneToAuto(doc, hips));
+    QCOMPARE(doc.mapping().bones[std::size_t(hips)].human(), std::optional(HumanBone::Spine));
+    QVERIFY(doc.mapping().bones[std::size_t(hips)].declaredByFile);
+    QVERIFY(!doc.mapping().bones[std::size_t(hips)].setByHand);
+
+    // Another algorithm keeps the file's bones; ignoring the file maps from scratch; undo returns to the file.
+    doc.undoStack()->push(new RemapBones(doc, MappingRequest{MappingAlgorithm::Meep}));
+    QCOMPARE(doc.mapping().bones[std::size_t(spine)].human(), std::optional(HumanBone::Hips));
+    MappingRequest scratch;
+    scratch.ignoreDeclaration = true;
+    doc.undoStack()->push(new RemapBones(doc, scratch));
+    QCOMPARE(doc.undoStack()->text(doc.undoStack()->index() - 1), QStringLiteral("Ignore the file's mapping (smart)"));
+    QVERIFY(doc.mapping().declarationIgnored);
+    QCOMPARE(doc.mapping().bones[std::size_t(hips)].human(), std::optional(HumanBone::Hips));
+    QVERIFY(!doc.mapping().bones[std::size_t(hips)].declaredByFile);
+    doc.undoStack()->undo();
+    QCOMPARE(doc.mapping().bones[std::size_t(hips)].human(), std::optional(HumanBone::Spine));
 }
 
 void TestCommands::applyProfile()

@@ -485,7 +485,7 @@ void TestMappingWorkbench::seedMapperBanner()
     BoneMappingPanel panel(document);
     document.setCharacter(makeFullRig(), QStringLiteral("rig.glb"));
     QVERIFY(!panel.seedBanner()->isVisibleTo(&panel));
-    document.undoStack()->push(new RemapBones(document, MappingAlgorithm::Meep));
+    document.undoStack()->push(new RemapBones(document, MappingRequest{MappingAlgorithm::Meep}));
     QVERIFY(panel.seedBanner()->isVisibleTo(&panel));
     const QString text = panel.seedBanner()->text();
     QVERIFY(text.contains(QLatin1String("name-only")));

@@ -232,7 +232,7 @@ void TestReload::reloadKeepsTheAlgorithm()
     QVERIFY(f.open());
     // The seed-compatible mapper chosen before the reload maps the reloaded file too (in the loader's worker),
     // and its answer is exactly what mapBones gives for the new file.
-    f.document().undoStack()->push(new RemapBones(f.document(), MappingAlgorithm::Meep));
+    f.document().undoStack()->push(new RemapBones(f.document(), MappingRequest{MappingAlgorithm::Meep}));
     f.document().undoStack()->setClean(); // as if saved: the reload has nothing to carry over
     QVERIFY(f.reloadAndWait());
     QCOMPARE(f.document().mapping().algorithm, MappingAlgorithm::Meep);

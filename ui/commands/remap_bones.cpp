@@ -6,16 +6,23 @@
 
 namespace rigscope::ui {
 
-RemapBones::RemapBones(CharacterDocument& document, MappingAlgorithm algorithm, QUndoCommand* parent)
-    : RemapBones(document, algorithm, mapBones(document.character(), algorithm, document.mapping().skin), parent)
+RemapBones::RemapBones(CharacterDocument& document, const MappingRequest& request, QUndoCommand* parent)
+    : RemapBones(document, document.opened()->resolveMapping(request), parent)
 {
 }
 
-RemapBones::RemapBones(CharacterDocument& document, MappingAlgorithm algorithm, BoneMapping fresh, QUndoCommand* parent)
+RemapBones::RemapBones(CharacterDocument& document, BoneMapping fresh, QUndoCommand* parent)
     : QUndoCommand(parent), m_document(document), m_before(document.mapping())
 {
+    const bool declarationChanged = fresh.declarationIgnored != m_before.declarationIgnored;
+    const QString how = QLatin1String(toString(fresh.algorithm));
     m_after = keepHandEdits(m_before, std::move(fresh));
-    setText(QCoreApplication::translate("RemapBones", "Re-map bones (%1)").arg(QLatin1String(toString(algorithm))));
+    if (!declarationChanged)
+        setText(QCoreApplication::translate("RemapBones", "Re-map bones (%1)").arg(how));
+    else if (m_after.declarationIgnored)
+        setText(QCoreApplication::translate("RemapBones", "Ignore the file's mapping (%1)").arg(how));
+    else
+        setText(QCoreApplication::translate("RemapBones", "Use the file's mapping"));
 }
 
 BoneMapping RemapBones::keepHandEdits(const BoneMapping& previous, BoneMapping fresh)
@@ -26,9 +33,9 @@ BoneMapping RemapBones::keepHandEdits(const BoneMapping& previous, BoneMapping f
         const BoneAssignment& kept = previous.bones[i];
         if (!kept.setByHand)
             continue;
-        if (kept.type) {
+        if (const std::optional<HumanBone> bone = kept.human()) {
             for (std::size_t k = 0; k < fresh.bones.size(); ++k)
-                if (k != i && fresh.bones[k].type == kept.type && !previous.bones[k].setByHand)
+                if (k != i && fresh.bones[k].human() == bone && !previous.bones[k].setByHand)
                     fresh.bones[k] = BoneAssignment{};
         }
         fresh.bones[i] = kept;

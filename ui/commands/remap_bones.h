@@ -1,10 +1,12 @@
 #pragma once
-// Maps the skin again with another algorithm (smart / meep). Bones the artist set by hand keep their
-// type: a re-map replaces the mapper's guesses, never the artist's work (a mapper's bone that had a type
-// the artist gave to another bone loses it). Findings are the new mapper's. Undo restores the mapping
-// exactly as it was.
+// Maps the skin again with another algorithm (smart / meep), or with or without the file's own mapping. The
+// automatic answer is the one rule of core/session/resolve_mapping.h (the file's declared bones, the mapper for
+// the rest). Bones the artist set by hand keep their bone, either tier: a re-map replaces the automatic answer,
+// never the artist's work (an automatic bone that had a bone the artist gave to another loses it). Findings are
+// the new answer's. Undo restores the mapping exactly as it was.
 
 #include "core/mapping/bone_mapping.h"
+#include "core/session/resolve_mapping.h"
 
 #include <QUndoCommand>
 
@@ -14,12 +16,11 @@ class CharacterDocument;
 
 class RemapBones final : public QUndoCommand {
 public:
-    // Runs the mapper now, on the calling thread (tests, small rigs); `document` must outlive the command.
-    RemapBones(CharacterDocument& document, MappingAlgorithm algorithm, QUndoCommand* parent = nullptr);
-    // Takes `fresh`, the mapper's result computed elsewhere (the panel runs it on a worker thread) for the
+    // Resolves the mapping now, on the calling thread (tests, small rigs); `document` must outlive the command.
+    RemapBones(CharacterDocument& document, const MappingRequest& request, QUndoCommand* parent = nullptr);
+    // Takes `fresh`, the resolved mapping computed elsewhere (the panel runs it on a worker thread) for the
     // document's current character; hand edits are merged in against the mapping as it is now.
-    RemapBones(CharacterDocument& document, MappingAlgorithm algorithm, BoneMapping fresh,
-               QUndoCommand* parent = nullptr);
+    RemapBones(CharacterDocument& document, BoneMapping fresh, QUndoCommand* parent = nullptr);
 
     void redo() override;
     void undo() override;

@@ -8,17 +8,18 @@ namespace rigscope::ui {
 
 namespace {
 
-// The mapper's answer for `joint` now, or nothing when an artist's bone holds that type (their choice wins).
+// The automatic answer for `joint` now (the file's declared bone, else the mapper's), or nothing when an artist's
+// bone holds that bone, either tier (their choice wins).
 BoneAssignment autoAssignment(const CharacterDocument& document, int joint)
 {
     const BoneMapping& mapping = document.mapping();
-    const BoneMapping fresh = mapBones(document.character(), mapping.algorithm, mapping.skin);
+    const BoneMapping fresh = document.opened()->resolveMapping(MappingRequest::of(mapping));
     BoneAssignment answer;
     if (static_cast<std::size_t>(joint) < fresh.bones.size())
         answer = fresh.bones[static_cast<std::size_t>(joint)];
     answer.setByHand = false;
-    if (answer.type) {
-        const int holder = mapping.jointOf(*answer.type);
+    if (const std::optional<HumanBone> bone = answer.human()) {
+        const int holder = mapping.jointOf(*bone);
         if (holder >= 0 && holder != joint && mapping.bones[static_cast<std::size_t>(holder)].setByHand)
             return BoneAssignment{};
     }
@@ -31,8 +32,8 @@ RevertBoneToAuto::RevertBoneToAuto(CharacterDocument& document, int joint, QUndo
     : QUndoCommand(parent), m_document(document),
       m_change(BoneReassignment::make(document.mapping(), joint, autoAssignment(document, joint)))
 {
-    const std::optional<HumanoidBoneType>& type = m_change.after.type;
-    const QString typeText = type ? QString::fromLatin1(toString(*type).data(), qsizetype(toString(*type).size()))
+    const std::optional<HumanBone> bone = m_change.after.human();
+    const QString typeText = bone ? QString::fromLatin1(toString(*bone).data(), qsizetype(toString(*bone).size()))
                                   : QCoreApplication::translate("RevertBoneToAuto", "none");
     setText(QCoreApplication::translate("RevertBoneToAuto", "Revert %1 to auto (%2)")
                 .arg(document.jointName(joint), typeText));

@@ -33,7 +33,7 @@ QString DocumentLoader::pendingPath() const
     return m_job ? m_job->path : QString();
 }
 
-void DocumentLoader::open(const QString& path, MappingAlgorithm algorithm)
+void DocumentLoader::open(const QString& path, const MappingRequest& request)
 {
     cancel();
     auto job = std::make_unique<Job>();
@@ -44,7 +44,7 @@ void DocumentLoader::open(const QString& path, MappingAlgorithm algorithm)
     QPointer<DocumentLoader> self(this);
     const std::string file = path.toStdString();
     // Progress is posted to the GUI thread; the job pointer identifies stale reports, which are dropped.
-    raw->watcher.setFuture(QtConcurrent::run([file, token, self, raw, path, algorithm] {
+    raw->watcher.setFuture(QtConcurrent::run([file, token, self, raw, path, request] {
         return openCharacterFile(
             file, token,
             [&](int stage, const char* what) {
@@ -57,7 +57,7 @@ void DocumentLoader::open(const QString& path, MappingAlgorithm algorithm)
                     },
                     Qt::QueuedConnection);
             },
-            algorithm);
+            request);
     }));
     m_job = std::move(job);
 }

@@ -23,8 +23,8 @@ public:
     ~DocumentLoader() override; // cancels and waits for the worker
 
     // Starts opening `path`, cancelling any open in progress.
-    // `algorithm` maps the opened character (on the worker, like everything else the open computes).
-    void open(const QString& path, MappingAlgorithm algorithm = MappingAlgorithm::Smart);
+    // `request` maps the opened character (on the worker, like everything else the open computes).
+    void open(const QString& path, const MappingRequest& request = {});
     // Cancels the open in progress (cancelled() is emitted when its worker has stopped).
     void cancel();
     bool isBusy() const { return m_job != nullptr; }

@@ -63,9 +63,9 @@ void DocumentReloader::prepare()
     pending.previousMapping = m_document.mapping();
     if (pending.previous)
         pending.automatic = QtConcurrent::run([previous = pending.previous, mapping = pending.previousMapping] {
-            return mapBones(previous->character, mapping.algorithm, mapping.skin);
+            return previous->resolveMapping(MappingRequest::of(mapping));
         });
-    pending.algorithm = m_document.mapping().algorithm;
+    pending.request = MappingRequest::of(m_document.mapping());
     pending.saved = !m_document.isDirty();
     pending.selectedJoint = m_document.jointName(m_document.selectedJoint()).toStdString();
     if (const Clip* clip = m_animation.currentClip()) {
@@ -94,7 +94,7 @@ ReloadReport DocumentReloader::finish()
         return report;
     Pending pending = std::move(*m_pending);
     m_pending.reset();
-    // The loader mapped the new file with pending.algorithm (MainWindow passes pendingAlgorithm()).
+    // The loader mapped the new file with pending.request (MainWindow passes pendingRequest()).
     std::vector<HandEdit> edits;
     if (pending.previous) {
         const BoneMapping automatic = pending.automatic.result(); // done long before the file was loaded

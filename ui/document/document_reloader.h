@@ -44,8 +44,9 @@ public:
     // Remembers what must survive reloading the document's file. The mapper's answer for the current file,
     // needed to tell unsaved edits apart, is computed on a worker meanwhile.
     void prepare();
-    // The mapping algorithm the reloaded file must be mapped with (pass it to the loader).
-    MappingAlgorithm pendingAlgorithm() const { return m_pending ? m_pending->algorithm : MappingAlgorithm::Smart; }
+    // How the reloaded file must be mapped (the algorithm, and whether the file's own mapping is ignored): pass it
+    // to the loader.
+    MappingRequest pendingRequest() const { return m_pending ? m_pending->request : MappingRequest{}; }
     // True while a prepared reload of `path` waits for its result.
     bool isPending(const QString& path) const;
     // The reloaded file was adopted by the document: re-applies the remembered state.
@@ -73,7 +74,7 @@ private:
         OpenedCharacterPtr previous;    // the character being replaced, kept alive for the worker
         BoneMapping previousMapping;    // its mapping with the edits
         QFuture<BoneMapping> automatic; // the mapper's answer for it (worker)
-        MappingAlgorithm algorithm = MappingAlgorithm::Smart;
+        MappingRequest request;
         bool saved = true;
         std::string selectedJoint;
         std::string clip; // empty: the rest pose

@@ -181,14 +181,19 @@ QVariant BoneMappingModel::data(const QModelIndex& index, int role) const
         // to give the Bone column its room, so this is where the artist sees it).
         if (role == Qt::DisplayRole && bone.setByHand)
             return tr("hand");
+        if (role == Qt::DisplayRole && bone.declaredByFile)
+            return tr("file");
         if (role == Qt::DisplayRole)
             return bone.human() ? QString::number(double(bone.confidence), 'f', 2) : QString();
         if (role == Qt::TextAlignmentRole)
             return QVariant::fromValue(Qt::Alignment(Qt::AlignRight | Qt::AlignVCenter));
-        if (role == Qt::ForegroundRole && bone.human() && !bone.setByHand && bone.confidence < kLowMappingConfidence)
+        if (role == Qt::ForegroundRole && bone.human() && !bone.setByHand && !bone.declaredByFile &&
+            bone.confidence < kLowMappingConfidence)
             return QBrush(QColor(0xd0, 0x70, 0x00)); // amber: a guess to look at
         if (role == Qt::ToolTipRole && bone.setByHand)
             return tr("Set by hand (right-click: Revert to Auto)");
+        if (role == Qt::ToolTipRole && bone.declaredByFile)
+            return tr("Declared by the file itself (%1)").arg(declarationName());
         if (role == Qt::ToolTipRole && bone.human())
             return bone.confidence < kLowMappingConfidence ? tr("Low confidence: check this bone")
                                                            : tr("Mapper confidence");
@@ -196,9 +201,11 @@ QVariant BoneMappingModel::data(const QModelIndex& index, int role) const
     case ByHandColumn:
         // Only the artist's bones are marked: a column of "auto" would take room and say little.
         if (role == Qt::DisplayRole)
-            return bone.setByHand ? tr("hand") : QString();
+            return bone.setByHand ? tr("hand") : bone.declaredByFile ? tr("file") : QString();
         if (role == Qt::ToolTipRole)
-            return bone.setByHand ? tr("Set by hand (right-click: Revert to Auto)") : tr("Set by the mapper");
+            return bone.setByHand        ? tr("Set by hand (right-click: Revert to Auto)")
+                   : bone.declaredByFile ? tr("Declared by the file itself (%1)").arg(declarationName())
+                                         : tr("Set by the mapper");
         break;
     default: break;
     }
@@ -243,7 +250,7 @@ QVariant BoneMappingModel::headerData(int section, Qt::Orientation orientation, 
     if (role == Qt::ToolTipRole) {
         switch (section) {
         case ConfidenceColumn: return tr("The mapper's confidence, 0 to 1 (amber below %1)").arg(kLowMappingConfidence);
-        case ByHandColumn: return tr("Who set the type: the artist (hand) or the mapper (auto)");
+        case ByHandColumn: return tr("Who set the type: the artist (hand), the file itself (file) or the mapper");
         default: return {};
         }
     }
@@ -257,6 +264,12 @@ QVariant BoneMappingModel::headerData(int section, Qt::Orientation orientation, 
     case ByHandColumn: return tr("Set");
     default: return {};
     }
+}
+
+QString BoneMappingModel::declarationName() const
+{
+    const OpenedCharacterPtr& opened = m_document.opened();
+    return QLatin1String(toString(opened ? opened->declaredMapping.by : MappingDeclaration::None));
 }
 
 void BoneMappingModel::jointChanged(int joint)

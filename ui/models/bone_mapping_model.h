@@ -58,6 +58,7 @@ public:
 
 private:
     void rebuild();
+    QString declarationName() const; // of the open file's declared mapping ("VRM humanoid", ...)
     void jointChanged(int joint);
     void allJointsChanged();
     const std::vector<int>& childrenOf(int joint) const; // joint -1: the roots

@@ -26,6 +26,7 @@
 #include <QMenu>
 #include <QPushButton>
 #include <QScopedValueRollback>
+#include <QSignalBlocker>
 #include <QSplitter>
 #include <QTabWidget>
 #include <QTreeView>
@@ -76,6 +77,10 @@ BoneMappingPanel::BoneMappingPanel(CharacterDocument& document, QWidget* parent)
     m_algorithm->addItem(tr("smart"), int(MappingAlgorithm::Smart));
     m_algorithm->addItem(tr("meep (seed-compatible)"), int(MappingAlgorithm::Meep));
     m_algorithm->setToolTip(tr("Changing the algorithm re-maps the bones; bones set by hand keep their type."));
+    m_useFileMapping = new QCheckBox(tr("File's mapping"), this);
+    m_useFileMapping->setObjectName(QStringLiteral("useFileMapping"));
+    m_useFileMapping->setChecked(true);
+    m_useFileMapping->hide();
     m_mirror = new QPushButton(tr("Mirror L/R"), this);
     m_mirror->setToolTip(tr("Swap every left type with its right twin (for a mapper that read the sides "
                             "the wrong way round)"));
@@ -114,6 +119,7 @@ BoneMappingPanel::BoneMappingPanel(CharacterDocument& document, QWidget* parent)
     auto* top = new QHBoxLayout;
     top->addWidget(new QLabel(tr("Algorithm:"), this));
     top->addWidget(m_algorithm, 1);
+    top->addWidget(m_useFileMapping);
     top->addWidget(m_mirror);
     auto* filterRow = new QHBoxLayout;
     filterRow->addWidget(m_filterText, 1);
@@ -145,7 +151,16 @@ BoneMappingPanel::BoneMappingPanel(CharacterDocument& document, QWidget* parent)
         const auto algorithm = static_cast<MappingAlgorithm>(m_algorithm->currentData().toInt());
         if (!m_document.hasCharacter() || algorithm == m_document.mapping().algorithm)
             return;
-        remapInBackground(algorithm);
+        MappingRequest request = MappingRequest::of(m_document.mapping());
+        request.algorithm = algorithm;
+        remapInBackground(request);
+    });
+    connect(m_useFileMapping, &QCheckBox::toggled, this, [this](bool use) {
+        if (!m_document.hasCharacter() || use == !m_document.mapping().declarationIgnored)
+            return;
+        MappingRequest request = MappingRequest::of(m_document.mapping());
+        request.ignoreDeclaration = !use;
+        remapInBackground(request);
     });
     connect(m_mirror, &QPushButton::clicked, this, &BoneMappingPanel::mirrorMapping);
     connect(m_filterText, &QLineEdit::textChanged, this, [this](const QString& text) {
@@ -212,26 +227,27 @@ void BoneMappingPanel::clearJointType(int joint)
     m_document.undoStack()->push(new AssignBoneType(m_document, joint, std::nullopt));
 }
 
-void BoneMappingPanel::remapInBackground(MappingAlgorithm algorithm)
+void BoneMappingPanel::remapInBackground(const MappingRequest& request)
 {
-    if (!m_document.hasCharacter() || m_remapping)
+    if (!m_document.hasCharacter() || m_remapping) {
+        syncFromDocument(); // the controls go back to the mapping in force
         return;
+    }
     // The worker holds the opened character by shared pointer: it stays alive even if another file
     // replaces it meanwhile, and the pointer tells the result's character apart from the current one.
     const OpenedCharacterPtr opened = m_document.opened();
-    const int skin = m_document.mapping().skin;
     m_remapping = true;
     m_algorithm->setEnabled(false);
+    m_useFileMapping->setEnabled(false);
     auto* watcher = new QFutureWatcher<BoneMapping>(this);
-    connect(watcher, &QFutureWatcher<BoneMapping>::finished, this, [this, watcher, opened, algorithm] {
+    connect(watcher, &QFutureWatcher<BoneMapping>::finished, this, [this, watcher, opened] {
         watcher->deleteLater();
         m_remapping = false;
         if (m_document.opened() == opened)
-            m_document.undoStack()->push(new RemapBones(m_document, algorithm, watcher->result()));
-        syncFromDocument(); // the box shows the algorithm of the mapping in force
+            m_document.undoStack()->push(new RemapBones(m_document, watcher->result()));
+        syncFromDocument(); // the controls show the mapping in force
     });
-    watcher->setFuture(
-        QtConcurrent::run([opened, algorithm, skin] { return mapBones(opened->character, algorithm, skin); }));
+    watcher->setFuture(QtConcurrent::run([opened, request] { return opened->resolveMapping(request); }));
 }
 
 void BoneMappingPanel::mirrorMapping()
@@ -262,6 +278,19 @@ void BoneMappingPanel::syncFromDocument()
     const int found = m_algorithm->findData(int(m_document.mapping().algorithm));
     m_algorithm->setCurrentIndex(found < 0 ? 0 : found);
     m_algorithm->setEnabled(m_document.jointCount() > 0);
+    const bool declares = m_document.hasCharacter() && !m_document.opened()->declaredMapping.empty();
+    m_useFileMapping->setVisible(declares);
+    m_useFileMapping->setEnabled(declares && m_document.jointCount() > 0);
+    {
+        const QSignalBlocker quiet(m_useFileMapping);
+        m_useFileMapping->setChecked(!m_document.mapping().declarationIgnored);
+    }
+    if (declares)
+        m_useFileMapping->setToolTip(
+            tr("Use the bones this file declares (its %1, %n bones) and fill the rest with the mapper; "
+               "clear to map from scratch.",
+               nullptr, m_document.opened()->declaredMapping.declaredCount())
+                .arg(QLatin1String(toString(m_document.opened()->declaredMapping.by))));
     m_mirror->setEnabled(m_document.jointCount() > 0);
     updateMissing();
     updateBanner();

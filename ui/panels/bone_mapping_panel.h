@@ -8,6 +8,7 @@
 // body diagram. Its selection is the document's selected joint, both ways.
 
 #include "core/mapping/bone_mapping.h"
+#include "core/session/resolve_mapping.h"
 
 #include <QWidget>
 
@@ -47,6 +48,8 @@ public:
     QLineEdit* filterEdit() const { return m_filterText; }
     QComboBox* statusFilterBox() const { return m_filterStatus; }
     QCheckBox* namespaceToggle() const { return m_showNamespaces; }
+    // Checked while the file's own mapping (VRM humanoid, boneType extras) is used; shown only for such files.
+    QCheckBox* fileMappingToggle() const { return m_useFileMapping; }
     // The banner shown while the seed-compatible (meep) mapper is selected; hidden otherwise.
     QLabel* seedBanner() const { return m_banner; }
     QLabel* missingLabel() const { return m_missing; }
@@ -63,7 +66,7 @@ public:
     void mirrorMapping();
     // Maps the skin again with `algorithm` on a worker thread, then pushes RemapBones with the result. The
     // algorithm box is disabled meanwhile; a result for a character that was replaced is dropped.
-    void remapInBackground(MappingAlgorithm algorithm);
+    void remapInBackground(const MappingRequest& request);
     bool isRemapping() const { return m_remapping; }
 
 private:
@@ -85,6 +88,7 @@ private:
     QLineEdit* m_filterText;
     QComboBox* m_filterStatus;
     QCheckBox* m_showNamespaces;
+    QCheckBox* m_useFileMapping;
     QPushButton* m_mirror;
     QListView* m_findings;
     BodyDiagram* m_body;

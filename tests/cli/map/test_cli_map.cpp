@@ -581,7 +581,9 @@ private Q_SLOTS:
         const CliRun reopened = runCli({QStringLiteral("map"), out, QStringLiteral("--json")});
         QCOMPARE(reopened.exitCode, 0);
         QVERIFY(QString::fromUtf8(reopened.out)
-                    .contains(QStringLiteral("own VRM humanoid is the mapping (0 disagreements")));
+                    .contains(QStringLiteral("own VRM humanoid declares %1 bones").arg(mappedBones)));
+        QVERIFY(QString::fromUtf8(reopened.out).contains(QStringLiteral("disagrees on 0")));
+        QCOMPARE(typesOf(parseJson(reopened)), typesOf(mapped));
         const CliRun applied =
             runCli({QStringLiteral("map"), m_rig, QStringLiteral("--profile"), out, QStringLiteral("--json")});
         QCOMPARE(applied.exitCode, 0);
@@ -632,8 +634,10 @@ private Q_SLOTS:
         const QByteArray bytes = actual.readAll();
         const QByteArray want = expected.open(QIODevice::ReadOnly) ? expected.readAll() : QByteArray();
         if (bytes != want) {
-            writeFile(expected.fileName() + QStringLiteral(".actual"), bytes);
-            QFAIL(qPrintable(QStringLiteral("%1 differs from the golden file (see %1.actual)").arg(golden)));
+            // Beside the test's working directory in the build tree, never into the sources.
+            const QString actualPath = QDir::current().absoluteFilePath(golden + QStringLiteral(".actual"));
+            writeFile(actualPath, bytes);
+            QFAIL(qPrintable(QStringLiteral("%1 differs from the golden file (see %2)").arg(golden, actualPath)));
         }
         // Read back by content: every type lands on the same joint.
         const CliRun applied = runCli({QStringLiteral("map"), m_rig, QStringLiteral("--ignore-extras"),
@@ -805,7 +809,9 @@ private Q_SLOTS:
                      .value(QStringLiteral("type"))
                      .toString(),
                  QStringLiteral("index-proximal-left"));
-        QVERIFY(QString::fromUtf8(used.out).contains(QStringLiteral("own \\\"boneType\\\" extras were used")));
+        QVERIFY(QString::fromUtf8(used.out).contains(QStringLiteral("own boneType extras declares")));
+        QCOMPARE(boneNamed(parseJson(used), kPrefix + QStringLiteral("LeftHandIndex1")).value(QStringLiteral("source")),
+                 QJsonValue(QStringLiteral("file")));
         const CliRun ignored =
             runCli({QStringLiteral("map"), out, QStringLiteral("--ignore-extras"), QStringLiteral("--json")});
         QCOMPARE(ignored.exitCode, 0);
