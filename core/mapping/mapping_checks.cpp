@@ -46,23 +46,24 @@ std::vector<MappingViolation> checkMappingRules(const BoneMapping& mapping, cons
 {
     assert(view.names.size() == mapping.bones.size() && view.parent.size() == mapping.bones.size());
     std::vector<MappingViolation> violations;
-    for (HumanoidBoneType type : allHumanoidBoneTypes()) {
-        const int joint = mapping.jointOf(type);
+    for (const HumanBoneInfo& entry : humanBoneTable()) {
+        const HumanBone bone = entry.bone;
+        const int joint = mapping.jointOf(bone);
         if (joint < 0)
             continue;
-        const BodySide side = sideOf(type);
+        const BodySide side = sideOf(bone);
         if (side != BodySide::Center) {
             const NormalizedName name = normalizeBoneName(view.names[static_cast<std::size_t>(joint)]);
             // A name with both markers ("Left_Hand_R") says nothing reliable about its side.
             if (name.sideFromName && !name.sideConflict && name.side != BodySide::Center && name.side != side)
-                violations.push_back({MappingRule::Side, joint, type, -1, {}});
+                violations.push_back({MappingRule::Side, joint, bone, -1, {}});
         }
-        for (std::optional<HumanoidBoneType> up = parentType(type); up; up = parentType(*up)) {
+        for (std::optional<HumanBone> up = entry.parent; up; up = info(*up).parent) {
             const int above = mapping.jointOf(*up);
             if (above < 0)
                 continue;
             if (!isJointBelow(view, above, joint))
-                violations.push_back({MappingRule::Hierarchy, joint, type, above, *up});
+                violations.push_back({MappingRule::Hierarchy, joint, bone, above, *up});
             break;
         }
     }
@@ -71,13 +72,13 @@ std::vector<MappingViolation> checkMappingRules(const BoneMapping& mapping, cons
 
 std::string describeViolation(const MappingViolation& violation, const SkeletonView& view)
 {
-    const std::string type(toString(violation.type));
+    const std::string type(toString(violation.bone));
     if (violation.rule == MappingRule::Side) {
-        const char* named = sideOf(violation.type) == BodySide::Left ? "right" : "left";
+        const char* named = sideOf(violation.bone) == BodySide::Left ? "right" : "left";
         return "side: " + quoted(view, violation.joint) + " is named " + named + " but mapped to " + type;
     }
     return "hierarchy: " + type + " " + quoted(view, violation.joint) + " is not below " +
-           std::string(toString(violation.ancestorType)) + " " + quoted(view, violation.ancestorJoint);
+           std::string(toString(violation.ancestorBone)) + " " + quoted(view, violation.ancestorJoint);
 }
 
 int countMapperViolations(const BoneMapping& mapping, const std::vector<MappingViolation>& violations)

@@ -4,12 +4,16 @@
 // CLI may call them on the mapper's answer.
 //
 // The rules:
-//  - Side: a sided type (shoulder-left ... toe-right) on a bone whose name says the other side (see
+// Both tiers are checked: the 21 types and the second tier (eyes, every finger bone).
+//  - Side: a sided bone (shoulder-left ... toe-right, eye-left, index-proximal-left, ...) on a bone whose name says
+//    the other side (see
 //    core/mapping/name_normalizer.h: a name with both a left and a right marker says nothing). A bone whose
 //    name has no side word is never a side violation: the smart mapper decides sides from the rest pose.
-//  - Hierarchy: a type's bone must hang below (be a proper descendant of, in the joint tree) the bone of
-//    its nearest mapped taxonomy ancestor (core/mapping/humanoid_bone_type.h: parentType). So a child type
-//    above its parent, or beside it in another branch, is a violation; an unmapped ancestor type is skipped.
+//  - Hierarchy: a bone must hang below (be a proper descendant of, in the joint tree) the bone of its nearest
+//    mapped ancestor in the humanoid tree (core/mapping/human_bone.h: HumanBoneInfo::parent, VRM 1.0's tree, which
+//    for the 21 types is the taxonomy's parentType with the upper chest between chest and neck). So a child
+//    above its parent, or beside it in another branch, is a violation (a hand below its own index finger, an
+//    index finger under the other hand); an unmapped ancestor is skipped.
 //    This is the rule the smart mapper enforces on its own answer, applied to any mapping.
 
 #include "core/mapping/bone_mapping.h"
@@ -32,13 +36,14 @@ const char* toString(MappingRule rule); // "side", "hierarchy"
 
 struct MappingViolation {
     MappingRule rule = MappingRule::Side;
-    int joint = -1;                  // the bone whose type breaks the rule (index into mapping.bones)
-    HumanoidBoneType type{};         // that bone's type
-    int ancestorJoint = -1;          // Hierarchy: the bone of the nearest mapped taxonomy ancestor; -1 for Side
-    HumanoidBoneType ancestorType{}; // Hierarchy: that ancestor's type
+    int joint = -1;           // the bone whose type breaks the rule (index into mapping.bones)
+    HumanBone bone{};         // that bone's humanoid bone (either tier)
+    int ancestorJoint = -1;   // Hierarchy: the bone of the nearest mapped humanoid ancestor; -1 for Side
+    HumanBone ancestorBone{}; // Hierarchy: that ancestor's humanoid bone
 };
 
-// Every violation of `mapping`, ordered by type (canonical order), side before hierarchy for one type.
+// Every violation of `mapping`, ordered by bone (HumanBone order: the 21, then the second tier), side before
+// hierarchy for one bone.
 // Only `view.names` and `view.parent` are read; they must be parallel to mapping.bones (asserted), as
 // buildSkeletonView gives them. A parent chain is walked at most size() steps, so a malformed (cyclic)
 // parent array cannot hang it. Unassigned bones and out-of-range parents are ignored.

@@ -306,7 +306,7 @@ void TestMappingWorkbench::mirrorIsOneUndoStep()
     const BoneMapping before = w.document.mapping();
     int sided = 0;
     for (const BoneAssignment& bone : before.bones)
-        sided += bone.type && sideOf(*bone.type) != BodySide::Center ? 1 : 0;
+        sided += bone.human() && sideOf(*bone.human()) != BodySide::Center ? 1 : 0;
     QVERIFY(sided >= 6);
     w.document.undoStack()->push(new MirrorBoneMapping(w.document));
     QCOMPARE(w.document.undoStack()->count(), 1);
@@ -322,7 +322,7 @@ void TestMappingWorkbench::mirrorIsOneUndoStep()
     QCOMPARE(sideViolations, sided);
     w.document.undoStack()->undo();
     for (std::size_t i = 0; i < before.bones.size(); ++i) {
-        QCOMPARE(w.document.mapping().bones[i].type, before.bones[i].type);
+        QCOMPARE(w.document.mapping().bones[i].human(), before.bones[i].human());
         QCOMPARE(w.document.mapping().bones[i].setByHand, before.bones[i].setByHand);
     }
     QVERIFY(w.review.violations().empty());

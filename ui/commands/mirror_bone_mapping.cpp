@@ -1,5 +1,6 @@
 #include "ui/commands/mirror_bone_mapping.h"
 
+#include "core/mapping/mapping_mirror.h"
 #include "ui/document/character_document.h"
 
 #include <QCoreApplication>
@@ -10,13 +11,10 @@ MirrorBoneMapping::MirrorBoneMapping(CharacterDocument& document, QUndoCommand* 
     : QUndoCommand(parent), m_document(document)
 {
     const BoneMapping& mapping = document.mapping();
-    for (std::size_t j = 0; j < mapping.bones.size(); ++j) {
-        const BoneAssignment& bone = mapping.bones[j];
-        if (!bone.type || sideOf(*bone.type) == BodySide::Center)
-            continue;
-        m_joints.push_back(static_cast<int>(j));
-        m_before.push_back(bone);
-        m_after.push_back(BoneAssignment{mirrored(*bone.type), bone.confidence, true});
+    for (const MirroredBone& swapped : mirrorSides(mapping)) {
+        m_joints.push_back(swapped.joint);
+        m_before.push_back(mapping.bones[std::size_t(swapped.joint)]);
+        m_after.push_back(swapped.after);
     }
     setObsolete(m_joints.empty());
     setText(QCoreApplication::translate("MirrorBoneMapping", "Mirror left/right (%n bones)", nullptr, swappedCount()));

@@ -1,8 +1,8 @@
 #pragma once
-// Swaps the sides of the whole mapping in one undoable step: every left type becomes its right twin and
-// every right type its left twin (shoulder-left <-> shoulder-right, ..., toe-left <-> toe-right); centre
-// types stay. This is the fix for a mapper that read the rig's left and right the wrong way round (a rest
-// pose facing -Z, names without side words). Swapped bones count as set by hand; their confidence stays.
+// Swaps the sides of the whole mapping in one undoable step (core/mapping/mapping_mirror.h): every left bone of
+// either tier becomes its right twin and every right bone its left twin (shoulder-left <-> shoulder-right, eyes,
+// every finger bone); centre bones stay. This is the fix for a mapper that read the rig's left and right the wrong way
+// round (a rest pose facing -Z, names without side words). Swapped bones count as set by hand; their confidence stays.
 // The text reads "Mirror left/right (N bones)". A mapping without sided types gives an empty command
 // (isObsolete(), so the undo stack drops it).
 

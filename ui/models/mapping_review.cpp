@@ -52,29 +52,21 @@ QStringList MappingReview::violationsOf(int joint) const
 
 TypeStatus MappingReview::status(HumanBone bone) const
 {
-    if (const std::optional<HumanoidBoneType> type = seedType(bone))
-        return status(*type);
-    // Second-tier bones have no side or hierarchy rules of their own (core/mapping/mapping_checks.h checks the 21).
     const BoneMapping& mapping = m_document.mapping();
     const int joint = mapping.jointOf(bone);
     if (joint < 0)
         return TypeStatus::Missing;
-    return mapping.bones[std::size_t(joint)].confidence < kLowMappingConfidence ? TypeStatus::LowConfidence
-                                                                                : TypeStatus::Mapped;
-}
-
-TypeStatus MappingReview::status(HumanoidBoneType type) const
-{
-    const BoneMapping& mapping = m_document.mapping();
-    const int joint = mapping.jointOf(type);
-    if (joint < 0)
-        return TypeStatus::Missing;
     for (const MappingViolation& violation : m_violations)
-        if (violation.type == type)
+        if (violation.bone == bone)
             return TypeStatus::Violation;
     if (mapping.bones[std::size_t(joint)].confidence < kLowMappingConfidence)
         return TypeStatus::LowConfidence;
     return TypeStatus::Mapped;
+}
+
+TypeStatus MappingReview::status(HumanoidBoneType type) const
+{
+    return status(toHumanBone(type));
 }
 
 int MappingReview::mapperAnswerCount() const

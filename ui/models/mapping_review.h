@@ -44,7 +44,7 @@ public:
     // The violation lines of one joint (empty when it breaks no rule or is out of range).
     QStringList violationsOf(int joint) const;
     TypeStatus status(HumanoidBoneType type) const;
-    // Either tier; a second-tier bone is Mapped, LowConfidence or Missing (the rules cover the 21).
+    // Either tier (the rules cover both).
     TypeStatus status(HumanBone bone) const;
     // Bones the mapper (not the artist) assigned, and how many of those break a rule.
     int mapperAnswerCount() const;

@@ -71,21 +71,22 @@ BoneMapping makeMapping()
     return mapping;
 }
 
-// Edits: "joint=type" sets a type (clearing it from any other bone), "joint=" clears the bone.
+// Edits: "joint=bone" sets a bone of either tier (clearing it from any other bone), "joint=" clears the bone.
 BoneMapping edited(const QStringList& edits)
 {
     BoneMapping mapping = makeMapping();
     for (const QString& edit : edits) {
         const QStringList parts = edit.split(QLatin1Char('='));
         const auto joint = std::size_t(parts[0].toInt());
-        const std::string typeText = parts[1].toStdString();
-        const std::optional<T> type = parseHumanoidBoneType(typeText);
-        if (type) {
-            const int holder = mapping.jointOf(*type);
+        const std::optional<HumanBone> bone = parseHumanBone(parts[1].toStdString());
+        if (bone) {
+            const int holder = mapping.jointOf(*bone);
             if (holder >= 0)
                 mapping.bones[std::size_t(holder)] = {};
         }
-        mapping.bones[joint] = type ? BoneAssignment{type, 0.5f, false} : BoneAssignment{};
+        mapping.bones[joint] = BoneAssignment{};
+        mapping.bones[joint].setHuman(bone);
+        mapping.bones[joint].confidence = bone ? 0.5f : 0.0f;
     }
     return mapping;
 }
@@ -157,6 +158,19 @@ void TestMappingChecks::violations_data()
                               "'mixamorig:Spine'"),
            };
     QTest::newRow("unmapped ancestor type skipped") << QStringList{QStringLiteral("14=")} << QStringList{};
+    // The second tier has the same rules: a thumb on its own hand is fine, on the other side it breaks both.
+    QTest::newRow("thumb on its hand") << QStringList{QStringLiteral("21=thumb-metacarpal-left")} << QStringList{};
+    QTest::newRow("thumb of the other hand")
+        << QStringList{QStringLiteral("21=thumb-metacarpal-right")}
+        << QStringList{
+               QStringLiteral("side: 'mixamorig:LeftHandThumb1' is named left but mapped to thumb-metacarpal-right"),
+               QStringLiteral("hierarchy: thumb-metacarpal-right 'mixamorig:LeftHandThumb1' is not below hand-right "
+                              "'mixamorig:RightHand'"),
+           };
+    QTest::newRow("finger beside its hand")
+        << QStringList{QStringLiteral("21=index-proximal-left"), QStringLiteral("22=hand-left")}
+        << QStringList{QStringLiteral(
+               "hierarchy: index-proximal-left 'mixamorig:LeftHandThumb1' is not below hand-left 'Bone.001'")};
     QTest::newRow("a name without a side word is no side violation")
         << QStringList{QStringLiteral("22=hand-right"), QStringLiteral("12=")}
         << QStringList{
@@ -177,9 +191,9 @@ void TestMappingChecks::violationFields()
     QCOMPARE(found.size(), std::size_t(1));
     QVERIFY(found[0].rule == MappingRule::Hierarchy);
     QCOMPARE(found[0].joint, 13);
-    QVERIFY(found[0].type == T::ShinLeft);
+    QVERIFY(found[0].bone == HumanBone::ShinLeft);
     QCOMPARE(found[0].ancestorJoint, 14);
-    QVERIFY(found[0].ancestorType == T::ThighLeft);
+    QVERIFY(found[0].ancestorBone == HumanBone::ThighLeft);
     QCOMPARE(QByteArray(toString(MappingRule::Side)), QByteArray("side"));
     QCOMPARE(QByteArray(toString(MappingRule::Hierarchy)), QByteArray("hierarchy"));
 }
