@@ -83,6 +83,7 @@ constexpr std::string_view kHelperWords[] = {
     "end",
     "tip",
     "top",
+    "leaf",
     // fingers, palm and foot details
     "thumb",
     "index",

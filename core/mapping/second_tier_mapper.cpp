@@ -52,12 +52,23 @@ bool saysOtherThanFinger(const NormalizedName& name)
 
 bool saysNub(const NormalizedName& name)
 {
-    return hasToken(name, {"end", "nub", "tip", "top", "site", "null"});
+    return hasToken(name, {"end", "nub", "tip", "top", "site", "null", "leaf"});
+}
+
+bool saysMetacarpal(const NormalizedName& name)
+{
+    return hasToken(name, {"metacarpal", "meta", "carpal", "palm"});
 }
 
 bool deforms(const SkeletonStructure& s, int joint)
 {
     return !s.view->hasWeights || s.view->weighted[std::size_t(joint)];
+}
+
+// A view made by hand may leave the weights out: every joint then counts alike.
+float weightOf(const SkeletonStructure& s, int joint)
+{
+    return s.view->weight.size() == s.view->size() ? s.view->weight[std::size_t(joint)] : 1.0f;
 }
 
 // Chains below `joint`: a single-child path, or, where a short path fans out, one chain per branch.
@@ -88,7 +99,8 @@ std::optional<FingerChain> fingerChain(const SkeletonStructure& s, const std::ve
         if (saysOtherThanFinger(s.names[std::size_t(j)]))
             return std::nullopt;
     }
-    if (glm::length(s.pos(path.front()) - s.pos(hand)) > 0.6f * forearmLength ||
+    // A finger starts at the knuckles, within a forearm's length of the wrist (Soldier's lie at 0.61 of it).
+    if (glm::length(s.pos(path.front()) - s.pos(hand)) > 0.9f * forearmLength ||
         glm::length(s.pos(path.back()) - s.pos(path.front())) > forearmLength)
         return std::nullopt;
     FingerChain chain;
@@ -100,6 +112,22 @@ std::optional<FingerChain> fingerChain(const SkeletonStructure& s, const std::ve
     if (!s.view->hasWeights && !chain.bones.empty() && chain.bones.back() == path.back() &&
         saysNub(s.names[std::size_t(path.back())]))
         chain.bones.pop_back();
+    // A finger has three bones. Of a longer chain, a tip is dropped first (Ready Player Me's Index4 and UE-style
+    // `_leaf` bones carry a little weight, so weights alone do not tell it), then a metacarpal of a non-thumb finger
+    // (UE5's index_metacarpal), then the leaf at the end; only then the bones nearest the hand.
+    if (chain.bones.size() > 3 && saysNub(s.names[std::size_t(chain.bones.back())]))
+        chain.bones.pop_back();
+    while (chain.bones.size() > 3 && saysMetacarpal(s.names[std::size_t(chain.bones.front())]) &&
+           fingerWord(s.names[std::size_t(chain.bones.front())]) != 0)
+        chain.bones.erase(chain.bones.begin());
+    if (chain.bones.size() > 3 && chain.bones.back() == path.back() && s.children[std::size_t(path.back())].empty()) {
+        float others = 0.0f;
+        for (std::size_t k = 0; k + 1 < chain.bones.size(); ++k)
+            others += weightOf(s, chain.bones[k]);
+        others /= float(chain.bones.size() - 1);
+        if (weightOf(s, chain.bones.back()) < 0.25f * others)
+            chain.bones.pop_back();
+    }
     if (chain.bones.size() > 3)
         chain.bones.erase(chain.bones.begin(), chain.bones.end() - 3);
     if (chain.bones.size() < 2)

@@ -25,6 +25,7 @@ SkeletonView buildSkeletonView(const Character& character, int skin)
     view.parent.assign(count, -1);
     view.restWorld.assign(count, glm::vec3(0.0f));
     view.weighted.assign(count, 0);
+    view.weight.assign(count, 0.0f);
 
     std::unordered_map<int, int> jointOfNode;
     for (std::size_t j = 0; j < count; ++j)
@@ -52,6 +53,7 @@ SkeletonView buildSkeletonView(const Character& character, int skin)
     // meshes, one skin each, over the same joints) weights its node, or when a rigid mesh hangs below it
     // (robots and props made of parts parented to bones).
     std::vector<std::uint8_t> deforms(character.nodes.size(), 0);
+    std::vector<double> weightOfNode(character.nodes.size(), 0.0);
     for (const Node& node : character.nodes) {
         if (node.mesh < 0 || static_cast<std::size_t>(node.mesh) >= character.meshes.size())
             continue;
@@ -62,6 +64,8 @@ SkeletonView buildSkeletonView(const Character& character, int skin)
             for (std::size_t steps = 0; up >= 0 && steps < character.nodes.size(); ++steps) {
                 if (jointOfNode.count(up)) {
                     deforms[static_cast<std::size_t>(up)] = 1;
+                    for (const Primitive& primitive : mesh.primitives)
+                        weightOfNode[static_cast<std::size_t>(up)] += double(primitive.positions.size());
                     view.hasWeights = true;
                     break;
                 }
@@ -79,8 +83,10 @@ SkeletonView buildSkeletonView(const Character& character, int skin)
                     const unsigned joint = primitive.joints[v][k];
                     if (primitive.weights[v][k] > 0.0f && joint < joints.size()) {
                         const int target = joints[joint];
-                        if (target >= 0 && static_cast<std::size_t>(target) < deforms.size())
+                        if (target >= 0 && static_cast<std::size_t>(target) < deforms.size()) {
                             deforms[static_cast<std::size_t>(target)] = 1;
+                            weightOfNode[static_cast<std::size_t>(target)] += double(primitive.weights[v][k]);
+                        }
                     }
                 }
             }
@@ -88,11 +94,14 @@ SkeletonView buildSkeletonView(const Character& character, int skin)
     }
     for (std::size_t j = 0; j < count; ++j) {
         const int node = s.joints[j];
-        view.weighted[j] =
-            node >= 0 && static_cast<std::size_t>(node) < deforms.size() && deforms[static_cast<std::size_t>(node)];
+        const bool known = node >= 0 && static_cast<std::size_t>(node) < deforms.size();
+        view.weighted[j] = known && deforms[static_cast<std::size_t>(node)];
+        view.weight[j] = known ? float(weightOfNode[static_cast<std::size_t>(node)]) : 0.0f;
     }
-    if (!view.hasWeights)
+    if (!view.hasWeights) {
         view.weighted.assign(count, 1);
+        view.weight.assign(count, 1.0f);
+    }
     return view;
 }
 

@@ -17,6 +17,9 @@ struct SkeletonView {
     std::vector<glm::vec3> restWorld;   // rest-pose world position (file units)
     std::vector<std::uint8_t> weighted; // 1 when the joint deforms something: a skinned mesh (any skin) weights
                                         // its node, or a rigid mesh node hangs below it
+    std::vector<float> weight;          // how much the joint deforms: the sum of its skin weights over every vertex,
+                                        // plus the vertex count of each rigid mesh hanging below it (1 each when
+                                        // !hasWeights): tells a weighted fingertip from a phalanx
     bool hasWeights = false;            // false when no mesh depends on these joints: `weighted` is all 1 then
 
     std::size_t size() const { return names.size(); }

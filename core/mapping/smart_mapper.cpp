@@ -127,14 +127,20 @@ void chooseHead(const SkeletonStructure& s, int chest, const LimbPair& arms, con
         if (s.reduced[static_cast<std::size_t>(j)].size() != 1)
             break;
     }
-    // ...unless that last bone does not rise above the one below (a facial root) or is the nub on top of the skull
-    // (only told apart from the head by weights, which a rig without a skinned mesh does not have).
+    // ...unless that last bone does not rise above the one below (a facial root) or is the nub on top of the skull:
+    // a leaf named as one ("head_leaf", "HeadTop_End", weighted or not), a leaf that deforms far less than the bone
+    // below it, or, in a rig without a skinned mesh to tell them apart by weights, a long leaf.
     if (central.size() >= 2) {
         const int last = central.back();
         const int below = central[central.size() - 2];
         const float rise = glm::dot(s.pos(last) - s.pos(below), up);
         const bool leaf = s.reduced[static_cast<std::size_t>(last)].empty();
-        if (rise < 0.01f * height || (!s.view->hasWeights && leaf && rise >= 0.1f * height))
+        const bool namedTip = leaf && s.evidence[static_cast<std::size_t>(last)].helper &&
+                              evidenceFor(s, last, BoneRole::Head) <= evidenceFor(s, below, BoneRole::Head);
+        const std::vector<float>& weight = s.view->weight;
+        const bool lightTip = leaf && s.view->hasWeights && weight.size() == s.view->size() &&
+                              weight[static_cast<std::size_t>(last)] < 0.25f * weight[static_cast<std::size_t>(below)];
+        if (rise < 0.01f * height || namedTip || lightTip || (!s.view->hasWeights && leaf && rise >= 0.1f * height))
             central.pop_back();
     }
 }

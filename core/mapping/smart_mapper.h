@@ -22,7 +22,8 @@
 //     there is no chest; S >= 3: the middle segments stay unmapped. Neck = the first bone of B's upward
 //     branch named neck, else the first one at or above the shoulder line; head = the bone where that branch
 //     ends or splits again (eyes, jaw, hair), stepping back over a facial root that does not rise above it
-//     and, in rigs without weights, over the nub on top of the skull. When the arms hang from the neck itself
+//     and over the nub on top of the skull (a leaf named end/tip/leaf, or deforming less than a quarter of what the
+//     bone below it deforms; in rigs without weights, a long leaf). When the arms hang from the neck itself
 //     (Biped) B is the neck and chest is the segment below it.
 //  4. Each limb is a main path (the child with the largest eligible subtree at every step), and every choice
 //     of bones along it is scored. Arms, [shoulder] upper-arm forearm [hand]: upper arm / forearm length

@@ -94,9 +94,14 @@ Result<BenchmarkRig> loadBenchmarkRig(const std::string& path)
             if (!type)
                 secondTier = bone;
         }
+        // "w" (weight 1), "wN" (weight N: a fingertip that deforms a little) or "u" (no weight).
         const QString flag = fields[5].trimmed();
-        if (flag != QLatin1String("w") && flag != QLatin1String("u"))
-            return fail("the weight flag must be w or u");
+        float weight = 1.0f;
+        bool weightOk = flag == QLatin1String("w") || flag == QLatin1String("u");
+        if (!weightOk && flag.startsWith(QLatin1Char('w')))
+            weight = flag.mid(1).toFloat(&weightOk);
+        if (!weightOk || !(weight > 0.0f))
+            return fail("the weight flag must be w, wN (N > 0) or u");
 
         Node node;
         node.name = name;
@@ -111,7 +116,7 @@ Result<BenchmarkRig> loadBenchmarkRig(const std::string& path)
         rig.truth.push_back(type);
         rig.secondTierTruth.push_back(secondTier);
         rig.originalNames.push_back(name);
-        if (weights && flag == QLatin1String("w")) {
+        if (weights && flag != QLatin1String("u")) {
             // Mark the joint weighted through a one-vertex influence; positions are filled in below.
             if (c.meshes.empty()) {
                 c.meshes.emplace_back();
@@ -120,7 +125,7 @@ Result<BenchmarkRig> loadBenchmarkRig(const std::string& path)
             }
             Primitive& p = c.meshes[0].primitives[0];
             p.joints.emplace_back(static_cast<std::uint16_t>(skin.joints.size() - 1), 0, 0, 0);
-            p.weights.emplace_back(1.0f, 0.0f, 0.0f, 0.0f);
+            p.weights.emplace_back(weight, 0.0f, 0.0f, 0.0f);
             p.positions.emplace_back(0.0f);
             p.influences = 4;
         }

@@ -56,8 +56,8 @@ private Q_SLOTS:
     void fingersWithoutNames_data()
     {
         QTest::addColumn<QString>("rig");
-        for (const char* key :
-             {"mixamo", "rigify", "daz_genesis8", "ue5_manny", "spanish_names", "chinese_names", "max_biped", "vroid"})
+        for (const char* key : {"mixamo", "rigify", "daz_genesis8", "ue5_manny", "spanish_names", "chinese_names",
+                                "max_biped", "vroid", "ready_player_me"})
             QTest::newRow(key) << key;
     }
     void fingersWithoutNames()
@@ -88,6 +88,29 @@ private Q_SLOTS:
         QTest::newRow("Mixamo nub stays untyped") << "mixamo"
                                                   << "mixamorig:LeftHandIndex4"
                                                   << "";
+        // Ready Player Me: long palms, and tips that carry a little weight are no phalanx.
+        QTest::newRow("RPM Index1 is index proximal") << "ready_player_me"
+                                                      << "LeftHandIndex1"
+                                                      << "index-proximal-left";
+        QTest::newRow("RPM weighted tip stays untyped") << "ready_player_me"
+                                                        << "LeftHandIndex4"
+                                                        << "";
+        QTest::newRow("RPM Thumb1 is the metacarpal") << "ready_player_me"
+                                                      << "RightHandThumb1"
+                                                      << "thumb-metacarpal-right";
+        QTest::newRow("RPM Thumb3 is thumb distal") << "ready_player_me"
+                                                    << "RightHandThumb3"
+                                                    << "thumb-distal-right";
+        // UE-style `_leaf` tips weighted like any bone: the name tells them.
+        QTest::newRow("leaf tips: index_01_l is index proximal") << "ue_leaf_tips"
+                                                                 << "index_01_l"
+                                                                 << "index-proximal-left";
+        QTest::newRow("leaf tips: index_03_r is index distal") << "ue_leaf_tips"
+                                                               << "index_03_r"
+                                                               << "index-distal-right";
+        QTest::newRow("leaf tips: the leaf stays untyped") << "ue_leaf_tips"
+                                                           << "middle_04_leaf_l"
+                                                           << "";
         QTest::newRow("Rigify palm is a metacarpal, untyped") << "rigify"
                                                               << "DEF-palm.01.L"
                                                               << "";

@@ -138,6 +138,12 @@ private Q_SLOTS:
         QTest::newRow("UE twist leaf") << "ue5_manny"
                                        << "upperarm_twist_02_l"
                                        << "";
+        QTest::newRow("weighted head_leaf is not the head") << "ue_leaf_tips"
+                                                            << "head_leaf"
+                                                            << "";
+        QTest::newRow("head below head_leaf's place") << "ue_leaf_tips"
+                                                      << "head"
+                                                      << "head";
         QTest::newRow("Daz pelvis helper") << "daz_genesis8"
                                            << "pelvis"
                                            << "";

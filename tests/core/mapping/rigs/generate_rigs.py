@@ -12,7 +12,8 @@ The .rig files are committed; the test and the benchmark only read them.
     bone<TAB>name<TAB>parent or -<TAB>tx ty tz<TAB>ground-truth type or -<TAB>w|u
 The ground-truth type is one of the 55 (the 21 seed types, or a second-tier bone: finger phalanges, eyes, jaw).
 Translations are relative to the parent (rest pose, identity rotations, file units). 'w' bones carry skin
-weights, 'u' bones do not. Bones are listed parents first; the listed order is the skin's joints order.
+weights, 'u' bones do not; 'wN' bones carry a weight of N (a phalanx carries 1: a fingertip that deforms a little
+is w0.02). Bones are listed parents first; the listed order is the skin's joints order.
 """
 
 import math
@@ -66,15 +67,17 @@ class Rig:
 
     # ---- reusable parts ---------------------------------------------------------------------------------
     def fingers(self, side, parent, name, fingers=("thumb", "index", "middle", "ring", "pinky"), count=3,
-                metacarpal=None, nub=False, w=True, truth=None):
+                metacarpal=None, nub=False, w=True, truth=None, palm=0.04, nub_weight=None):
         """name(finger, k) -> bone name; k = 0 for a metacarpal, 1..count phalanges, count+1 the nub.
-        truth(finger, k) -> second-tier type or "-", when the last three phalanges are not the humanoid ones."""
+        truth(finger, k) -> second-tier type or "-", when the last three phalanges are not the humanoid ones.
+        palm: how far from the wrist the fingers other than the thumb start (fraction of the height).
+        nub_weight: the nub deforms a little (this weight) instead of nothing."""
         wrist = self.pos[parent]
         dx, dy = self.arm_dir()
         spread = {"thumb": 0.035, "index": 0.02, "middle": 0.005, "ring": -0.01, "pinky": -0.024}
         for f in fingers:
             at = parent
-            base_along = 0.04 if f != "thumb" else 0.015
+            base_along = palm if f != "thumb" else 0.015
             z = spread[f] * self.h
             if metacarpal and f != "thumb":
                 at = self.add(metacarpal(f), at, (wrist[0] + side * 0.012 * self.h * dx, wrist[1] + 0.012 * self.h * dy,
@@ -83,7 +86,10 @@ class Rig:
                 along = base_along + 0.022 * (k - 1)
                 p = (wrist[0] + side * along * self.h * dx, wrist[1] + along * self.h * dy, wrist[2] + z)
                 gt = truth(f, k) if truth else finger_truth(f, k, count, side)
-                at = self.add(name(f, k), at, p, gt, w and k <= count)
+                weight = w and k <= count
+                if w and k > count and nub_weight is not None:
+                    weight = nub_weight
+                at = self.add(name(f, k), at, p, gt, weight)
 
     def write(self):
         path = os.path.join(HERE, self.key + ".rig")
@@ -96,8 +102,8 @@ class Rig:
                 world = orient(p, self.orient)
                 base = orient(self.pos[parent], self.orient) if parent else (0.0, 0.0, 0.0)
                 t = tuple(world[i] - base[i] for i in range(3))
-                out.write("bone\t%s\t%s\t%.5f %.5f %.5f\t%s\t%s\n" % (name, parent or "-", t[0], t[1], t[2], gt,
-                                                                      "w" if w else "u"))
+                flag = ("w%g" % w) if isinstance(w, float) else ("w" if w else "u")
+                out.write("bone\t%s\t%s\t%.5f %.5f %.5f\t%s\t%s\n" % (name, parent or "-", t[0], t[1], t[2], gt, flag))
 
 
 def finger_truth(finger, k, count, side):
@@ -176,6 +182,67 @@ def mixamo():
         r.add(p + S + "Foot", p + S + "Leg", r.leg_point(s, "ankle"), "foot-" + side)
         r.add(p + S + "ToeBase", p + S + "Foot", r.leg_point(s, "ball"), "toe-" + side)
         r.add(p + S + "Toe_End", p + S + "ToeBase", r.leg_point(s, "toe_end"), "-", False)
+    return r
+
+
+def ready_player_me():
+    # Mixamo's names without the namespace, long palms (the knuckles 0.6 of a forearm from the wrist, as on Soldier)
+    # and four-bone digits whose tips carry a little weight: the tip is no phalanx.
+    r = Rig("ready_player_me", "Ready Player Me (Mixamo names, no namespace, weighted fingertips, long palms)", 1.75,
+            "A", "yup+z")
+    r.add("Hips", None, r.v(0, 0.53, 0), "hips")
+    sp = spine_points(r, 3)
+    r.add("Spine", "Hips", sp[0], "spine")
+    r.add("Spine1", "Spine", sp[1])
+    r.add("Spine2", "Spine1", sp[2], "chest")
+    r.add("Neck", "Spine2", neck_points(r, 1)[0], "neck")
+    r.add("Head", "Neck", r.v(0, 0.9, 0.01), "head")
+    r.add("HeadTop_End", "Head", r.v(0, 1.0, 0.01), "-", False)
+    for s, L, side in SIDES:
+        S = "Left" if s > 0 else "Right"
+        r.add(S + "Eye", "Head", r.v(s * 0.03, 0.93, 0.06), "eye-" + side)
+        r.add(S + "Shoulder", "Spine2", r.v(s * 0.025, 0.8, 0.0), "shoulder-" + side)
+        r.add(S + "Arm", S + "Shoulder", r.arm_point(s, 0), "upper-arm-" + side)
+        r.add(S + "ForeArm", S + "Arm", r.arm_point(s, 0.165), "forearm-" + side)
+        r.add(S + "Hand", S + "ForeArm", r.arm_point(s, 0.315), "hand-" + side)
+        r.fingers(s, S + "Hand", lambda f, k: "%sHand%s%d" % (S, f.capitalize(), k), nub=True, palm=0.093,
+                  nub_weight=0.02)
+        r.add(S + "UpLeg", "Hips", r.leg_point(s, "socket"), "thigh-" + side)
+        r.add(S + "Leg", S + "UpLeg", r.leg_point(s, "knee"), "shin-" + side)
+        r.add(S + "Foot", S + "Leg", r.leg_point(s, "ankle"), "foot-" + side)
+        r.add(S + "ToeBase", S + "Foot", r.leg_point(s, "ball"), "toe-" + side)
+        r.add(S + "Toe_End", S + "ToeBase", r.leg_point(s, "toe_end"), "-", False)
+    return r
+
+
+def ue_leaf_tips():
+    # UE-style names with weighted `_leaf` tips on the head and every digit (Mesh2Motion's human, CC0): a leaf is never
+    # the head or a phalanx while its parent chain has the bones the type needs. The name tells it; so does its small
+    # weight, for the anonymised variants.
+    r = Rig("ue_leaf_tips", "UE-style names with weighted _leaf tips (pelvis, spine_01..03, head_leaf, index_04_leaf_l)",
+            1.8, "T", "yup+z")
+    r.add("root", None, r.v(0, 0, 0), "-", False)
+    r.add("pelvis", "root", r.v(0, 0.53, 0), "hips")
+    sp = spine_points(r, 3)
+    r.add("spine_01", "pelvis", sp[0], "spine")
+    r.add("spine_02", "spine_01", sp[1])
+    r.add("spine_03", "spine_02", sp[2], "chest")
+    r.add("neck_01", "spine_03", neck_points(r, 1)[0], "neck")
+    r.add("head", "neck_01", r.v(0, 0.9, 0.01), "head")
+    r.add("head_leaf", "head", r.v(0, 0.94, 0.01), "-", 0.1)
+    for s, L, side in SIDES:
+        l = "_" + L.lower()
+        r.add("clavicle" + l, "spine_03", r.v(s * 0.025, 0.8, 0.0), "shoulder-" + side)
+        r.add("upperarm" + l, "clavicle" + l, r.arm_point(s, 0), "upper-arm-" + side)
+        r.add("lowerarm" + l, "upperarm" + l, r.arm_point(s, 0.165), "forearm-" + side)
+        r.add("hand" + l, "lowerarm" + l, r.arm_point(s, 0.315), "hand-" + side)
+        r.fingers(s, "hand" + l, lambda f, k: "%s_%02d%s%s" % (f, k, "_leaf" if k == 4 else "", l), nub=True,
+                  nub_weight=0.1)
+        r.add("thigh" + l, "pelvis", r.leg_point(s, "socket"), "thigh-" + side)
+        r.add("calf" + l, "thigh" + l, r.leg_point(s, "knee"), "shin-" + side)
+        r.add("foot" + l, "calf" + l, r.leg_point(s, "ankle"), "foot-" + side)
+        r.add("ball" + l, "foot" + l, r.leg_point(s, "ball"), "toe-" + side)
+        r.add("ball_leaf" + l, "ball" + l, r.leg_point(s, "toe_end"), "-", True)
     return r
 
 
@@ -837,7 +904,8 @@ def blender_metarig_chibi():
 
 
 ALL = [mixamo, lambda: unreal(4), lambda: unreal(5), rigify, vroid, daz, character_creator, biped, godot,
-       unity_starter, humanik, cmu, smpl, mmd, mblab, makehuman, simple_game, quadruped, kinect, autorig_pro, valve_biped, blender_metarig_chibi]
+       unity_starter, humanik, cmu, smpl, mmd, mblab, makehuman, simple_game, quadruped, kinect, autorig_pro, valve_biped, blender_metarig_chibi,
+       ready_player_me, ue_leaf_tips]
 
 if __name__ == "__main__":
     for make in ALL:
