@@ -3,6 +3,7 @@
 #include "tests/core/io/io_fixtures.h"
 
 #include "core/io/character_import.h"
+#include "core/rig/validate.h"
 
 #include <QTemporaryDir>
 #include <QtTest>
@@ -66,13 +67,22 @@ private Q_SLOTS:
             QVERIFY(writeFile(path, bytes));
             Result<Character> loaded = loadCharacter(path.toStdString());
             if (loaded.ok()) {
+                // What the importer accepts is a model every consumer may trust.
                 ++accepted;
+                const Result<void> valid = validate(*loaded);
+                QVERIFY2(valid.ok(), valid ? "" : valid.error().toString().c_str());
             } else {
+                // A refusal is one line that names the file and says what is wrong.
                 ++refused;
-                QVERIFY(!loaded.error().toString().empty());
+                const Error& error = loaded.error();
+                QCOMPARE(QString::fromStdString(error.file), path);
+                QVERIFY(!error.message.empty());
+                QVERIFY(error.toString().find('\n') == std::string::npos);
             }
         }
-        QCOMPARE(accepted + refused, 200);
+        // Both outcomes occur: mutations that keep the file valid (digits in unused places, bytes in the padding)
+        // and ones that break it.
+        QVERIFY(accepted > 0);
         QVERIFY(refused > 0);
     }
 };
