@@ -214,21 +214,27 @@ int runMap(const QStringList& arguments)
                                                              "(the VRM 0.x extension)."),
                                               QStringLiteral("1|0"), QStringLiteral("1"));
     const QCommandLineOption vrmNameOption(
-        QStringLiteral("vrm-name"), QStringLiteral("VRM meta name (default: FILE's name)."), QStringLiteral("N"));
+        QStringLiteral("vrm-name"),
+        QStringLiteral("VRM meta name (default: FILE's VRM meta, else FILE's name)."), QStringLiteral("N"));
     const QCommandLineOption vrmAuthorOption(
-        QStringLiteral("vrm-author"), QStringLiteral("VRM meta author (default: unknown)."), QStringLiteral("A"));
+        QStringLiteral("vrm-author"), QStringLiteral("VRM meta author (default: FILE's VRM meta, else unknown)."),
+        QStringLiteral("A"));
     const QCommandLineOption vrmLicenseOption(
         QStringLiteral("vrm-license-url"),
-        QStringLiteral("VRM meta licence URL (default: https://vrm.dev/licenses/1.0/)."), QStringLiteral("U"));
+        QStringLiteral("VRM meta licence URL (default: FILE's VRM meta, else https://vrm.dev/licenses/1.0/)."),
+        QStringLiteral("U"));
     const QCommandLineOption unityOption(QStringLiteral("export-unity"),
                                          QStringLiteral("Write the mapping as a Unity HumanTemplate asset."),
                                          QStringLiteral("OUT.ht"));
     const QCommandLineOption godotOption(QStringLiteral("export-godot"),
                                          QStringLiteral("Write the mapping as a Godot 4 BoneMap resource."),
                                          QStringLiteral("OUT.tres"));
+    const QCommandLineOption forceOption(
+        QStringLiteral("force"),
+        QStringLiteral("Write --write-vrm and --write-extras copies of a VRM whose licence forbids modification."));
     parser.addOptions({algorithmOption, profileOption, exportOption, extrasOption, jsonOption, typesOption,
                        ignoreExtrasOption, vrmOption, vrmVersionOption, vrmNameOption, vrmAuthorOption,
-                       vrmLicenseOption, unityOption, godotOption});
+                       vrmLicenseOption, unityOption, godotOption, forceOption});
     if (const int code = parseArguments(parser, QStringLiteral("map"), arguments); code >= 0)
         return code;
 
@@ -312,6 +318,21 @@ int runMap(const QStringList& arguments)
         return ExitInvalidInput;
     }
 
+    // A copy of the model is a modification: a VRM licence that forbids it refuses the run before anything is
+    // written.
+    const bool force = parser.isSet(forceOption);
+    std::optional<std::string> licenceFinding;
+    if (!extrasPath.isEmpty() || parser.isSet(vrmOption)) {
+        Result<std::optional<std::string>> licence = checkVrmModificationLicence(*document, force);
+        if (!licence) {
+            Error error = namingFile(licence.error(), path);
+            error.message += " (--force writes it anyway)";
+            printError(error);
+            return ExitInvalidInput;
+        }
+        licenceFinding = *licence;
+    }
+
     MapRun run;
     run.character = std::move(*character);
     run.mapping = mapBones(run.character, *algorithm, 0);
@@ -362,6 +383,8 @@ int runMap(const QStringList& arguments)
         for (std::string& line : run.profileReport->findings())
             run.findings.push_back(std::move(line));
     }
+    if (licenceFinding)
+        run.findings.push_back(*licenceFinding);
 
     // Extras first checked on a copy in memory: a problem with the model's content is invalid input (3),
     // only a failure to write the file is a write failure (1).
@@ -370,7 +393,7 @@ int runMap(const QStringList& arguments)
             printError(QStringLiteral("%1: no skin to write a mapping onto").arg(file));
             return ExitInvalidInput;
         }
-        Result<GltfDocument> copy = withMappingExtras(*document, run.mapping);
+        Result<GltfDocument> copy = withMappingExtras(*document, run.mapping, force);
         if (!copy) {
             printError(namingFile(copy.error(), path));
             return ExitInvalidInput;
@@ -383,12 +406,13 @@ int runMap(const QStringList& arguments)
     const MappingExportOptions exportOptions{{parser.value(vrmNameOption).toStdString(),
                                               parser.value(vrmAuthorOption).toStdString(),
                                               parser.value(vrmLicenseOption).toStdString()},
-                                             {}};
+                                             {},
+                                             force};
     if (parser.isSet(vrmOption)) {
         const VrmVersion version = vrmVersion == QLatin1String("1") ? VrmVersion::V1 : VrmVersion::V0;
         // Checked in memory first: unmapped required bones are invalid input (3), not a write failure (1).
         if (Result<VrmDocument> checked =
-                withVrmHumanoid(*document, run.character, run.mapping, version, exportOptions.vrm);
+                withVrmHumanoid(*document, run.character, run.mapping, version, exportOptions.vrm, force);
             !checked) {
             printError(namingFile(checked.error(), path));
             return ExitInvalidInput;
@@ -400,7 +424,9 @@ int runMap(const QStringList& arguments)
             printError(namingFile(written.error(), parser.value(vrmOption).toStdString()));
             return ExitFailure;
         }
-        run.findings.insert(run.findings.end(), written->begin(), written->end());
+        for (const std::string& finding : *written)
+            if (finding != licenceFinding) // said once above
+                run.findings.push_back(finding);
     }
     for (const auto& [option, format] : {std::pair{&unityOption, MappingFormat::UnityHumanTemplate},
                                          std::pair{&godotOption, MappingFormat::GodotBoneMap}}) {

@@ -8,6 +8,7 @@
 #include "core/io/gltf_document.h"
 #include "core/optimize/keyframe_optimizer.h"
 #include "core/optimize/optimized_export.h"
+#include "core/profile/vrm_meta.h"
 
 #include <QFileInfo>
 #include <QJsonArray>
@@ -176,7 +177,8 @@ int runOptimize(const QStringList& arguments)
         "Bytes are what the files hold: bytesBefore/bytesAfter per track are its sampler accessors in the\n"
         "input and in the optimized file (an accessor shared by several tracks counts for the first one);\n"
         "fileBytesBefore/fileBytesAfter are the whole files (after is exact, -o or not).\n"
-        "-o writes the optimized copy (.glb or .gltf); it never overwrites FILE unless --force is given."));
+        "-o writes the optimized copy (.glb or .gltf); it never overwrites FILE unless --force is given.\n"
+        "A VRM keeps its VRM extensions; one whose licence forbids modification is refused (exit 3) unless --force."));
     parser.addPositionalArgument(QStringLiteral("FILE"), QStringLiteral("The glTF 2.0 character (.glb or .gltf)."));
     const QCommandLineOption modeOption(QStringLiteral("mode"), QStringLiteral("meep, lossless or lossy."),
                                         QStringLiteral("mode"), QStringLiteral("lossless"));
@@ -190,7 +192,9 @@ int runOptimize(const QStringList& arguments)
                                             QStringLiteral("D"));
     const QCommandLineOption outputOption(QStringList{QStringLiteral("o"), QStringLiteral("output")},
                                           QStringLiteral("Write the optimized file here."), QStringLiteral("OUT"));
-    const QCommandLineOption forceOption(QStringLiteral("force"), QStringLiteral("Allow -o to name FILE itself."));
+    const QCommandLineOption forceOption(
+        QStringLiteral("force"),
+        QStringLiteral("Allow -o to name FILE itself, and to write a VRM whose licence forbids modification."));
     const QCommandLineOption jsonOption(QStringLiteral("json"), QStringLiteral("Print JSON instead of a table."));
     const QCommandLineOption quantizeOption(QStringLiteral("quantize"),
                                             QStringLiteral("Rotations and morph weights as normalized int16."));
@@ -284,11 +288,29 @@ int runOptimize(const QStringList& arguments)
     const Result<void> measured = measureExportBytes(*document, *character, stats, settings);
     if (!measured && !parser.isSet(outputOption))
         printError(measured.error());
+    if (!measured && parser.isSet(outputOption)) {
+        printError(measured.error()); // the file's content cannot be rewritten: invalid input, nothing written
+        return ExitInvalidInput;
+    }
+    if (parser.isSet(outputOption)) {
+        // An optimized copy is a modification: a VRM licence that forbids it refuses the run.
+        Result<std::optional<std::string>> licence =
+            checkVrmModificationLicence(*document, parser.isSet(forceOption));
+        if (!licence) {
+            Error error = licence.error();
+            error.message += " (--force writes it anyway)";
+            printError(error);
+            return ExitInvalidInput;
+        }
+        if (*licence)
+            printError(QString::fromStdString("warning: " + document->path + ": " + **licence));
+    }
 
     if (parser.isSet(outputOption)) {
         ExportOptions exportOptions;
         exportOptions.allowOverwritingSource = parser.isSet(forceOption);
         exportOptions.quantize = options.quantize;
+        exportOptions.writeDespiteLicence = parser.isSet(forceOption);
         if (Result<void> written = exportOptimizedDocument(*document, *character, output.toStdString(), exportOptions);
             !written) {
             Error error = written.error();

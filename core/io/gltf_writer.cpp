@@ -31,6 +31,8 @@ const char* const kDraco = "KHR_draco_mesh_compression";
 const char* const kInstancing = "EXT_mesh_gpu_instancing";
 
 // Extensions known to hold no index into accessors, bufferViews or buffers, or whose indices we renumber.
+// VRM's (checked against their schemas) refer to nodes, meshes, morph targets, materials, textures and
+// images, which compaction neither drops nor renumbers.
 bool compactionSupportsExtension(const std::string& name)
 {
     if (name.rfind("KHR_materials_", 0) == 0)
@@ -43,7 +45,12 @@ bool compactionSupportsExtension(const std::string& name)
                                              "KHR_mesh_quantization",
                                              "KHR_xmp_json_ld",
                                              kDraco,
-                                             kInstancing};
+                                             kInstancing,
+                                             "VRM",
+                                             "VRMC_vrm",
+                                             "VRMC_springBone",
+                                             "VRMC_node_constraint",
+                                             "VRMC_materials_mtoon"};
     return std::any_of(std::begin(kSupported), std::end(kSupported), [&](const char* s) { return name == s; });
 }
 

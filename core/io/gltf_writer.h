@@ -29,7 +29,8 @@ namespace rigscope::io {
 // Extensions that could hold other accessor/bufferView/buffer indices cannot be renumbered safely: when
 // `extensionsUsed` names one outside the supported list (KHR_materials_*, KHR_texture_transform,
 // KHR_texture_basisu, EXT_texture_webp, EXT_texture_avif, KHR_lights_punctual, KHR_mesh_quantization,
-// KHR_xmp_json_ld, KHR_draco_mesh_compression, EXT_mesh_gpu_instancing) the model is refused, unchanged,
+// KHR_xmp_json_ld, KHR_draco_mesh_compression, EXT_mesh_gpu_instancing, and VRM's: VRM, VRMC_vrm,
+// VRMC_springBone, VRMC_node_constraint, VRMC_materials_mtoon) the model is refused, unchanged,
 // with an Error at "extensionsUsed" naming it; a bufferView on a missing buffer or past its end is an
 // Error at "bufferViews[i]" (the file's index), the model again unchanged.
 // `file` names the document in errors.

@@ -2,6 +2,7 @@
 
 #include "core/io/gltf_writer.h"
 #include "core/optimize/output_quantization.h"
+#include "core/profile/vrm_meta.h"
 
 #include <tiny_gltf.h>
 
@@ -399,6 +400,10 @@ Result<void> exportOptimizedDocument(const GltfDocument& source, const Character
         if (same && !ec)
             return Error{outputPath, {}, "refusing to overwrite the input file"};
     }
+    if (Result<std::optional<std::string>> licence =
+            checkVrmModificationLicence(source, options.writeDespiteLicence);
+        !licence)
+        return licence.error();
     ExportSettings settings;
     settings.quantize = options.quantize;
     Result<GltfDocument> document = buildOptimizedDocument(source, optimized, settings);

@@ -59,10 +59,13 @@ Result<void> measureExportBytes(const GltfDocument& source, const Character& opt
 struct ExportOptions {
     bool allowOverwritingSource = false; // writing onto the source file is refused unless set
     bool quantize = false;               // ExportSettings::quantize
+    bool writeDespiteLicence = false;    // a VRM whose licence forbids modification is refused unless set
 };
 
 // buildOptimizedDocument + the one writer (atomic; .glb binary, else .gltf). Refuses an output path that
-// names the source file (same file after resolving links) unless options.allowOverwritingSource.
+// names the source file (same file after resolving links) unless options.allowOverwritingSource, and a VRM
+// whose licence forbids modification unless options.writeDespiteLicence (checkVrmModificationLicence,
+// core/profile/vrm_meta.h). A VRM's blocks are written back as read, whatever the output's suffix.
 Result<void> exportOptimizedDocument(const GltfDocument& source, const Character& optimized,
                                      const std::string& outputPath, const ExportOptions& options = {});
 

@@ -1,5 +1,7 @@
 #include "core/profile/mapping_extras.h"
 
+#include "core/profile/vrm_meta.h"
+
 #include <tiny_gltf.h>
 
 namespace rigscope {
@@ -83,18 +85,23 @@ Result<void> addMappingExtras(GltfDocument& document, const BoneMapping& mapping
     return {};
 }
 
-Result<GltfDocument> withMappingExtras(const GltfDocument& document, const BoneMapping& mapping)
+Result<GltfDocument> withMappingExtras(const GltfDocument& document, const BoneMapping& mapping,
+                                       bool writeDespiteLicence)
 {
     assert(document.model);
+    if (Result<std::optional<std::string>> licence = checkVrmModificationLicence(document, writeDespiteLicence);
+        !licence)
+        return licence.error();
     GltfDocument copy = document; // a deep copy: GltfDocument is a value type
     if (Result<void> added = addMappingExtras(copy, mapping); !added)
         return added.error();
     return copy;
 }
 
-Result<void> writeMappingExtras(const GltfDocument& document, const BoneMapping& mapping, const std::string& path)
+Result<void> writeMappingExtras(const GltfDocument& document, const BoneMapping& mapping, const std::string& path,
+                                bool writeDespiteLicence)
 {
-    Result<GltfDocument> copy = withMappingExtras(document, mapping);
+    Result<GltfDocument> copy = withMappingExtras(document, mapping, writeDespiteLicence);
     if (!copy)
         return copy.error();
     return writeGltfDocument(*copy, path);

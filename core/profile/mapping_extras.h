@@ -20,13 +20,17 @@ namespace rigscope {
 // cannot take a key without losing what they hold); place "nodes[N].extras".
 Result<void> addMappingExtras(GltfDocument& document, const BoneMapping& mapping);
 
-// A deep copy of `document` (its own model) with addMappingExtras applied; `document` is not modified.
-Result<GltfDocument> withMappingExtras(const GltfDocument& document, const BoneMapping& mapping);
+// A deep copy of `document` (its own model) with addMappingExtras applied; `document` is not modified. Refused
+// when the document is a VRM whose licence forbids modification, unless `writeDespiteLicence`
+// (checkVrmModificationLicence, core/profile/vrm_meta.h).
+Result<GltfDocument> withMappingExtras(const GltfDocument& document, const BoneMapping& mapping,
+                                       bool writeDespiteLicence = false);
 
 // withMappingExtras, written atomically to `path` (writeGltfDocument:
 // .glb binary, otherwise .gltf). `document` itself is not modified. Errors name `path` when writing
 // fails and the document's file when its content is the problem.
-Result<void> writeMappingExtras(const GltfDocument& document, const BoneMapping& mapping, const std::string& path);
+Result<void> writeMappingExtras(const GltfDocument& document, const BoneMapping& mapping, const std::string& path,
+                                bool writeDespiteLicence = false);
 
 // The "boneType" extras of the joints of `skin`, parallel to its joints (nullopt where a joint has none).
 // An unknown type string, a "boneType" that is not a string, or one that another joint of the skin also has, is an

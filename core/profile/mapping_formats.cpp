@@ -106,7 +106,7 @@ Result<std::vector<std::string>> exportMapping(MappingFormat format, const GltfD
     case MappingFormat::Vrm1:
     case MappingFormat::Vrm0:
         return writeVrm(document, character, mapping, format == MappingFormat::Vrm1 ? VrmVersion::V1 : VrmVersion::V0,
-                        options.vrm, path);
+                        options.vrm, path, options.writeDespiteLicence);
     case MappingFormat::Profile: {
         std::vector<int> skipped;
         const MappingProfile profile = makeMappingProfile(
@@ -133,7 +133,7 @@ Result<std::vector<std::string>> exportMapping(MappingFormat format, const GltfD
                            "'\"', '%' become '_')");
         return findings;
     case MappingFormat::GltfExtras:
-        if (Result<void> written = writeMappingExtras(document, mapping, path); !written)
+        if (Result<void> written = writeMappingExtras(document, mapping, path, options.writeDespiteLicence); !written)
             return written.error();
         return findings;
     }

@@ -24,6 +24,9 @@ const char* toString(MappingFormat format);
 struct MappingExportOptions {
     VrmMeta vrm;           // VRM only; empty fields take documented defaults (with a finding)
     std::string assetName; // Unity's m_Name; empty: the model's file name without extension
+    // VRM and extras copies of a VRM whose licence forbids modification are refused unless set
+    // (checkVrmModificationLicence, core/profile/vrm_meta.h).
+    bool writeDespiteLicence = false;
 };
 
 // Writes `mapping` of `character` (read from `document`, the file named by document.path) to `path` in `format`,

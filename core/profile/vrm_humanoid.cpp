@@ -2,6 +2,7 @@
 
 #include "core/io/atomic_write.h"
 #include "core/io/gltf_writer.h"
+#include "core/profile/vrm_version_change.h"
 
 #include "core/mapping/skeleton_analysis.h"
 
@@ -72,22 +73,88 @@ void restPoseFindings(const Character& character, const BoneMapping& mapping, st
     }
 }
 
-Value humanoidV1(const std::vector<VrmHumanBoneEntry>& bones)
+// A new humanBones entry: 1.0 keys the entry by the bone's name, 0.x names the bone inside it.
+Value freshEntry(VrmVersion version, HumanBone bone, int node)
 {
-    Value::Object humanBones;
-    for (const VrmHumanBoneEntry& entry : bones)
-        humanBones[std::string(nameIn(entry.bone, HumanBoneNaming::Vrm1))] = object({{"node", integer(entry.node)}});
-    return object({{"humanBones", object(std::move(humanBones))}});
+    if (version == VrmVersion::V1)
+        return object({{"node", integer(node)}});
+    return object({{"bone", Value(std::string(nameIn(bone, HumanBoneNaming::Vrm0)))},
+                   {"node", integer(node)},
+                   {"useDefaultValues", Value(true)}});
 }
 
-Value humanoidV0(const std::vector<VrmHumanBoneEntry>& bones)
+// The file's own humanBones entry of `bone` in `humanoid` (the block's humanoid object), or nullptr.
+const Value* fileEntry(const Value& humanoid, VrmVersion version, HumanBone bone)
 {
-    Value::Array humanBones;
-    for (const VrmHumanBoneEntry& entry : bones)
-        humanBones.push_back(object({{"bone", Value(std::string(nameIn(entry.bone, HumanBoneNaming::Vrm0)))},
-                                     {"node", integer(entry.node)},
-                                     {"useDefaultValues", Value(true)}}));
-    return object({{"humanBones", Value(std::move(humanBones))}});
+    const Value& humanBones = humanoid.Get("humanBones");
+    if (version == VrmVersion::V1) {
+        const std::string key(nameIn(bone, HumanBoneNaming::Vrm1));
+        return humanBones.IsObject() && humanBones.Has(key) ? &humanBones.Get(key) : nullptr;
+    }
+    const std::string_view name = nameIn(bone, HumanBoneNaming::Vrm0);
+    for (std::size_t i = 0; humanBones.IsArray() && i < humanBones.ArrayLen(); ++i) {
+        const Value& entry = humanBones.Get(int(i));
+        if (entry.IsObject() && entry.Get("bone").IsString() && entry.Get("bone").Get<std::string>() == name)
+            return &entry;
+    }
+    return nullptr;
+}
+
+struct WrittenBone {
+    HumanBone bone;
+    int node = -1;
+    Value entry;
+};
+
+// The humanBones to write (see withVrmHumanoid): the file's entries as the mapping leaves them, then the
+// mapping's other bones.
+std::vector<WrittenBone> mergedHumanBones(const std::optional<VrmHumanoid>& file, const Value* fileHumanoid,
+                                          const std::vector<int>& joints, const BoneMapping& mapping,
+                                          VrmVersion version)
+{
+    std::vector<WrittenBone> bones;
+    std::vector<bool> written(std::size_t(kHumanBoneCount), false);
+    const auto mappedNode = [&](HumanBone bone) {
+        const int j = mapping.jointOf(bone);
+        return j < 0 ? -1 : joints[std::size_t(j)];
+    };
+    if (file && file->version == version && fileHumanoid) {
+        for (const VrmHumanBoneEntry& entry : file->bones) {
+            const int node = mappedNode(entry.bone);
+            const bool isJoint = std::find(joints.begin(), joints.end(), entry.node) != joints.end();
+            if (node < 0 && isJoint)
+                continue; // the mapping took this bone off its joint
+            const Value* kept = fileEntry(*fileHumanoid, version, entry.bone);
+            const bool same = node < 0 || node == entry.node;
+            bones.push_back({entry.bone, same ? entry.node : node,
+                             same && kept ? *kept : freshEntry(version, entry.bone, node)});
+            written[std::size_t(toIndex(entry.bone))] = true;
+        }
+    }
+    for (const HumanBoneInfo& row : humanBoneTable()) {
+        const int node = mappedNode(row.bone);
+        if (node >= 0 && !written[std::size_t(toIndex(row.bone))])
+            bones.push_back({row.bone, node, freshEntry(version, row.bone, node)});
+    }
+    return bones;
+}
+
+// The file's humanoid (or a new one) with its humanBones replaced; the humanoid's other members stay as the file had them.
+Value humanoidWith(const Value* fileHumanoid, const std::vector<WrittenBone>& bones, VrmVersion version)
+{
+    Value::Object humanoid = fileHumanoid ? fileHumanoid->Get<Value::Object>() : Value::Object{};
+    if (version == VrmVersion::V1) {
+        Value::Object humanBones;
+        for (const WrittenBone& bone : bones)
+            humanBones[std::string(nameIn(bone.bone, HumanBoneNaming::Vrm1))] = bone.entry;
+        humanoid["humanBones"] = object(std::move(humanBones));
+    } else {
+        Value::Array humanBones;
+        for (const WrittenBone& bone : bones)
+            humanBones.push_back(bone.entry);
+        humanoid["humanBones"] = Value(std::move(humanBones));
+    }
+    return object(std::move(humanoid));
 }
 
 std::string placeOf(const std::string& base, const std::string& key)
@@ -129,7 +196,8 @@ Result<void> addEntry(const GltfDocument& document, VrmHumanoid& humanoid, Human
 } // namespace
 
 Result<VrmDocument> withVrmHumanoid(const GltfDocument& document, const Character& character,
-                                    const BoneMapping& mapping, VrmVersion version, const VrmMeta& meta)
+                                    const BoneMapping& mapping, VrmVersion version, const VrmMeta& meta,
+                                    bool writeDespiteLicence)
 {
     assert(document.model);
     const tinygltf::Model& model = *document.model;
@@ -140,15 +208,27 @@ Result<VrmDocument> withVrmHumanoid(const GltfDocument& document, const Characte
         return Error{document.path, "skins[" + std::to_string(mapping.skin) + "].joints",
                      std::to_string(joints.size()) + " joints, but the mapping has " +
                          std::to_string(mapping.bones.size()) + " bones"};
-    const char* other = version == VrmVersion::V1 ? kVrm0Extension : kVrm1Extension;
-    if (model.extensions.count(other))
-        return Error{document.path, std::string("extensions.") + other,
-                     "the file already has the other VRM version's extension; refusing to write both"};
+    VrmDocument out;
+    Result<std::optional<std::string>> licence = checkVrmModificationLicence(document, writeDespiteLicence);
+    if (!licence)
+        return licence.error();
+    if (*licence)
+        out.findings.push_back(**licence);
+    Result<std::optional<VrmHumanoid>> file = readVrmHumanoid(document);
+    if (!file)
+        return file.error();
+
+    const std::string extension = version == VrmVersion::V1 ? kVrm1Extension : kVrm0Extension;
+    const auto own = model.extensions.find(extension);
+    const Value* fileBlock = own != model.extensions.end() && own->second.IsObject() ? &own->second : nullptr;
+    const Value* fileHumanoid =
+        fileBlock && fileBlock->Get("humanoid").IsObject() ? &fileBlock->Get("humanoid") : nullptr;
+    const std::vector<WrittenBone> bones = mergedHumanBones(*file, fileHumanoid, joints, mapping, version);
 
     std::vector<std::string> missing;
     for (const HumanBoneInfo& row : humanBoneTable()) {
         const bool required = version == VrmVersion::V1 ? row.vrmRequired : row.vrm0Required;
-        if (required && mapping.jointOf(row.bone) < 0)
+        if (required && std::none_of(bones.begin(), bones.end(), [&](const WrittenBone& b) { return b.bone == row.bone; }))
             missing.emplace_back(toString(row.bone));
     }
     if (!missing.empty()) {
@@ -161,48 +241,26 @@ Result<VrmDocument> withVrmHumanoid(const GltfDocument& document, const Characte
                          " requires bones that are not mapped: " + list};
     }
 
-    VrmDocument out;
-    std::vector<VrmHumanBoneEntry> bones;
-    for (const HumanBoneInfo& row : humanBoneTable()) {
-        const int j = mapping.jointOf(row.bone);
-        if (j >= 0)
-            bones.push_back({row.bone, joints[std::size_t(j)]});
-    }
     const std::string fileName = QFileInfo(QString::fromStdString(document.path)).completeBaseName().toStdString();
-    VrmMeta filled = meta;
-    if (filled.name.empty()) {
-        filled.name = fileName.empty() ? "model" : fileName;
-        out.findings.push_back("VRM meta: no name given; used '" + filled.name + "' (--vrm-name)");
-    }
-    if (filled.author.empty()) {
-        filled.author = "unknown";
-        out.findings.push_back("VRM meta: no author given; used 'unknown' (--vrm-author)");
-    }
-    if (filled.licenseUrl.empty()) {
-        filled.licenseUrl = kVrmDefaultLicenseUrl;
-        out.findings.push_back(std::string("VRM meta: no licence URL given; used '") + kVrmDefaultLicenseUrl +
-                               "' (--vrm-license-url)");
-    }
+    Value metaValue = vrmMetaFor(document, version, meta, fileName.empty() ? "model" : fileName, out.findings);
     restPoseFindings(character, mapping, out.findings);
 
     out.document = document; // GltfDocument is a value: this is a deep copy, the input stays as it was
     tinygltf::Model& copy = *out.document.model;
-    const std::string extension = version == VrmVersion::V1 ? kVrm1Extension : kVrm0Extension;
-    if (version == VrmVersion::V1) {
-        copy.extensions[extension] = object({{"specVersion", Value(std::string("1.0"))},
-                                             {"meta", object({{"name", Value(filled.name)},
-                                                              {"authors", Value(Value::Array{Value(filled.author)})},
-                                                              {"licenseUrl", Value(filled.licenseUrl)}})},
-                                             {"humanoid", humanoidV1(bones)}});
-    } else {
-        copy.extensions[extension] = object({{"exporterVersion", Value(std::string("RigScope"))},
-                                             {"specVersion", Value(std::string("0.0"))},
-                                             {"meta", object({{"title", Value(filled.name)},
-                                                              {"author", Value(filled.author)},
-                                                              {"licenseName", Value(std::string("Other"))},
-                                                              {"otherLicenseUrl", Value(filled.licenseUrl)}})},
-                                             {"humanoid", humanoidV0(bones)}});
+    // Over the same version the file's block is the start: everything but the humanoid and the meta stays.
+    Value::Object block = fileBlock ? fileBlock->Get<Value::Object>() : Value::Object{};
+    if (!fileBlock) {
+        if (version == VrmVersion::V1)
+            block["specVersion"] = Value(std::string("1.0"));
+        else {
+            block["exporterVersion"] = Value(std::string("RigScope"));
+            block["specVersion"] = Value(std::string("0.0"));
+        }
     }
+    block["meta"] = std::move(metaValue);
+    block["humanoid"] = humanoidWith(fileHumanoid, bones, version);
+    dropOtherVrmVersion(copy, version, out.findings);
+    copy.extensions[extension] = object(std::move(block));
     if (std::find(copy.extensionsUsed.begin(), copy.extensionsUsed.end(), extension) == copy.extensionsUsed.end())
         copy.extensionsUsed.push_back(extension);
     return out;
@@ -210,9 +268,9 @@ Result<VrmDocument> withVrmHumanoid(const GltfDocument& document, const Characte
 
 Result<std::vector<std::string>> writeVrm(const GltfDocument& document, const Character& character,
                                           const BoneMapping& mapping, VrmVersion version, const VrmMeta& meta,
-                                          const std::string& path)
+                                          const std::string& path, bool writeDespiteLicence)
 {
-    Result<VrmDocument> vrm = withVrmHumanoid(document, character, mapping, version, meta);
+    Result<VrmDocument> vrm = withVrmHumanoid(document, character, mapping, version, meta, writeDespiteLicence);
     if (!vrm)
         return vrm.error();
     // Through the one glTF writer: a .vrm is a binary glTF whatever its suffix, written atomically.

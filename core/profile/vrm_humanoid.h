@@ -4,12 +4,16 @@
 // either. Field by field, with defaults and what is lost, in core/profile/FORMATS.md.
 //
 // Writing copies the document and adds the extension (the root `extensions` and `extensionsUsed`); every other
-// part of the file is written back as it was read, as for the boneType extras.
+// part of the file is written back as it was read, as for the boneType extras. Over a VRM of the same version
+// the file's block is kept whole and only its humanoid's humanBones follow the mapping; over the other version
+// the humanoid and the meta are converted and the old version's blocks are dropped, with findings (meta:
+// core/profile/vrm_meta.h; what is not carried over: core/profile/vrm_version_change.h).
 
 #include "core/common/result.h"
 #include "core/io/gltf_document.h"
 #include "core/mapping/bone_mapping.h"
 #include "core/profile/mapping_profile.h"
+#include "core/profile/vrm_meta.h"
 #include "core/rig/character.h"
 
 #include <optional>
@@ -17,15 +21,6 @@
 #include <vector>
 
 namespace rigscope {
-
-enum class VrmVersion : std::uint8_t { V1, V0 };
-
-struct VrmMeta {
-    std::string name;       // empty: the model's file name without folders and extension
-    std::string author;     // empty: "unknown"
-    std::string licenseUrl; // empty: kVrmDefaultLicenseUrl
-};
-inline constexpr const char* kVrmDefaultLicenseUrl = "https://vrm.dev/licenses/1.0/";
 
 struct VrmHumanBoneEntry {
     HumanBone bone;
@@ -38,22 +33,29 @@ struct VrmHumanoid {
 };
 
 // Adds the VRM extension for `mapping` (its bones parallel to the joints of skin mapping.skin of the document)
-// to a copy of `document`. Fails, naming the document's file, when a bone VRM requires (1.0: 15; 0.x: those,
-// chest and neck) is unmapped, listing the missing types; or when the document's skin does not match the
-// mapping; or when it already has the other version's extension. Returns the findings: every meta field that
-// took its default, and where the rest pose differs from what VRM expects (facing +Z, T-pose, positive scales).
+// to a copy of `document`. The humanBones written: where the file already has `version`'s humanoid, its entries
+// in the file's order, each kept as written (limits, extras) when the mapping puts that bone on the same node,
+// given the mapping's node when it moved, dropped when the mapping gives its joint no such bone; entries on
+// nodes that are not joints of the skin (which the mapping cannot speak for) are kept; then the mapping's other
+// bones in the humanoid table's order. Fails, naming the document's file, when a bone VRM requires (1.0: 15;
+// 0.x: those, chest and neck) is not among them, listing the missing types; when the document's skin does not
+// match the mapping; when the file's VRM humanoid is malformed (readVrmHumanoid's errors); when the file's VRM
+// licence forbids modification and not `writeDespiteLicence` (checkVrmModificationLicence; with it, the
+// finding says so). Returns the findings: meta fields that took their default, what a change of version does
+// not carry over, and where the rest pose differs from what VRM expects (facing +Z, T-pose, positive scales).
 struct VrmDocument {
     GltfDocument document;
     std::vector<std::string> findings;
 };
 Result<VrmDocument> withVrmHumanoid(const GltfDocument& document, const Character& character,
-                                    const BoneMapping& mapping, VrmVersion version, const VrmMeta& meta);
+                                    const BoneMapping& mapping, VrmVersion version, const VrmMeta& meta,
+                                    bool writeDespiteLicence = false);
 
 // withVrmHumanoid written to `path` as a binary glTF (a .vrm is a .glb), atomically. The single place where
 // VRM bytes reach the disk. Errors name `path` when writing fails.
 Result<std::vector<std::string>> writeVrm(const GltfDocument& document, const Character& character,
                                           const BoneMapping& mapping, VrmVersion version, const VrmMeta& meta,
-                                          const std::string& path);
+                                          const std::string& path, bool writeDespiteLicence = false);
 
 // The document's VRM humanoid: VRMC_vrm when present, else VRM (0.x); nullopt when it has neither. Malformed
 // blocks are Errors with the JSON place ("extensions.VRMC_vrm.humanoid.humanBones.leftHand.node"): not an

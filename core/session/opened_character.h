@@ -41,10 +41,10 @@ using OpenProgress = std::function<void(int stage, const char* what)>;
 
 struct OpenedFile {
     OpenedCharacterPtr character;
-    BoneMapping mapping; // the automatic mapping (smart mapper) of the character's first skin
+    BoneMapping mapping; // the automatic mapping (smart mapper) of the character's first skin; a VRM's own humanoid
 };
 
-// Reads, imports, evaluates and maps `path`. Checks `stop` between the stages; a stop request gives the
+// Reads, imports, evaluates and maps `path` (a VRM: its own humanoid is the mapping). Checks `stop` between the stages; a stop request gives the
 // Error "opening cancelled" and nothing else (the partial work is dropped). Safe to run on any thread.
 Result<OpenedFile> openCharacterFile(const std::string& path, std::stop_token stop = {},
                                      const OpenProgress& progress = {},
