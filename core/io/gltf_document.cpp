@@ -2,6 +2,7 @@
 
 #include "core/io/atomic_write.h"
 #include "core/io/empty_objects.h"
+#include "core/io/empty_values.h"
 #include "core/io/glb_container.h"
 #include "core/io/image_passthrough.h"
 #include "core/io/json_guard.h"
@@ -127,6 +128,7 @@ Result<GltfDocument> parse(const std::string& path, std::span<const unsigned cha
     tinygltf::TinyGLTF loader;
     loader.SetFsCallbacks(io::makeSafeFsCallbacks(&fs));
     loader.SetImageLoader(&io::keepEncodedImage, nullptr);
+    loader.SetStoreOriginalJSONForExtrasAndExtensions(true); // for io::restoreDroppedValues
 
     GltfDocument document;
     document.path = path;
@@ -151,6 +153,7 @@ Result<GltfDocument> parse(const std::string& path, std::span<const unsigned cha
         failure.file = path;
         return failure;
     }
+    io::restoreDroppedValues(*document.model);
     document.warnings = splitLines(warn);
     if (binary)
         io::acceptShortGlbBuffer(*document.model, binData, std::size_t(binLength > 0 ? binLength : 0),

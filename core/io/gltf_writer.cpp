@@ -2,6 +2,7 @@
 
 #include "core/io/atomic_write.h"
 #include "core/io/empty_objects.h"
+#include "core/io/empty_values.h"
 
 #include "core/io/gltf_document.h"
 #include "core/io/image_passthrough.h"
@@ -304,19 +305,31 @@ Result<std::string> serializeGltfModel(const tinygltf::Model& model, bool binary
         writer.SetImageWriter(&writeImageAsRead, nullptr);
         std::ostringstream stream;
         bool ok = false;
-        if (binary && !model.buffers.empty() && !model.buffers[0].uri.empty()) {
-            // tinygltf puts buffer 0 into the BIN chunk only when it has no uri; a buffer read from an
-            // external .bin or a data URI would otherwise be embedded as base64 inside the GLB.
+        // tinygltf puts buffer 0 into the BIN chunk only when it has no uri; a buffer read from an external
+        // .bin or a data URI would otherwise be embedded as base64 inside the GLB.
+        const bool clearUri = binary && !model.buffers.empty() && !model.buffers[0].uri.empty();
+        const bool emptyValues = hasEmptyValues(model);
+        if (clearUri || emptyValues) {
             tinygltf::Model copy = model;
-            copy.buffers[0].uri.clear();
-            ok = writer.WriteGltfSceneToStream(&copy, stream, false, true);
+            if (clearUri)
+                copy.buffers[0].uri.clear();
+            if (emptyValues)
+                markEmptyValues(copy);
+            ok = writer.WriteGltfSceneToStream(&copy, stream, false, binary);
         } else {
             ok = writer.WriteGltfSceneToStream(&model, stream, false, binary);
         }
         if (!ok)
             return Error{file, {}, "tinygltf could not serialise the document"};
+        std::string serialized = stream.str();
+        if (emptyValues) { // tinygltf writes them as null, or not at all (core/io/empty_values.h)
+            Result<std::string> values = restoreEmptyValues(std::move(serialized), binary);
+            if (!values)
+                return Error{file, values.error().place, values.error().message};
+            serialized = std::move(*values);
+        }
         // tinygltf writes an element with no properties (`"scenes": [{}]`) as null, which no reader accepts.
-        Result<std::string> restored = restoreEmptyObjects(stream.str(), binary);
+        Result<std::string> restored = restoreEmptyObjects(std::move(serialized), binary);
         if (!restored)
             return Error{file, restored.error().place, restored.error().message};
         Result<std::string> compact = rewriteSerializedJson(

@@ -118,16 +118,18 @@ std::vector<WrittenBone> mergedHumanBones(const std::optional<VrmHumanoid>& file
         const int j = mapping.jointOf(bone);
         return j < 0 ? -1 : joints[std::size_t(j)];
     };
-    if (file && file->version == version && fileHumanoid) {
+    if (file) {
+        // Entries are kept as written only within one version; converted, they are new entries.
+        const bool sameVersion = file->version == version && fileHumanoid;
         for (const VrmHumanBoneEntry& entry : file->bones) {
             const int node = mappedNode(entry.bone);
             const bool isJoint = std::find(joints.begin(), joints.end(), entry.node) != joints.end();
             if (node < 0 && isJoint)
                 continue; // the mapping took this bone off its joint
-            const Value* kept = fileEntry(*fileHumanoid, version, entry.bone);
+            const Value* kept = sameVersion ? fileEntry(*fileHumanoid, version, entry.bone) : nullptr;
             const bool same = node < 0 || node == entry.node;
-            bones.push_back({entry.bone, same ? entry.node : node,
-                             same && kept ? *kept : freshEntry(version, entry.bone, node)});
+            const int at = same ? entry.node : node;
+            bones.push_back({entry.bone, at, same && kept ? *kept : freshEntry(version, entry.bone, at)});
             written[std::size_t(toIndex(entry.bone))] = true;
         }
     }

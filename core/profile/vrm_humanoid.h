@@ -33,11 +33,11 @@ struct VrmHumanoid {
 };
 
 // Adds the VRM extension for `mapping` (its bones parallel to the joints of skin mapping.skin of the document)
-// to a copy of `document`. The humanBones written: where the file already has `version`'s humanoid, its entries
-// in the file's order, each kept as written (limits, extras) when the mapping puts that bone on the same node,
-// given the mapping's node when it moved, dropped when the mapping gives its joint no such bone; entries on
-// nodes that are not joints of the skin (which the mapping cannot speak for) are kept; then the mapping's other
-// bones in the humanoid table's order. Fails, naming the document's file, when a bone VRM requires (1.0: 15;
+// to a copy of `document`. The humanBones written: where the file has a VRM humanoid, its bones in the file's
+// order, each kept (as written, limits and extras included, when the file's humanoid is `version`'s) when the
+// mapping puts that bone on the same node, given the mapping's node when it moved, dropped when the mapping gives
+// its joint no such bone; bones on nodes that are not joints of the skin (which the mapping cannot speak for)
+// are kept; then the mapping's other bones in the humanoid table's order. Fails, naming the document's file, when a bone VRM requires (1.0: 15;
 // 0.x: those, chest and neck) is not among them, listing the missing types; when the document's skin does not
 // match the mapping; when the file's VRM humanoid is malformed (readVrmHumanoid's errors); when the file's VRM
 // licence forbids modification and not `writeDespiteLicence` (checkVrmModificationLicence; with it, the
