@@ -214,8 +214,8 @@ int runMap(const QStringList& arguments)
                                                              "(the VRM 0.x extension)."),
                                               QStringLiteral("1|0"), QStringLiteral("1"));
     const QCommandLineOption vrmNameOption(
-        QStringLiteral("vrm-name"),
-        QStringLiteral("VRM meta name (default: FILE's VRM meta, else FILE's name)."), QStringLiteral("N"));
+        QStringLiteral("vrm-name"), QStringLiteral("VRM meta name (default: FILE's VRM meta, else FILE's name)."),
+        QStringLiteral("N"));
     const QCommandLineOption vrmAuthorOption(
         QStringLiteral("vrm-author"), QStringLiteral("VRM meta author (default: FILE's VRM meta, else unknown)."),
         QStringLiteral("A"));

@@ -294,8 +294,7 @@ int runOptimize(const QStringList& arguments)
     }
     if (parser.isSet(outputOption)) {
         // An optimized copy is a modification: a VRM licence that forbids it refuses the run.
-        Result<std::optional<std::string>> licence =
-            checkVrmModificationLicence(*document, parser.isSet(forceOption));
+        Result<std::optional<std::string>> licence = checkVrmModificationLicence(*document, parser.isSet(forceOption));
         if (!licence) {
             Error error = licence.error();
             error.message += " (--force writes it anyway)";

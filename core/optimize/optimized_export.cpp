@@ -400,8 +400,7 @@ Result<void> exportOptimizedDocument(const GltfDocument& source, const Character
         if (same && !ec)
             return Error{outputPath, {}, "refusing to overwrite the input file"};
     }
-    if (Result<std::optional<std::string>> licence =
-            checkVrmModificationLicence(source, options.writeDespiteLicence);
+    if (Result<std::optional<std::string>> licence = checkVrmModificationLicence(source, options.writeDespiteLicence);
         !licence)
         return licence.error();
     ExportSettings settings;

@@ -141,7 +141,8 @@ std::vector<WrittenBone> mergedHumanBones(const std::optional<VrmHumanoid>& file
     return bones;
 }
 
-// The file's humanoid (or a new one) with its humanBones replaced; the humanoid's other members stay as the file had them.
+// The file's humanoid (or a new one) with its humanBones replaced; the humanoid's other members stay as the file had
+// them.
 Value humanoidWith(const Value* fileHumanoid, const std::vector<WrittenBone>& bones, VrmVersion version)
 {
     Value::Object humanoid = fileHumanoid ? fileHumanoid->Get<Value::Object>() : Value::Object{};
@@ -230,7 +231,8 @@ Result<VrmDocument> withVrmHumanoid(const GltfDocument& document, const Characte
     std::vector<std::string> missing;
     for (const HumanBoneInfo& row : humanBoneTable()) {
         const bool required = version == VrmVersion::V1 ? row.vrmRequired : row.vrm0Required;
-        if (required && std::none_of(bones.begin(), bones.end(), [&](const WrittenBone& b) { return b.bone == row.bone; }))
+        if (required &&
+            std::none_of(bones.begin(), bones.end(), [&](const WrittenBone& b) { return b.bone == row.bone; }))
             missing.emplace_back(toString(row.bone));
     }
     if (!missing.empty()) {

@@ -37,12 +37,12 @@ struct VrmHumanoid {
 // order, each kept (as written, limits and extras included, when the file's humanoid is `version`'s) when the
 // mapping puts that bone on the same node, given the mapping's node when it moved, dropped when the mapping gives
 // its joint no such bone; bones on nodes that are not joints of the skin (which the mapping cannot speak for)
-// are kept; then the mapping's other bones in the humanoid table's order. Fails, naming the document's file, when a bone VRM requires (1.0: 15;
-// 0.x: those, chest and neck) is not among them, listing the missing types; when the document's skin does not
-// match the mapping; when the file's VRM humanoid is malformed (readVrmHumanoid's errors); when the file's VRM
-// licence forbids modification and not `writeDespiteLicence` (checkVrmModificationLicence; with it, the
-// finding says so). Returns the findings: meta fields that took their default, what a change of version does
-// not carry over, and where the rest pose differs from what VRM expects (facing +Z, T-pose, positive scales).
+// are kept; then the mapping's other bones in the humanoid table's order. Fails, naming the document's file, when a
+// bone VRM requires (1.0: 15; 0.x: those, chest and neck) is not among them, listing the missing types; when the
+// document's skin does not match the mapping; when the file's VRM humanoid is malformed (readVrmHumanoid's errors);
+// when the file's VRM licence forbids modification and not `writeDespiteLicence` (checkVrmModificationLicence; with it,
+// the finding says so). Returns the findings: meta fields that took their default, what a change of version does not
+// carry over, and where the rest pose differs from what VRM expects (facing +Z, T-pose, positive scales).
 struct VrmDocument {
     GltfDocument document;
     std::vector<std::string> findings;

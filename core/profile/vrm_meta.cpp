@@ -97,9 +97,9 @@ Value::Object metaV1FromV0(const Value& v0, const tinygltf::Model& model, std::v
 {
     Value::Object meta;
     std::vector<std::string> lost;
-    for (const auto& [from, to] : {std::pair{"title", "name"}, std::pair{"version", "version"},
-                                   std::pair{"contactInformation", "contactInformation"},
-                                   std::pair{"otherLicenseUrl", "otherLicenseUrl"}})
+    for (const auto& [from, to] :
+         {std::pair{"title", "name"}, std::pair{"version", "version"},
+          std::pair{"contactInformation", "contactInformation"}, std::pair{"otherLicenseUrl", "otherLicenseUrl"}})
         if (const std::string text = stringOf(v0, from); !text.empty())
             meta[to] = Value(text);
     if (const std::string author = stringOf(v0, "author"); !author.empty())
@@ -123,8 +123,8 @@ Value::Object metaV1FromV0(const Value& v0, const tinygltf::Model& model, std::v
         if (v0.Has(from))
             meta[to] = Value(stringOf(v0, from) == "Allow");
     if (v0.Has("commercialUssageName"))
-        meta["commercialUsage"] =
-            Value(std::string(stringOf(v0, "commercialUssageName") == "Allow" ? "personalProfit" : "personalNonProfit"));
+        meta["commercialUsage"] = Value(
+            std::string(stringOf(v0, "commercialUssageName") == "Allow" ? "personalProfit" : "personalNonProfit"));
     const std::string licence = stringOf(v0, "licenseName");
     if (licence == "CC_BY_ND" || licence == "CC_BY_NC_ND") {
         meta["modification"] = Value(std::string("prohibited"));
@@ -169,8 +169,7 @@ Value::Object metaV0FromV1(const Value& v1, const tinygltf::Model& model, std::v
         else
             lost.emplace_back("thumbnailImage (no texture shows that image)");
     }
-    if (const std::string permission = lookUp(stringOf(v1, "avatarPermission"), kAvatarPermission);
-        !permission.empty())
+    if (const std::string permission = lookUp(stringOf(v1, "avatarPermission"), kAvatarPermission); !permission.empty())
         meta["allowedUserName"] = Value(permission);
     for (const auto& [from, to] : {std::pair{"allowExcessivelyViolentUsage", "violentUssageName"},
                                    std::pair{"allowExcessivelySexualUsage", "sexualUssageName"}})
@@ -183,9 +182,9 @@ Value::Object metaV0FromV1(const Value& v1, const tinygltf::Model& model, std::v
         meta["licenseName"] = Value(std::string("Other"));
         meta["otherLicenseUrl"] = Value(url);
     }
-    for (const char* field : {"copyrightInformation", "thirdPartyLicenses", "allowPoliticalOrReligiousUsage",
-                              "allowAntisocialOrHateUsage", "creditNotation", "allowRedistribution", "modification",
-                              "otherLicenseUrl"})
+    for (const char* field :
+         {"copyrightInformation", "thirdPartyLicenses", "allowPoliticalOrReligiousUsage", "allowAntisocialOrHateUsage",
+          "creditNotation", "allowRedistribution", "modification", "otherLicenseUrl"})
         if (v1.Has(field))
             lost.emplace_back(field);
     if (!lost.empty())
@@ -215,15 +214,15 @@ Result<std::optional<std::string>> checkVrmModificationLicence(const GltfDocumen
     }
     if (place.empty())
         return std::optional<std::string>();
-    const std::string what = "the model's VRM licence forbids modifying it (" + place.substr(place.rfind('.') + 1) +
-                             " " + licence + ")";
+    const std::string what =
+        "the model's VRM licence forbids modifying it (" + place.substr(place.rfind('.') + 1) + " " + licence + ")";
     if (!writeAnyway)
         return Error{document.path, place, what + "; refusing to write a modified copy"};
     return std::optional<std::string>(what + "; written anyway (--force)");
 }
 
-Value vrmMetaFor(const GltfDocument& document, VrmVersion version, const VrmMeta& given,
-                 const std::string& defaultName, std::vector<std::string>& findings)
+Value vrmMetaFor(const GltfDocument& document, VrmVersion version, const VrmMeta& given, const std::string& defaultName,
+                 std::vector<std::string>& findings)
 {
     assert(document.model);
     const tinygltf::Model& model = *document.model;

@@ -44,8 +44,9 @@ struct OpenedFile {
     BoneMapping mapping; // the automatic mapping (smart mapper) of the character's first skin; a VRM's own humanoid
 };
 
-// Reads, imports, evaluates and maps `path` (a VRM: its own humanoid is the mapping). Checks `stop` between the stages; a stop request gives the
-// Error "opening cancelled" and nothing else (the partial work is dropped). Safe to run on any thread.
+// Reads, imports, evaluates and maps `path` (a VRM: its own humanoid is the mapping). Checks `stop` between the stages;
+// a stop request gives the Error "opening cancelled" and nothing else (the partial work is dropped). Safe to run on any
+// thread.
 Result<OpenedFile> openCharacterFile(const std::string& path, std::stop_token stop = {},
                                      const OpenProgress& progress = {},
                                      MappingAlgorithm algorithm = MappingAlgorithm::Smart);

@@ -12,7 +12,9 @@ rigscope_add_test(NAME test_ui_viewport SOURCES test_viewport.cpp ui_test_rig.h 
 # The viewport test saves its frame here for inspection.
 target_compile_definitions(test_ui_viewport PRIVATE RIGSCOPE_UI_TEST_OUTPUT="${CMAKE_CURRENT_BINARY_DIR}")
 rigscope_add_test(NAME test_ui_stall_detector SOURCES test_stall_detector.cpp GUI LIBS rigscope_ui)
-rigscope_add_test(NAME test_ui_mapping_transfer SOURCES test_mapping_transfer.cpp fake_user_interaction.h GUI LIBS rigscope_ui)
+rigscope_add_test(NAME test_ui_mapping_transfer SOURCES test_mapping_transfer.cpp fake_user_interaction.h GUI
+                  LIBS rigscope_ui TinyGLTF::TinyGLTF)
+target_include_directories(test_ui_mapping_transfer SYSTEM PRIVATE /usr/include/stb)
 rigscope_add_test(NAME test_ui_second_tier_table SOURCES test_second_tier_table.cpp ui_test_rig.h GUI LIBS rigscope_ui)
 rigscope_add_test(NAME test_ui_bounds_qa SOURCES test_bounds_qa.cpp fake_user_interaction.h GUI LIBS rigscope_ui)
 rigscope_add_test(NAME test_ui_reduction_preview SOURCES test_reduction_preview.cpp fake_user_interaction.h GUI LIBS rigscope_ui)

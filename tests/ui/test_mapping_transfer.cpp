@@ -1,8 +1,13 @@
 // File > Export Mapping As… / Import Mapping From… through the window: each of the six formats written from the
 // bundled sample and read back gives the mapping it was written from (one undo step); a VRM refused because a
 // required bone is unmapped, a malformed or unknown file and a cancelled VRM meta dialog are reported (or do
-// nothing) without touching the mapping. Questions are answered by FakeUserInteraction.
+// nothing) without touching the mapping. VRM 0.x written over a VRM 0.x character keeps every block of the file
+// (its own humanoid is the mapping); a VRM whose licence forbids modification is refused before the meta is
+// asked. Questions are answered by FakeUserInteraction.
 
+#include <tiny_gltf.h>
+
+#include "tests/core/profile/vrm_fixture.h"
 #include "tests/support/test_support.h"
 #include "tests/ui/fake_user_interaction.h"
 #include "ui/commands/assign_bone_type.h"
@@ -12,6 +17,7 @@
 #include "ui/panels/bone_mapping_panel.h"
 
 #include <QAction>
+#include <QFile>
 #include <QFileInfo>
 #include <QPushButton>
 #include <QStandardPaths>
@@ -33,14 +39,25 @@ struct SampleWindow {
     test::FakeUserInteraction* asked = nullptr;
 };
 
-SampleWindow openSample()
+SampleWindow openWindow(const QString& path)
 {
     auto fake = std::make_unique<test::FakeUserInteraction>();
     SampleWindow out{nullptr, fake.get()};
     out.window = std::make_unique<MainWindow>(std::move(fake));
-    if (!out.window->openFileAndWait(test::samplePath()))
+    if (!out.window->openFileAndWait(path))
         out.window.reset();
     return out;
+}
+
+SampleWindow openSample()
+{
+    return openWindow(test::samplePath());
+}
+
+QJsonObject gltfJsonOf(const QString& path)
+{
+    QFile file(path);
+    return file.open(QIODevice::ReadOnly) ? test::splitGlb(file.readAll()).first : QJsonObject();
 }
 
 QString humanNames(const BoneMapping& mapping)
@@ -66,6 +83,8 @@ private Q_SLOTS:
     void oneImportAndOneExportAction();
     void vrmRefusalIsShown();
     void cancelledVrmMetaWritesNothing();
+    void vrm0OverVrm0KeepsEveryBlock();
+    void forbiddenLicenceIsShown();
     void malformedImportIsShown_data();
     void malformedImportIsShown();
 
@@ -201,6 +220,51 @@ void TestMappingTransfer::cancelledVrmMetaWritesNothing()
     QCOMPARE(sample.asked->vrmMetaAsked, 1);
     QVERIFY(sample.asked->errors.isEmpty());
     QVERIFY(!QFileInfo::exists(sample.asked->saveAnswer));
+}
+
+void TestMappingTransfer::vrm0OverVrm0KeepsEveryBlock()
+{
+    const QString in = m_dir.filePath(QStringLiteral("character0.vrm"));
+    QVERIFY(test::writeFile(in, test::buildVrmFixture(false, QStringLiteral("CC_BY")).glb()));
+    SampleWindow opened = openWindow(in);
+    QVERIFY(opened.window);
+    opened.asked->saveAnswer = m_dir.filePath(QStringLiteral("character0.out.vrm"));
+    opened.asked->saveTypeAnswer = MappingTransfer::filterOf(MappingFormat::Vrm0);
+    QVERIFY(opened.window->exportMappingAs());
+    QVERIFY2(opened.asked->errors.isEmpty(), qPrintable(opened.asked->errors.join(QLatin1Char('\n'))));
+    const QJsonObject source = gltfJsonOf(in), written = gltfJsonOf(opened.asked->saveAnswer);
+    // The meta dialog's empty fields keep the file's meta; the humanoid is the file's own, all 45 bones of it.
+    QCOMPARE(written.value(QStringLiteral("extensions")), source.value(QStringLiteral("extensions")));
+    QCOMPARE(written.value(QStringLiteral("extensions"))
+                 .toObject()
+                 .value(QStringLiteral("VRM"))
+                 .toObject()
+                 .value(QStringLiteral("humanoid"))
+                 .toObject()
+                 .value(QStringLiteral("humanBones"))
+                 .toArray()
+                 .size(),
+             qsizetype(45));
+}
+
+void TestMappingTransfer::forbiddenLicenceIsShown()
+{
+    const QString in = m_dir.filePath(QStringLiteral("prohibited.vrm"));
+    QVERIFY(test::writeFile(in, test::buildVrmFixture(true, QStringLiteral("prohibited")).glb()));
+    for (const MappingFormat format : {MappingFormat::Vrm1, MappingFormat::Vrm0, MappingFormat::GltfExtras}) {
+        SampleWindow opened = openWindow(in);
+        QVERIFY(opened.window);
+        opened.asked->saveAnswer = m_dir.filePath(QStringLiteral("prohibited.out.glb"));
+        opened.asked->saveTypeAnswer = MappingTransfer::filterOf(format);
+        QVERIFY(!opened.window->exportMappingAs());
+        QCOMPARE(opened.asked->errors.size(), 1);
+        const QString message = opened.asked->errors.front();
+        QVERIFY2(message.contains(QLatin1String("prohibited.vrm")) &&
+                     message.contains(QLatin1String("forbids modifying it (modification 'prohibited')")),
+                 qPrintable(message));
+        QCOMPARE(opened.asked->vrmMetaAsked, 0); // refused before the meta is asked
+        QVERIFY(!QFileInfo::exists(opened.asked->saveAnswer));
+    }
 }
 
 void TestMappingTransfer::malformedImportIsShown_data()

@@ -150,6 +150,12 @@ TransferOutcome MappingTransfer::write(MappingFormat format, const QString& path
                                     tr("%1: refusing to overwrite the open file; choose another name").arg(path));
             return {};
         }
+        // Asked before the meta: a VRM whose licence forbids modification is refused whatever the meta says.
+        if (const Result<std::optional<std::string>> licence = checkVrmModificationLicence(opened->file, false);
+            !licence.ok()) {
+            m_interaction.showError(title, oneLine(licence.error()));
+            return {};
+        }
     }
     MappingExportOptions options;
     if (format == MappingFormat::Vrm1 || format == MappingFormat::Vrm0) {

@@ -5,7 +5,8 @@
 // names, the questions (file, VRM meta) through UserInteraction, and the outcome; core's exportMapping writes
 // (atomically) and importMappingFile reads, detecting the format by content.
 //
-// Failures (a VRM refused because a required bone is unmapped, a malformed or unknown file, a write error) are
+// Failures (a VRM refused because a required bone is unmapped, a VRM or extras copy of a VRM whose licence forbids
+// modification, which the GUI always refuses, a malformed or unknown file, a write error) are
 // shown through UserInteraction::showError as core's one line naming the file and the problem; the mapping is
 // never changed by a failure. An import is previewed (UserInteraction::confirmProfileApply) and applied as one
 // undoable step (ApplyMappingProfile).

@@ -112,9 +112,9 @@ private Q_SLOTS:
         const QString in = writeFixture(QStringLiteral("same%1.vrm").arg(vrm1), vrm1, licence);
         const QByteArray before = readAll(in);
         const QString out = outPath(QStringLiteral("same%1.out.vrm").arg(vrm1));
-        const CliRun run = runCli({QStringLiteral("map"), in, QStringLiteral("--write-vrm"), out,
-                                   QStringLiteral("--vrm-version"), vrm1 ? QStringLiteral("1") : QStringLiteral("0"),
-                                   QStringLiteral("--json")});
+        const CliRun run =
+            runCli({QStringLiteral("map"), in, QStringLiteral("--write-vrm"), out, QStringLiteral("--vrm-version"),
+                    vrm1 ? QStringLiteral("1") : QStringLiteral("0"), QStringLiteral("--json")});
         QVERIFY2(run.exitCode == 0, run.err.constData());
         QCOMPARE(readAll(in), before);
         const QJsonObject source = gltfJson(in), written = gltfJson(out);
@@ -146,8 +146,9 @@ private Q_SLOTS:
     {
         // The left ring finger's last bone taken off its joint, the hair joint made the upper chest.
         QFETCH(bool, vrm1);
-        const QString in = writeFixture(QStringLiteral("edit%1.vrm").arg(vrm1), vrm1,
-                                        vrm1 ? QStringLiteral("allowModificationRedistribution") : QStringLiteral("CC0"));
+        const QString in =
+            writeFixture(QStringLiteral("edit%1.vrm").arg(vrm1), vrm1,
+                         vrm1 ? QStringLiteral("allowModificationRedistribution") : QStringLiteral("CC0"));
         const QString profile = outPath(QStringLiteral("edit%1.json").arg(vrm1));
         QVERIFY(writeFile(profile, R"({"format": "rigscope-mapping-profile", "version": 2,
             "rig": {"file": "other.glb", "jointCount": 2, "jointNamesHash": "0000000000000000"}, "algorithm": "smart",
@@ -203,14 +204,13 @@ private Q_SLOTS:
                                                    "MToon materials (VRMC_materials_mtoon)",
                                                    "extension 'VRMC_vrm' dropped",
                                                    "VRM meta: not carried over from VRM 1.0"};
-        QTest::newRow("0.x to 1.0") << false << "CC_BY_SA"
-                                    << QStringList{"expressions (VRM.blendShapeMaster)",
-                                                   "first person and look-at (VRM.firstPerson)",
-                                                   "spring bones (VRM.secondaryAnimation)",
-                                                   "MToon materials (VRM.materialProperties)",
-                                                   "the humanoid's bone settings (VRM.humanoid)",
-                                                   "extension 'VRM' dropped",
-                                                   "VRM meta: not carried over from VRM 0.x"};
+        QTest::newRow("0.x to 1.0") << false << "CC_BY_SA" << QStringList{"expressions (VRM.blendShapeMaster)",
+                                                                          "first person and look-at (VRM.firstPerson)",
+                                                                          "spring bones (VRM.secondaryAnimation)",
+                                                                          "MToon materials (VRM.materialProperties)",
+                                                                          "the humanoid's bone settings (VRM.humanoid)",
+                                                                          "extension 'VRM' dropped",
+                                                                          "VRM meta: not carried over from VRM 0.x"};
     }
     void otherVersionConverts()
     {
@@ -220,9 +220,9 @@ private Q_SLOTS:
         const QString in = writeFixture(QStringLiteral("convert%1.vrm").arg(fromVrm1), fromVrm1, licence);
         const QByteArray before = readAll(in);
         const QString out = outPath(QStringLiteral("convert%1.out.vrm").arg(fromVrm1));
-        const CliRun run = runCli({QStringLiteral("map"), in, QStringLiteral("--write-vrm"), out,
-                                   QStringLiteral("--vrm-version"), fromVrm1 ? QStringLiteral("0") : QStringLiteral("1"),
-                                   QStringLiteral("--json")});
+        const CliRun run =
+            runCli({QStringLiteral("map"), in, QStringLiteral("--write-vrm"), out, QStringLiteral("--vrm-version"),
+                    fromVrm1 ? QStringLiteral("0") : QStringLiteral("1"), QStringLiteral("--json")});
         QVERIFY2(run.exitCode == 0, run.err.constData()); // a change of version is no longer refused
         QCOMPARE(readAll(in), before);
         const QStringList findings = findingsOf(run);
@@ -236,13 +236,17 @@ private Q_SLOTS:
         QCOMPARE(written.value(QStringLiteral("extensionsUsed")).toArray(), QJsonArray{vrmBlockName(!fromVrm1)});
         for (const QJsonValue& node : written.value(QStringLiteral("nodes")).toArray())
             QVERIFY(!node.toObject().contains(QStringLiteral("extensions")));
-        QVERIFY(!written.value(QStringLiteral("materials")).toArray()[0].toObject().contains(QStringLiteral("extensions")));
+        QVERIFY(
+            !written.value(QStringLiteral("materials")).toArray()[0].toObject().contains(QStringLiteral("extensions")));
         QCOMPARE(written.value(QStringLiteral("extras")), gltfJson(in).value(QStringLiteral("extras")));
 
         const QJsonObject block = extensions.value(vrmBlockName(!fromVrm1)).toObject();
         const QJsonObject meta = block.value(QStringLiteral("meta")).toObject();
-        const QJsonObject sourceMeta =
-            extensionsOf(gltfJson(in)).value(vrmBlockName(fromVrm1)).toObject().value(QStringLiteral("meta")).toObject();
+        const QJsonObject sourceMeta = extensionsOf(gltfJson(in))
+                                           .value(vrmBlockName(fromVrm1))
+                                           .toObject()
+                                           .value(QStringLiteral("meta"))
+                                           .toObject();
         const VrmFixtureModel fixture = buildVrmFixture(fromVrm1, licence);
         if (fromVrm1) {
             QCOMPARE(meta.value(QStringLiteral("title")).toString(), QStringLiteral("Fixture Girl"));
@@ -257,9 +261,8 @@ private Q_SLOTS:
                 block.value(QStringLiteral("humanoid")).toObject().value(QStringLiteral("humanBones")).toArray();
             QCOMPARE(humanBones.size(), qsizetype(46)); // the 45 joints and the jaw off the skin
             for (const QJsonValue& entry : humanBones) {
-                const std::optional<HumanBone> bone =
-                    parseHumanBone(entry.toObject().value(QStringLiteral("bone")).toString().toStdString(),
-                                   HumanBoneNaming::Vrm0);
+                const std::optional<HumanBone> bone = parseHumanBone(
+                    entry.toObject().value(QStringLiteral("bone")).toString().toStdString(), HumanBoneNaming::Vrm0);
                 QVERIFY(bone);
                 QCOMPARE(entry.toObject().value(QStringLiteral("node")).toInt(),
                          fixture.nodeOf[std::size_t(toIndex(*bone))]);
@@ -267,12 +270,14 @@ private Q_SLOTS:
         } else {
             QCOMPARE(meta.value(QStringLiteral("name")).toString(), QStringLiteral("Fixture Boy"));
             QCOMPARE(meta.value(QStringLiteral("authors")).toArray(), QJsonArray{QStringLiteral("Carla Modeller")});
-            QCOMPARE(meta.value(QStringLiteral("references")).toArray(), QJsonArray{QStringLiteral("https://example.org/ref")});
+            QCOMPARE(meta.value(QStringLiteral("references")).toArray(),
+                     QJsonArray{QStringLiteral("https://example.org/ref")});
             QCOMPARE(meta.value(QStringLiteral("avatarPermission")).toString(), QStringLiteral("everyone"));
             QCOMPARE(meta.value(QStringLiteral("commercialUsage")).toString(), QStringLiteral("personalProfit"));
             QCOMPARE(meta.value(QStringLiteral("modification")).toString(),
                      QStringLiteral("allowModificationRedistribution"));
-            QCOMPARE(meta.value(QStringLiteral("licenseUrl")).toString(), QStringLiteral("https://vrm.dev/licenses/1.0/"));
+            QCOMPARE(meta.value(QStringLiteral("licenseUrl")).toString(),
+                     QStringLiteral("https://vrm.dev/licenses/1.0/"));
             QCOMPARE(block.value(QStringLiteral("specVersion")).toString(), QStringLiteral("1.0"));
             const QJsonObject humanBones =
                 block.value(QStringLiteral("humanoid")).toObject().value(QStringLiteral("humanBones")).toObject();
@@ -311,10 +316,9 @@ private Q_SLOTS:
         const QString in = writeFixture(QStringLiteral("meta%1.vrm").arg(vrm1), vrm1,
                                         vrm1 ? QStringLiteral("allowModification") : QStringLiteral("CC_BY"));
         const QString out = outPath(QStringLiteral("meta%1.out.vrm").arg(vrm1));
-        const CliRun run =
-            runCli({QStringLiteral("map"), in, QStringLiteral("--write-vrm"), out, QStringLiteral("--vrm-version"),
-                    vrm1 ? QStringLiteral("1") : QStringLiteral("0"), option, QStringLiteral("Dana New"),
-                    QStringLiteral("--json")});
+        const CliRun run = runCli({QStringLiteral("map"), in, QStringLiteral("--write-vrm"), out,
+                                   QStringLiteral("--vrm-version"), vrm1 ? QStringLiteral("1") : QStringLiteral("0"),
+                                   option, QStringLiteral("Dana New"), QStringLiteral("--json")});
         QVERIFY2(run.exitCode == 0, run.err.constData());
         QVERIFY(!anyContains(findingsOf(run), QStringLiteral("VRM meta:")));
         QJsonObject meta = extensionsOf(gltfJson(out)).value(vrmBlockName(vrm1)).toObject().value("meta").toObject();
@@ -342,7 +346,8 @@ private Q_SLOTS:
         QTest::newRow("1.0 prohibited, to 0.x") << true << "prohibited" << vrm0 << "'prohibited'";
         QTest::newRow("1.0 prohibited, --write-extras") << true << "prohibited" << extras << "'prohibited'";
         QTest::newRow("1.0 prohibited, optimize") << true << "prohibited" << optimize << "'prohibited'";
-        QTest::newRow("0.x CC_BY_ND, --write-vrm") << false << "CC_BY_ND" << vrm0 << "(licenseName 'CC_BY_ND' (no derivatives))";
+        QTest::newRow("0.x CC_BY_ND, --write-vrm")
+            << false << "CC_BY_ND" << vrm0 << "(licenseName 'CC_BY_ND' (no derivatives))";
         QTest::newRow("0.x CC_BY_NC_ND, --write-extras") << false << "CC_BY_NC_ND" << extras << "'CC_BY_NC_ND'";
         QTest::newRow("0.x CC_BY_ND, optimize") << false << "CC_BY_ND" << optimize << "'CC_BY_ND'";
     }
@@ -352,7 +357,8 @@ private Q_SLOTS:
         QFETCH(QString, licence);
         QFETCH(QStringList, arguments);
         QFETCH(QString, words);
-        const QString folder = outPath(QString::fromLatin1(QTest::currentDataTag()).replace(QRegularExpression("\\W"), "_"));
+        const QString folder =
+            outPath(QString::fromLatin1(QTest::currentDataTag()).replace(QRegularExpression("\\W"), "_"));
         QVERIFY(QDir().mkpath(folder));
         const QString in = QDir(folder).filePath(QStringLiteral("licensed.vrm"));
         QVERIFY(writeFile(in, buildVrmFixture(vrm1, licence).glb()));
@@ -375,8 +381,8 @@ private Q_SLOTS:
         QVERIFY2(forced.exitCode == 0, forced.err.constData());
         QCOMPARE(readAll(in), before);
         QVERIFY(QFile::exists(out));
-        const QString said = arguments.front() == QLatin1String("map") ? findingsOf(forced).join('\n')
-                                                                       : QString::fromUtf8(forced.err);
+        const QString said =
+            arguments.front() == QLatin1String("map") ? findingsOf(forced).join('\n') : QString::fromUtf8(forced.err);
         QVERIFY2(said.contains(QStringLiteral("forbids modifying it")) && said.contains(words) &&
                      said.contains(QStringLiteral("written anyway (--force)")),
                  qPrintable(said));

@@ -6,6 +6,7 @@
 #include <QFile>
 #include <QProcess>
 #include <QJsonArray>
+#include <QJsonDocument>
 #include <QTemporaryDir>
 #include <QtTest>
 
@@ -165,6 +166,49 @@ private Q_SLOTS:
         const QByteArray bytes = out.readAll();
         QVERIFY(!glbJson(bytes).contains("uri"));
         QVERIFY(glbBin(bytes).startsWith(glbBin(glb)));
+    }
+
+    void emptyValuesInExtrasAndExtensionsSurvive_data()
+    {
+        QTest::addColumn<QString>("outputName");
+        QTest::newRow("to .glb") << "empties-out.glb";
+        QTest::newRow("to .gltf") << "empties-out.gltf";
+    }
+    void emptyValuesInExtrasAndExtensionsSurvive()
+    {
+        // tinygltf alone reads `[]`, `{}` and `null` as absent (an array loses the element) and writes an empty
+        // array or object as null: VRM blocks are full of them.
+        QFETCH(QString, outputName);
+        const QJsonObject extras = QJsonDocument::fromJson(R"({"list": [], "map": {}, "none": null,
+            "mixed": [1, null, [], {"deep": {}}, 2], "kept": 0.5})")
+                                       .object();
+        const QJsonObject extension = QJsonDocument::fromJson(R"({"groups": [{"binds": [], "values": {}}],
+            "count": 3})")
+                                          .object();
+        const QByteArray json = editJson(fixtureGltf(), [&](QJsonObject& root) {
+            root[QStringLiteral("extras")] = extras;
+            setJsonPath(root, QStringLiteral("nodes/0/extensions"),
+                        QJsonObject{{QStringLiteral("EXT_fixture"), extension}});
+        });
+        const QString input = m_dir.filePath(QStringLiteral("empties.gltf"));
+        QVERIFY(writeFile(input, json));
+        Result<GltfDocument> doc = readGltfDocument(input.toStdString());
+        QVERIFY2(doc.ok(), doc.ok() ? "" : doc.error().toString().c_str());
+        const QString output = m_dir.filePath(outputName);
+        QVERIFY(writeGltfDocument(*doc, output.toStdString()).ok());
+        QFile file(output);
+        QVERIFY(file.open(QIODevice::ReadOnly));
+        const QByteArray bytes = file.readAll();
+        const QJsonObject written = QJsonDocument::fromJson(bytes.startsWith("glTF") ? glbJson(bytes) : bytes).object();
+        QCOMPARE(written.value(QStringLiteral("extras")).toObject(), extras);
+        QCOMPARE(written.value(QStringLiteral("nodes"))
+                     .toArray()[0]
+                     .toObject()
+                     .value(QStringLiteral("extensions"))
+                     .toObject()
+                     .value(QStringLiteral("EXT_fixture"))
+                     .toObject(),
+                 extension);
     }
 
     void unwritablePathIsAnError()

@@ -27,9 +27,9 @@ inline std::vector<HumanBone> vrmFixtureBones()
     std::vector<HumanBone> bones;
     for (const HumanBoneInfo& row : humanBoneTable()) {
         const std::string_view name = nameIn(row.bone, HumanBoneNaming::Vrm1);
-        const bool finger = name.find("Thumb") != std::string_view::npos ||
-                            name.find("Index") != std::string_view::npos ||
-                            name.find("Middle") != std::string_view::npos || name.find("Ring") != std::string_view::npos;
+        const bool finger =
+            name.find("Thumb") != std::string_view::npos || name.find("Index") != std::string_view::npos ||
+            name.find("Middle") != std::string_view::npos || name.find("Ring") != std::string_view::npos;
         if (tierOf(row.bone) == 1 || finger)
             bones.push_back(row.bone);
     }
@@ -114,7 +114,8 @@ inline VrmFixtureModel buildVrmFixture(bool vrm1, const QString& licence)
     mesh[QStringLiteral("primitives")] = primitives;
     meshes[0] = mesh;
     root[QStringLiteral("meshes")] = meshes;
-    QJsonObject material = parsedObject(R"({"name": "body", "pbrMetallicRoughness": {"baseColorFactor": [1, 0.8, 0.7, 1]}})");
+    QJsonObject material =
+        parsedObject(R"({"name": "body", "pbrMetallicRoughness": {"baseColorFactor": [1, 0.8, 0.7, 1]}})");
     QJsonArray used;
     QJsonObject extensions;
     if (vrm1) {
