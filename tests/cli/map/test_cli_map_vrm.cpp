@@ -66,6 +66,22 @@ void verifyOneErrorLine(const CliRun& run, const QString& mustContain)
     QVERIFY2(err.contains(mustContain), qPrintable(QStringLiteral("'%1' lacks '%2'").arg(err, mustContain)));
 }
 
+// Every VRM block, extension and extras of `in` is in `out` as it was; node indices still name the same nodes.
+void verifyVrmBlocksKept(const QString& in, const QString& out)
+{
+    const QJsonObject source = gltfJson(in), written = gltfJson(out);
+    QCOMPARE(extensionsOf(written), extensionsOf(source));
+    for (const char* key : {"extensionsUsed", "extras", "materials"})
+        QCOMPARE(written.value(QLatin1String(key)), source.value(QLatin1String(key)));
+    const QJsonArray nodes = written.value(QStringLiteral("nodes")).toArray();
+    const QJsonArray sourceNodes = source.value(QStringLiteral("nodes")).toArray();
+    QCOMPARE(nodes.size(), sourceNodes.size());
+    for (qsizetype n = 0; n < nodes.size(); ++n)
+        for (const char* key : {"name", "extensions"})
+            QCOMPARE(nodes[n].toObject().value(QLatin1String(key)),
+                     sourceNodes[n].toObject().value(QLatin1String(key)));
+}
+
 // The Khronos validator finds no error in the file (when packaging/test.sh names the validator).
 void verifyValidGltf(const QString& path)
 {
@@ -117,18 +133,8 @@ private Q_SLOTS:
                     vrm1 ? QStringLiteral("1") : QStringLiteral("0"), QStringLiteral("--json")});
         QVERIFY2(run.exitCode == 0, run.err.constData());
         QCOMPARE(readAll(in), before);
-        const QJsonObject source = gltfJson(in), written = gltfJson(out);
         // The file's own humanoid is the mapping: every block, the humanoid included, is what the file held.
-        QCOMPARE(extensionsOf(written), extensionsOf(source));
-        QCOMPARE(written.value(QStringLiteral("extensionsUsed")), source.value(QStringLiteral("extensionsUsed")));
-        QCOMPARE(written.value(QStringLiteral("extras")), source.value(QStringLiteral("extras")));
-        QCOMPARE(written.value(QStringLiteral("materials")), source.value(QStringLiteral("materials")));
-        const QJsonArray nodes = written.value(QStringLiteral("nodes")).toArray();
-        const QJsonArray sourceNodes = source.value(QStringLiteral("nodes")).toArray();
-        QCOMPARE(nodes.size(), sourceNodes.size());
-        for (qsizetype n = 0; n < nodes.size(); ++n)
-            QCOMPARE(nodes[n].toObject().value(QStringLiteral("extensions")),
-                     sourceNodes[n].toObject().value(QStringLiteral("extensions")));
+        verifyVrmBlocksKept(in, out);
         // Nothing took a default: the meta came from the file.
         const QStringList findings = findingsOf(run);
         QVERIFY2(!anyContains(findings, QStringLiteral("VRM meta:")), qPrintable(findings.join(QLatin1Char('\n'))));
@@ -409,19 +415,7 @@ private Q_SLOTS:
         QVERIFY2(run.exitCode == 0, run.err.constData());
         QVERIFY2(run.err.isEmpty(), run.err.constData());
         QCOMPARE(readAll(in), before);
-        const QJsonObject source = gltfJson(in), written = gltfJson(out);
-        QCOMPARE(extensionsOf(written), extensionsOf(source));
-        QCOMPARE(written.value(QStringLiteral("extensionsUsed")), source.value(QStringLiteral("extensionsUsed")));
-        QCOMPARE(written.value(QStringLiteral("materials")), source.value(QStringLiteral("materials")));
-        QCOMPARE(written.value(QStringLiteral("extras")), source.value(QStringLiteral("extras")));
-        const QJsonArray nodes = written.value(QStringLiteral("nodes")).toArray();
-        const QJsonArray sourceNodes = source.value(QStringLiteral("nodes")).toArray();
-        QCOMPARE(nodes.size(), sourceNodes.size()); // node indices in the blocks still name the same nodes
-        for (qsizetype n = 0; n < nodes.size(); ++n) {
-            QCOMPARE(nodes[n].toObject().value(QStringLiteral("name")), sourceNodes[n].toObject().value("name"));
-            QCOMPARE(nodes[n].toObject().value(QStringLiteral("extensions")),
-                     sourceNodes[n].toObject().value(QStringLiteral("extensions")));
-        }
+        verifyVrmBlocksKept(in, out);
         verifyValidGltf(out);
     }
 };

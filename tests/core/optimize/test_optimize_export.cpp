@@ -7,6 +7,7 @@
 #include "tests/core/optimize/optimize_fixtures.h"
 #include "tests/support/test_support.h"
 
+#include <QFile>
 #include <QTemporaryDir>
 
 #include <tiny_gltf.h>
@@ -248,6 +249,7 @@ private Q_SLOTS:
     void gltfOutput();
     void refusesToOverwriteInput();
     void refusesUnknownExtensions();
+    void vrmLicenceDecidesTheWrite();
     void refusesForeignCharacter();
     void realFiles_data();
     void realFiles();
@@ -374,6 +376,37 @@ void TestOptimizeExport::refusesUnknownExtensions()
     // Extensions whose indices are known are fine.
     doc->model->extensionsUsed = {"KHR_materials_unlit", "KHR_texture_transform"};
     QVERIFY(buildOptimizedDocument(*doc, *character).ok());
+}
+
+void TestOptimizeExport::vrmLicenceDecidesTheWrite()
+{
+    // The GUI's optimized copy goes through here without an override: a licence that forbids modification refuses.
+    Result<GltfDocument> doc = readGltfDocument(m_fixture.toStdString());
+    QVERIFY(doc.ok());
+    Result<Character> character = importCharacter(*doc);
+    QVERIFY(character.ok());
+    using Value = tinygltf::Value;
+    const auto withModification = [&](const char* modification) {
+        doc->model->extensions["VRMC_vrm"] =
+            Value(Value::Object{{"specVersion", Value(std::string("1.0"))},
+                                {"meta", Value(Value::Object{{"name", Value(std::string("fixture"))},
+                                                             {"modification", Value(std::string(modification))}})}});
+        doc->model->extensionsUsed = {"VRMC_vrm"};
+    };
+    const std::string out = m_dir.filePath(QStringLiteral("licensed.glb")).toStdString();
+    withModification("prohibited");
+    const Result<void> refused = exportOptimizedDocument(*doc, *character, out);
+    QVERIFY(!refused.ok());
+    QCOMPARE(refused.error().place, std::string("extensions.VRMC_vrm.meta.modification"));
+    QVERIFY(!QFile::exists(QString::fromStdString(out)));
+    ExportOptions anyway;
+    anyway.writeDespiteLicence = true;
+    QVERIFY(exportOptimizedDocument(*doc, *character, out, anyway).ok());
+    withModification("allowModification");
+    QVERIFY(exportOptimizedDocument(*doc, *character, out).ok());
+    const Result<GltfDocument> written = readGltfDocument(out);
+    QVERIFY(written.ok());
+    QVERIFY(written->model->extensions.count("VRMC_vrm")); // the block is kept
 }
 
 void TestOptimizeExport::refusesForeignCharacter()
