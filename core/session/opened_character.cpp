@@ -5,31 +5,6 @@
 
 namespace rigscope {
 
-namespace {
-
-// A VRM declares its humanoid: that is the mapping the artist edits and writes back (as rigscope-cli map uses
-// it), not the mapper's reading of the names. A malformed humanoid leaves the mapper's mapping, with a finding.
-void useDeclaredHumanoid(const GltfDocument& file, const Character& character, BoneMapping& mapping)
-{
-    if (character.skins.empty())
-        return;
-    Result<std::optional<VrmHumanoid>> humanoid = readVrmHumanoid(file);
-    if (!humanoid) {
-        mapping.findings.push_back("the file's VRM humanoid was not used: " + humanoid.error().toString());
-        return;
-    }
-    if (!*humanoid)
-        return;
-    std::vector<std::string> notes;
-    BoneMapping declared = mappingFromVrm(**humanoid, character, mapping.skin, notes);
-    declared.algorithm = mapping.algorithm;
-    declared.findings.push_back("the file's own VRM humanoid is the mapping");
-    declared.findings.insert(declared.findings.end(), notes.begin(), notes.end());
-    mapping = std::move(declared);
-}
-
-} // namespace
-
 OpenedCharacter::OpenedCharacter(GltfDocument file_, Character character_)
     : file(std::move(file_)), character(std::move(character_)), evaluation(character)
 {
@@ -37,6 +12,28 @@ OpenedCharacter::OpenedCharacter(GltfDocument file_, Character character_)
     PosedFrame rest = evaluator.makeFrame();
     evaluator.evaluate(nullptr, 0.0f, rest);
     bindPoseCheck = checkBindPose(evaluation, rest);
+}
+
+BoneMapping openingMapping(const OpenedCharacter& opened, MappingAlgorithm algorithm, int skin)
+{
+    BoneMapping mapping = mapBones(opened.character, algorithm, skin);
+    if (!opened.hasFile() || skin < 0 || skin >= int(opened.character.skins.size()))
+        return mapping;
+    // A VRM declares its humanoid: that is the mapping the artist edits and writes back (as rigscope-cli map
+    // uses it), not the mapper's reading of the names.
+    Result<std::optional<VrmHumanoid>> humanoid = readVrmHumanoid(opened.file);
+    if (!humanoid) {
+        mapping.findings.push_back("the file's VRM humanoid was not used: " + humanoid.error().toString());
+        return mapping;
+    }
+    if (!*humanoid)
+        return mapping;
+    std::vector<std::string> notes;
+    BoneMapping declared = mappingFromVrm(**humanoid, opened.character, skin, notes);
+    declared.algorithm = algorithm;
+    declared.findings.push_back("the file's own VRM humanoid is the mapping");
+    declared.findings.insert(declared.findings.end(), notes.begin(), notes.end());
+    return declared;
 }
 
 Result<OpenedFile> openCharacterFile(const std::string& path, std::stop_token stop, const OpenProgress& progress,
@@ -69,8 +66,7 @@ Result<OpenedFile> openCharacterFile(const std::string& path, std::stop_token st
         return cancelled();
     report(4, "mapping the bones");
     OpenedFile result;
-    result.mapping = mapBones(opened->character, algorithm, 0);
-    useDeclaredHumanoid(opened->file, opened->character, result.mapping);
+    result.mapping = openingMapping(*opened, algorithm);
     result.character = std::move(opened);
     if (stop.stop_requested())
         return cancelled();
@@ -81,7 +77,7 @@ OpenedFile openCharacter(Character character, MappingAlgorithm algorithm)
 {
     OpenedFile result;
     auto opened = std::make_shared<OpenedCharacter>(GltfDocument{}, std::move(character));
-    result.mapping = mapBones(opened->character, algorithm, 0);
+    result.mapping = openingMapping(*opened, algorithm);
     result.character = std::move(opened);
     return result;
 }

@@ -39,9 +39,14 @@ using OpenedCharacterPtr = std::shared_ptr<const OpenedCharacter>;
 constexpr int kOpenStages = 4;
 using OpenProgress = std::function<void(int stage, const char* what)>;
 
+// The mapping a character opens with: `algorithm`'s mapping of skin `skin`, or, when its file declares a VRM
+// humanoid, that humanoid (bones on nodes outside the skin left out, with a finding); a malformed humanoid
+// leaves the mapper's mapping, with a finding that names the problem.
+BoneMapping openingMapping(const OpenedCharacter& opened, MappingAlgorithm algorithm, int skin = 0);
+
 struct OpenedFile {
     OpenedCharacterPtr character;
-    BoneMapping mapping; // the automatic mapping (smart mapper) of the character's first skin; a VRM's own humanoid
+    BoneMapping mapping; // openingMapping of the character's first skin
 };
 
 // Reads, imports, evaluates and maps `path` (a VRM: its own humanoid is the mapping). Checks `stop` between the stages;

@@ -63,7 +63,7 @@ void DocumentReloader::prepare()
     pending.previousMapping = m_document.mapping();
     if (pending.previous)
         pending.automatic = QtConcurrent::run([previous = pending.previous, mapping = pending.previousMapping] {
-            return mapBones(previous->character, mapping.algorithm, mapping.skin);
+            return openingMapping(*previous, mapping.algorithm, mapping.skin);
         });
     pending.algorithm = m_document.mapping().algorithm;
     pending.saved = !m_document.isDirty();
