@@ -284,13 +284,12 @@ int runOptimize(const QStringList& arguments)
     settings.quantize = options.quantize;
     settings.binary = !parser.isSet(outputOption) || QFileInfo(output).suffix().toLower() == QLatin1String("glb");
     // A file the writer cannot rewrite (an unsupported extension) still gets its key statistics; its byte
-    // figures then stay the optimizer's per-track model, and -o fails below.
+    // figures then stay the optimizer's per-track model, and -o is refused.
     const Result<void> measured = measureExportBytes(*document, *character, stats, settings);
-    if (!measured && !parser.isSet(outputOption))
+    if (!measured) {
         printError(measured.error());
-    if (!measured && parser.isSet(outputOption)) {
-        printError(measured.error()); // the file's content cannot be rewritten: invalid input, nothing written
-        return ExitInvalidInput;
+        if (parser.isSet(outputOption)) // the file's content cannot be rewritten: invalid input, nothing written
+            return ExitInvalidInput;
     }
     if (parser.isSet(outputOption)) {
         // An optimized copy is a modification: a VRM licence that forbids it refuses the run.

@@ -2,7 +2,8 @@
 // but the humanoid the mapping changes; of the other version it converts the humanoid and the meta, drops the old
 // version's blocks and names what it does not carry over; --vrm-* override the file's meta only when given; a
 // licence that forbids modification refuses map (--write-vrm, --write-extras) and optimize -o with exit 3 unless
-// --force; optimize keeps the VRM blocks. Every pre-existing file is byte-identical afterwards.
+// --force; optimize keeps the VRM blocks, and what it still refuses is invalid input (exit 3). Every pre-existing
+// file is byte-identical afterwards.
 
 #include <tiny_gltf.h>
 
@@ -417,6 +418,23 @@ private Q_SLOTS:
         QCOMPARE(readAll(in), before);
         verifyVrmBlocksKept(in, out);
         verifyValidGltf(out);
+    }
+
+    void optimizeStillRefusedIsInvalidInput()
+    {
+        // An extension the writer's compaction cannot vouch for is still refused, as invalid input (1 is a write
+        // failure).
+        VrmFixtureModel fixture = buildVrmFixture(true, QStringLiteral("allowModification"));
+        QJsonArray used = fixture.json.value(QStringLiteral("extensionsUsed")).toArray();
+        used.append(QStringLiteral("VRMC_springBone_extended_collider"));
+        fixture.json[QStringLiteral("extensionsUsed")] = used;
+        const QString in = outPath(QStringLiteral("extended.vrm"));
+        QVERIFY(writeFile(in, fixture.glb()));
+        const QString out = outPath(QStringLiteral("extended.out.glb"));
+        const CliRun run = runCli({QStringLiteral("optimize"), in, QStringLiteral("-o"), out});
+        QCOMPARE(run.exitCode, 3);
+        verifyOneErrorLine(run, QStringLiteral("extension VRMC_springBone_extended_collider"));
+        QVERIFY(!QFile::exists(out));
     }
 };
 
