@@ -1,5 +1,6 @@
 #include "core/io/empty_values.h"
 
+#include "core/io/extension_holders.h"
 #include "core/io/serialized_json.h"
 
 #include <nlohmann/json.hpp>
@@ -108,56 +109,6 @@ Value marked(const Value& value, bool top = false)
     return value;
 }
 
-// Calls visit on every object of the model that has extras and extensions.
-template <typename Model, typename Visit> void forEachValueHolder(Model& model, const Visit& visit)
-{
-    visit(model);
-    visit(model.asset);
-    for (auto& accessor : model.accessors)
-        visit(accessor);
-    for (auto& animation : model.animations) {
-        visit(animation);
-        for (auto& channel : animation.channels)
-            visit(channel);
-        for (auto& sampler : animation.samplers)
-            visit(sampler);
-    }
-    for (auto& buffer : model.buffers)
-        visit(buffer);
-    for (auto& view : model.bufferViews)
-        visit(view);
-    for (auto& material : model.materials) {
-        visit(material);
-        visit(material.pbrMetallicRoughness);
-        visit(material.pbrMetallicRoughness.baseColorTexture);
-        visit(material.pbrMetallicRoughness.metallicRoughnessTexture);
-        visit(material.normalTexture);
-        visit(material.occlusionTexture);
-        visit(material.emissiveTexture);
-    }
-    for (auto& mesh : model.meshes) {
-        visit(mesh);
-        for (auto& primitive : mesh.primitives)
-            visit(primitive);
-    }
-    for (auto& node : model.nodes)
-        visit(node);
-    for (auto& texture : model.textures)
-        visit(texture);
-    for (auto& image : model.images)
-        visit(image);
-    for (auto& skin : model.skins)
-        visit(skin);
-    for (auto& sampler : model.samplers)
-        visit(sampler);
-    for (auto& camera : model.cameras)
-        visit(camera);
-    for (auto& scene : model.scenes)
-        visit(scene);
-    for (auto& light : model.lights)
-        visit(light);
-}
-
 void replaceAll(std::string& text, const std::string& from, std::string_view to)
 {
     for (std::size_t at = text.find(from); at != std::string::npos; at = text.find(from, at + to.size()))
@@ -175,7 +126,7 @@ std::string quoted(std::string_view marker)
 
 void restoreDroppedValues(tinygltf::Model& model)
 {
-    forEachValueHolder(model, [](auto& object) {
+    forEachExtensionHolder(model, [](auto& object) {
         if (mayHaveDropped(object.extras_json_string)) {
             const Json json = Json::parse(object.extras_json_string, nullptr, false);
             if (!json.is_discarded())
@@ -197,7 +148,7 @@ void restoreDroppedValues(tinygltf::Model& model)
 bool hasEmptyValues(const tinygltf::Model& model)
 {
     bool found = false;
-    forEachValueHolder(model, [&](const auto& object) {
+    forEachExtensionHolder(model, [&](const auto& object) {
         found = found || holdsEmpty(object.extras, true);
         for (const auto& [name, value] : object.extensions)
             found = found || holdsEmpty(value, true);
@@ -209,7 +160,7 @@ void markEmptyValues(tinygltf::Model& model)
 {
     // Top level: an empty extension object (`"KHR_materials_unlit": {}`) tinygltf writes itself, and absent
     // extras are NULL.
-    forEachValueHolder(model, [](auto& object) {
+    forEachExtensionHolder(model, [](auto& object) {
         object.extras = marked(object.extras, true);
         for (auto& [name, value] : object.extensions)
             value = marked(value, true);

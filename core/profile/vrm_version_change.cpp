@@ -2,6 +2,8 @@
 
 #include <tiny_gltf.h>
 
+#include "core/io/extension_holders.h"
+
 #include <algorithm>
 #include <set>
 
@@ -77,24 +79,7 @@ void dropVrm1(tinygltf::Model& model, std::vector<std::string>& findings)
                 findings.push_back(notCarried("1.0", "0.x", what));
     }
     std::set<std::string> dropped;
-    dropVrm1Extensions(model.extensions, dropped);
-    for (tinygltf::Node& node : model.nodes)
-        dropVrm1Extensions(node.extensions, dropped);
-    for (tinygltf::Mesh& mesh : model.meshes) {
-        dropVrm1Extensions(mesh.extensions, dropped);
-        for (tinygltf::Primitive& primitive : mesh.primitives)
-            dropVrm1Extensions(primitive.extensions, dropped);
-    }
-    for (tinygltf::Material& material : model.materials)
-        dropVrm1Extensions(material.extensions, dropped);
-    for (tinygltf::Texture& texture : model.textures)
-        dropVrm1Extensions(texture.extensions, dropped);
-    for (tinygltf::Image& image : model.images)
-        dropVrm1Extensions(image.extensions, dropped);
-    for (tinygltf::Skin& skin : model.skins)
-        dropVrm1Extensions(skin.extensions, dropped);
-    for (tinygltf::Scene& scene : model.scenes)
-        dropVrm1Extensions(scene.extensions, dropped);
+    io::forEachExtensionHolder(model, [&](auto& object) { dropVrm1Extensions(object.extensions, dropped); });
     for (const std::string& name : model.extensionsUsed)
         if (isVrm1Extension(name))
             dropped.insert(name);

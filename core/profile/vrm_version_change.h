@@ -16,10 +16,10 @@ namespace rigscope {
 
 // Removes from `model` every block of the VRM version other than `version`: for VRM 1.0 output the `VRM`
 // extension; for VRM 0.x output `VRMC_vrm` and every other `VRMC_` extension (spring bones, node constraints,
-// MToon materials) from the root and from nodes, meshes, primitives, materials, textures, images, skins and
-// scenes, and their names from extensionsUsed and extensionsRequired. Appends, for each kind of content the
-// removed blocks held (expressions, first person, look-at, spring bones, MToon materials, node constraints, the
-// humanoid's bone settings), one finding; none when the model has no other-version block.
+// MToon materials) from every object that carries extensions (core/io/extension_holders.h), and their names
+// from extensionsUsed and extensionsRequired. Appends, for each kind of content the removed blocks held
+// (expressions, first person, look-at, spring bones, MToon materials, node constraints, the humanoid's bone
+// settings), one finding; none when the model has no other-version block.
 void dropOtherVrmVersion(tinygltf::Model& model, VrmVersion version, std::vector<std::string>& findings);
 
 } // namespace rigscope
