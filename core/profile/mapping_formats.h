@@ -22,7 +22,7 @@ inline constexpr int kMappingFormatCount = 6;
 const char* toString(MappingFormat format);
 
 struct MappingExportOptions {
-    VrmMeta vrm;           // VRM only; empty fields take documented defaults (with a finding)
+    VrmMeta vrm;           // VRM only; empty fields keep the file's VRM meta, else take the defaults (findings)
     std::string assetName; // Unity's m_Name; empty: the model's file name without extension
     // VRM and extras copies of a VRM whose licence forbids modification are refused unless set
     // (checkVrmModificationLicence, core/profile/vrm_meta.h).

@@ -14,7 +14,10 @@ VrmMetaDialog::VrmMetaDialog(const VrmMeta& proposed, QWidget* parent, const QSt
 {
     setWindowTitle(tr("VRM meta"));
     auto* layout = new QVBoxLayout(this);
-    auto* intro = new QLabel(tr("VRM requires these fields. Leave one empty to use its default."), this);
+    auto* intro = new QLabel(
+        tr("VRM requires these fields. Leave one empty to keep the model's own VRM meta, or, without one, to use "
+           "its default."),
+        this);
     intro->setWordWrap(true);
     layout->addWidget(intro);
     auto* form = new QFormLayout;
