@@ -34,6 +34,7 @@ template <typename Counts> QJsonObject countsJson(const Counts& t)
 {
     return QJsonObject{{QStringLiteral("keysBefore"), qint64(t.keysBefore)},
                        {QStringLiteral("keysAfter"), qint64(t.keysAfter)},
+                       {QStringLiteral("fileKeysAfter"), qint64(t.fileKeysAfter)},
                        {QStringLiteral("removedSameTime"), qint64(t.removedSameTime)},
                        {QStringLiteral("removedConstant"), qint64(t.removedConstant)},
                        {QStringLiteral("removedByTolerance"), qint64(t.removedByTolerance)},
@@ -57,11 +58,19 @@ QJsonObject toJson(const TrackStats& t)
     json.insert(QStringLiteral("node"), nodeLabel(t));
     json.insert(QStringLiteral("path"), QString::fromLatin1(toString(t.path)));
     json.insert(QStringLiteral("interpolation"), QString::fromLatin1(toString(t.interpolation)));
-    json.insert(QStringLiteral("keptSourceKeys"), t.keptSourceKeys);
     return json;
 }
 
-QJsonObject toJson(const FileStats& stats, const QString& file, OptimizeMode mode)
+QJsonArray toJson(const std::vector<std::string>& warnings)
+{
+    QJsonArray json;
+    for (const std::string& warning : warnings)
+        json.append(QString::fromStdString(warning));
+    return json;
+}
+
+QJsonObject toJson(const FileStats& stats, const QString& file, OptimizeMode mode,
+                   const std::vector<std::string>& warnings)
 {
     QJsonArray clips;
     for (const ClipStats& clip : stats.clips) {
@@ -80,25 +89,28 @@ QJsonObject toJson(const FileStats& stats, const QString& file, OptimizeMode mod
                      {QStringLiteral("fileBytesAfter"), qint64(stats.fileBytesAfter)},
                      {QStringLiteral("percentFileSaved"), stats.percentFileBytesSaved()},
                      {QStringLiteral("timeAccessorsBefore"), qint64(stats.timeAccessorsBefore)},
-                     {QStringLiteral("timeAccessorsAfter"), qint64(stats.timeAccessorsAfter)}};
+                     {QStringLiteral("timeAccessorsAfter"), qint64(stats.timeAccessorsAfter)},
+                     {QStringLiteral("warnings"), toJson(warnings)}};
     return json;
 }
 
 QString totalsLine(const QString& label, const ReductionTotals& t)
 {
-    return QStringLiteral("  %1: %2 tracks, keys %3 -> %4 (%5% fewer), bytes %6 -> %7 (%8% saved), max error %9\n")
+    return QStringLiteral("  %1: %2 tracks, keys %3 -> %4 (%5% fewer), %6 in the file, bytes %7 -> %8 (%9% saved), max "
+                          "error %10\n")
         .arg(label)
         .arg(t.tracks)
         .arg(t.keysBefore)
         .arg(t.keysAfter)
         .arg(t.percentKeysSaved(), 0, 'f', 1)
+        .arg(t.fileKeysAfter)
         .arg(t.bytesBefore)
         .arg(t.bytesAfter)
         .arg(t.percentBytesSaved(), 0, 'f', 1)
         .arg(t.maxError, 0, 'g', 4);
 }
 
-QString table(const FileStats& stats, const QString& file, OptimizeMode mode)
+QString table(const FileStats& stats, const QString& file, OptimizeMode mode, const std::vector<std::string>& warnings)
 {
     QString out = QStringLiteral("%1 (mode %2)\n").arg(file, QString::fromLatin1(toString(mode)));
     for (std::size_t c = 0; c < stats.clips.size(); ++c) {
@@ -106,24 +118,26 @@ QString table(const FileStats& stats, const QString& file, OptimizeMode mode)
         const QString name =
             clip.name.empty() ? QStringLiteral("animations[%1]").arg(c) : QString::fromStdString(clip.name);
         out += QStringLiteral("clip '%1'\n").arg(name);
-        out += QStringLiteral("  %1 %2 %3 %4 %5 %6 %7 %8 %9 %10\n")
+        out += QStringLiteral("  %1 %2 %3 %4 %5 %6 %7 %8 %9 %10 %11\n")
                    .arg(QStringLiteral("node"), -28)
                    .arg(QStringLiteral("path"), -11)
                    .arg(QStringLiteral("interp"), -11)
                    .arg(QStringLiteral("before"), 7)
                    .arg(QStringLiteral("after"), 7)
+                   .arg(QStringLiteral("inFile"), 7)
                    .arg(QStringLiteral("sameT"), 6)
                    .arg(QStringLiteral("const"), 6)
                    .arg(QStringLiteral("toler"), 6)
                    .arg(QStringLiteral("bytes"), 17)
                    .arg(QStringLiteral("maxError"), 10);
         for (const TrackStats& t : clip.tracks) {
-            out += QStringLiteral("  %1 %2 %3 %4 %5 %6 %7 %8 %9 %10\n")
+            out += QStringLiteral("  %1 %2 %3 %4 %5 %6 %7 %8 %9 %10 %11\n")
                        .arg(nodeLabel(t).left(28), -28)
                        .arg(QString::fromLatin1(toString(t.path)), -11)
                        .arg(QString::fromLatin1(toString(t.interpolation)), -11)
                        .arg(t.keysBefore, 7)
                        .arg(t.keysAfter, 7)
+                       .arg(t.fileKeysAfter, 7)
                        .arg(t.removedSameTime, 6)
                        .arg(t.removedConstant, 6)
                        .arg(t.removedByTolerance, 6)
@@ -139,6 +153,9 @@ QString table(const FileStats& stats, const QString& file, OptimizeMode mode)
                .arg(stats.percentFileBytesSaved(), 0, 'f', 1)
                .arg(stats.timeAccessorsBefore)
                .arg(stats.timeAccessorsAfter);
+    // What the reduction did not touch (an untargeted channel, an image not found) is said, not dropped.
+    for (const std::string& warning : warnings)
+        out += QStringLiteral("  warning: %1\n").arg(QString::fromStdString(warning));
     return out;
 }
 
@@ -173,6 +190,9 @@ int runOptimize(const QStringList& arguments)
         "units with --error-distance), morph weight. 'node' is the node's name, or nodes[i] when unnamed.\n"
         "--quantize stores rotations and morph weights as normalized 16-bit integers (glTF core); the\n"
         "rounding is counted in maxError and lossy budgets it within the tolerance.\n"
+        "keysAfter, the removed counts and percentKeysSaved are the mode's rule applied to each track (meep:\n"
+        "exactly three.js's); fileKeysAfter ('inFile') is what the written file stores, which differs where\n"
+        "the reduced keys would cost more bytes than sharing a time array with other tracks.\n"
         "Bytes are what the files hold: bytesBefore/bytesAfter per track are its sampler accessors in the\n"
         "input and in the optimized file (an accessor shared by several tracks counts for the first one);\n"
         "fileBytesBefore/fileBytesAfter are the whole files (after is exact, -o or not).\n"
@@ -300,9 +320,9 @@ int runOptimize(const QStringList& arguments)
         stats.fileBytesAfter = static_cast<std::uint64_t>(QFileInfo(output).size()); // what was written
     }
     if (parser.isSet(jsonOption))
-        printJson(toJson(stats, file, *mode));
+        printJson(toJson(stats, file, *mode, character->warnings));
     else
-        printOut(table(stats, file, *mode));
+        printOut(table(stats, file, *mode, character->warnings));
     return ExitOk;
 }
 

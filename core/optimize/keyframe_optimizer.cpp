@@ -129,10 +129,10 @@ TrackStats KeyframeOptimizer::optimizeChannel(Channel& channel, int valueCompone
         channel.values = std::vector<float>(m_work.values.begin(), m_work.values.end());
     }
 
-    stats.keysAfter = channel.keyCount();
+    stats.keysAfter = stats.fileKeysAfter = channel.keyCount();
     const auto componentBytes = static_cast<std::uint64_t>(valueComponentBytes);
     stats.bytesBefore = trackBytes(stats.keysBefore, stride, componentBytes);
-    stats.bytesAfter = trackBytes(stats.keysAfter, stride, componentBytes);
+    stats.bytesAfter = trackBytes(stats.fileKeysAfter, stride, componentBytes);
     return stats;
 }
 
@@ -229,7 +229,7 @@ FileStats KeyframeOptimizer::optimizeCharacter(Character& character,
             track.maxError = measureMaxError(before, after);
         }
         const std::uint64_t stride = recordFloats(after);
-        track.bytesAfter = trackBytes(track.keysAfter, stride, static_cast<std::uint64_t>(bytes));
+        track.bytesAfter = trackBytes(track.fileKeysAfter, stride, static_cast<std::uint64_t>(bytes));
     });
     stats.recomputeTotals();
     return stats;

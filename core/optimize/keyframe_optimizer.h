@@ -78,9 +78,10 @@ public:
 
     // Every clip of the character, with node names filled in. valueComponentBytes[clip][channel], or empty.
     // Then the byte-aware time-grid sharing (time_grid_sharing.h) over the channels that shared a time
-    // array on import, and the rounding of options().quantize. In meep mode a track has either exactly
-    // three.js's keys or, when those would cost more bytes than sharing, the file's own
-    // (TrackStats::keptSourceKeys).
+    // array on import, and the rounding of options().quantize. The character then holds what the file
+    // will store: in meep mode each track either exactly three.js's keys or, when those would cost more
+    // bytes than sharing, the file's own. TrackStats::keysAfter stays the rule's result either way;
+    // fileKeysAfter is the character's (optimize_stats.h).
     FileStats optimizeCharacter(Character& character, std::span<const std::vector<int>> valueComponentBytes = {});
 
 private:

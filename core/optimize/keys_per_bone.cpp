@@ -15,10 +15,11 @@ std::vector<BoneKeyCounts> largestBonesByKeys(const FileStats& stats, std::size_
                 continue;
             const auto [it, added] = slot.try_emplace(track.node, bones.size());
             if (added)
-                bones.push_back(BoneKeyCounts{track.node, track.nodeName, 0, 0, 0});
+                bones.push_back(BoneKeyCounts{track.node, track.nodeName, 0, 0, 0, 0});
             BoneKeyCounts& bone = bones[it->second];
             bone.keysBefore += track.keysBefore;
             bone.keysAfter += track.keysAfter;
+            bone.fileKeysAfter += track.fileKeysAfter;
             ++bone.tracks;
         }
     const auto larger = [](const BoneKeyCounts& a, const BoneKeyCounts& b) {

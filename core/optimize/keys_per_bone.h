@@ -14,8 +14,9 @@ struct BoneKeyCounts {
     int node = -1;                // target node index in the file
     std::string name;             // that node's name (may be empty)
     std::uint64_t keysBefore = 0; // keys, over every clip and path
-    std::uint64_t keysAfter = 0;  // keys
-    std::uint64_t tracks = 0;     // tracks summed
+    std::uint64_t keysAfter = 0;  // keys the reduction rule keeps (TrackStats::keysAfter)
+    std::uint64_t fileKeysAfter = 0; // keys the written file stores (TrackStats::fileKeysAfter)
+    std::uint64_t tracks = 0;        // tracks summed
 };
 
 // The `limit` nodes with the most keys before the reduction (ties: lower node index first), each with its

@@ -13,6 +13,7 @@ template <typename Counts> void addCounts(ReductionTotals& totals, const Counts&
 {
     totals.keysBefore += counts.keysBefore;
     totals.keysAfter += counts.keysAfter;
+    totals.fileKeysAfter += counts.fileKeysAfter;
     totals.removedSameTime += counts.removedSameTime;
     totals.removedConstant += counts.removedConstant;
     totals.removedByTolerance += counts.removedByTolerance;

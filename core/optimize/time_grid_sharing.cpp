@@ -85,15 +85,10 @@ void preferOwnWhereCheaper(const Group& g, std::vector<Layout>& layout, Layout s
     }
 }
 
+// Only what the file stores changes: keysAfter and the removed counts stay the reduction rule's.
 void updateStats(TrackStats& stats, const Channel& channel, double error)
 {
-    stats.keysAfter = channel.keyCount();
-    std::uint64_t removed = stats.keysBefore - stats.keysAfter;
-    stats.removedSameTime = std::min(stats.removedSameTime, removed);
-    removed -= stats.removedSameTime;
-    stats.removedConstant = std::min(stats.removedConstant, removed);
-    removed -= stats.removedConstant;
-    stats.removedByTolerance = removed;
+    stats.fileKeysAfter = channel.keyCount();
     stats.maxError = error;
 }
 
@@ -148,7 +143,6 @@ void shareGroup(Group& g, bool exact, bool allowUnion, const ChannelErrorFunctio
         if ((*best)[i] == Layout::Source) {
             *m.reduced = *m.original;
             updateStats(*m.stats, *m.reduced, 0.0);
-            m.stats->keptSourceKeys = true;
         } else if ((*best)[i] == Layout::Union && !(m.reduced->times == g.unionTimes)) {
             *m.reduced = onGrid(*m.original, g.unionTimes);
             updateStats(*m.stats, *m.reduced, g.unionError[i]);

@@ -14,9 +14,9 @@
 //    (measured by the caller's error function; lossless: the union only puts back keys that lie on the
 //    curve), again except those whose own keys are cheaper.
 // The layout with the fewest bytes (time arrays counted once per distinct content, values per channel)
-// wins, so the animation data never exceeds the source's. Channels that change layout get new keys,
-// counts and error in their TrackStats (removed counts keep the invariant keysBefore - keysAfter = sum
-// of removed counts).
+// wins, so the animation data never exceeds the source's. Channels that change layout get new keys, and
+// their TrackStats a new fileKeysAfter and maxError (what the file stores); keysAfter and the removed
+// counts stay the reduction's (optimize_stats.h).
 
 #include "core/optimize/optimize_stats.h"
 #include "core/rig/character.h"
@@ -40,7 +40,7 @@ using ChannelErrorFunction = std::function<double(const Channel& original, const
 // Applies the choice above to every group of members whose originals share one time array. `exact`: the
 // mode promises no error (the union layout is then taken without measuring, the curve being unchanged).
 // `allowUnion` false limits the choice to own keys or the source's (meep: a track either has exactly
-// three.js's keys or the file's own). Members put back on the source keys get stats->keptSourceKeys.
+// three.js's keys or the file's own).
 void shareTimeGrids(std::vector<GridMember>& members, bool exact, bool allowUnion, const ChannelErrorFunction& error);
 
 } // namespace rigscope

@@ -36,8 +36,8 @@ function compareFile(cli, file, dir, checker) {
             const where = `${tag} clip ${a} channel ${k} node ${channel.target.node} ${channel.target.path}`;
             const original = channelSampler(before, anim, channel);
             const reduced = channelSampler(after, outAnim, outAnim.channels[k]);
-            checker.check(reduced.times.length === json.clips[a].tracks[k].keysAfter,
-                `${where}: file has ${reduced.times.length} keys, JSON says ${json.clips[a].tracks[k].keysAfter}`);
+            checker.check(reduced.times.length === json.clips[a].tracks[k].fileKeysAfter,
+                `${where}: file has ${reduced.times.length} keys, JSON fileKeysAfter ${json.clips[a].tracks[k].fileKeysAfter}`);
             const t = original.times;
             const times = probeTimes(t, 200, 12345 + k);
             let bad = 0;

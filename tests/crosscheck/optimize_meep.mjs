@@ -2,9 +2,10 @@
 //
 //   node optimize_meep.mjs --cli PATH (--sample FILE | --synthetic | --assets DIR)
 //
-// For every channel of every clip, in file order: the kept key count in the CLI's JSON must equal the
-// length of three.js's optimized track, and the key times and values of the file the CLI writes with -o
-// must equal three.js's kept times and values bit for bit. CUBICSPLINE channels follow the issue's rule
+// For every channel of every clip, in file order: the kept key count (keysAfter) and the removed counts in
+// the CLI's JSON must be three.js's optimized track's, with no exemption; the file the CLI writes with -o
+// must store fileKeysAfter keys, bit for bit three.js's kept times and values, or the input's own where
+// three.js's would cost more bytes than sharing a time array. CUBICSPLINE channels follow the issue's rule
 // (smooth: no value test); how three.js's GLTFLoader would differ is printed for information. With
 // --sample, the tracks are also checked to be exactly those GLTFLoader itself makes (loader_parity.mjs).
 // Exit 0 all equal, 1 a mismatch, 2 bad usage, 77 (skip) when the real characters are absent.
@@ -51,6 +52,7 @@ function compareFile(cli, file, dir, checker, labels = []) {
     let keysBefore = 0;
     let keysThree = 0;
     let loaderDiffers = 0;
+    let keptInFile = 0; // tracks whose file keeps the input's keys
     animations.forEach((anim, a) => {
         const clip = json.clips[a];
         const clipTag = `${tag} clip ${a} '${anim.name ?? ''}'`;
@@ -77,16 +79,21 @@ function compareFile(cli, file, dir, checker, labels = []) {
             checker.check(t.path === channel.target.path, `${where}: JSON path '${t.path}'`);
             checker.check(t.interpolation === interpolation, `${where}: JSON interpolation '${t.interpolation}'`);
             checker.check(t.keysBefore === before, `${where}: keysBefore ${t.keysBefore}, file has ${before}`);
-            // keptSourceKeys: rigscope kept the file's own keys because three.js's would cost more bytes than
-            // sharing the file's time array; the file must then hold exactly the input's keys.
-            const expected = t.keptSourceKeys ? channelTrack(gltf, anim, channel, 'issue', 'spec').track : track;
-            checker.check(t.keysAfter === expected.times.length,
-                `${where}: rigscope keeps ${t.keysAfter} keys, expected ${expected.times.length} ` +
-                `(three.js KeyframeTrack.optimize keeps ${track.times.length}, keptSourceKeys ${t.keptSourceKeys})`);
-            checker.check((t.keptSourceKeys ? t.removedSameTime === 0 : t.removedSameTime === expectSameTime) &&
-                t.removedByTolerance === 0 && t.removedSameTime + t.removedConstant === t.keysBefore - t.keysAfter,
+            // The statistics are three.js's, track for track, with no exemption.
+            checker.check(t.keysAfter === track.times.length,
+                `${where}: rigscope keysAfter ${t.keysAfter}, three.js KeyframeTrack.optimize keeps ${track.times.length}`);
+            checker.check(t.removedSameTime === expectSameTime && t.removedByTolerance === 0 &&
+                t.removedSameTime + t.removedConstant === t.keysBefore - t.keysAfter,
                 `${where}: removed counts sameTime=${t.removedSameTime} constant=${t.removedConstant} ` +
                 `tolerance=${t.removedByTolerance} do not add up (expected sameTime ${expectSameTime})`);
+            // The written file stores fileKeysAfter keys: three.js's, or, where those would cost more bytes
+            // than sharing the file's time array, exactly the input's.
+            const source = channelTrack(gltf, anim, channel, 'issue', 'spec').track;
+            const expected = t.fileKeysAfter === track.times.length ? track : source;
+            checker.check(t.fileKeysAfter === track.times.length || t.fileKeysAfter === before,
+                `${where}: rigscope's file stores ${t.fileKeysAfter} keys, neither three.js's ${track.times.length} ` +
+                `nor the input's ${before}`);
+            if (t.fileKeysAfter !== t.keysAfter) ++keptInFile;
             const unclamped = channelTrack(gltf, anim, channel, 'issue', 'three').track.optimize();
             if (unclamped.times.length !== track.times.length) {
                 ++loaderDiffers;
@@ -106,6 +113,8 @@ function compareFile(cli, file, dir, checker, labels = []) {
             checker.check(outChannel.target.node === channel.target.node && outChannel.target.path === channel.target.path,
                 `${where}: exported channel targets node ${outChannel.target.node} ${outChannel.target.path}`);
             const exportedTrack = channelTrack(exported, outAnim, outChannel, 'issue', 'spec').track;
+            checker.check(exportedTrack.times.length === t.fileKeysAfter,
+                `${where}: the file stores ${exportedTrack.times.length} keys, JSON fileKeysAfter ${t.fileKeysAfter}`);
             checker.check(sameBits(exportedTrack.times, expected.times),
                 `${where}: exported key times [${Array.from(exportedTrack.times).slice(0, 12)}] differ from the expected ` +
                 `[${Array.from(expected.times).slice(0, 12)}]`);
@@ -114,8 +123,10 @@ function compareFile(cli, file, dir, checker, labels = []) {
                 `([${Array.from(exportedTrack.values).slice(0, 8)}] vs [${Array.from(expected.values).slice(0, 8)}])`);
         });
     });
+    checker.check(json.totals.keysAfter === keysThree, `${tag}: totals keysAfter ${json.totals.keysAfter}, three.js ${keysThree}`);
     console.log(`${tag}: ${tracks} tracks compared, keys ${keysBefore} -> three.js ${keysThree}, ` +
-        `rigscope ${json.totals.keysAfter}${loaderDiffers ? `, ${loaderDiffers} tracks differ under GLTFLoader's conventions (info)` : ''}`);
+        `rigscope ${json.totals.keysAfter} (file ${json.totals.fileKeysAfter}, ${keptInFile} tracks keep the input's keys)` +
+        `${loaderDiffers ? `, ${loaderDiffers} tracks differ under GLTFLoader's conventions (info)` : ''}`);
 }
 
 async function main() {

@@ -242,11 +242,13 @@ void TestBoneMappingModel::optimizeStatsModel()
     track.path = AnimationPath::Rotation;
     track.keysBefore = 10;
     track.keysAfter = 4;
+    track.fileKeysAfter = 4;
     track.removedConstant = 6;
     track.bytesBefore = 200;
     track.bytesAfter = 80;
     clip.tracks = {track, track};
     clip.tracks[1].nodeName.clear();
+    clip.tracks[1].fileKeysAfter = 10; // the file keeps the source's keys (a shared time array is cheaper)
     for (const TrackStats& t : clip.tracks)
         clip.totals.add(t);
     stats.clips = {clip, ClipStats{}};
@@ -262,6 +264,13 @@ void TestBoneMappingModel::optimizeStatsModel()
     QCOMPARE(first.data().toString(), QStringLiteral("spine"));
     QCOMPARE(model.index(1, OptimizeStatsModel::NameColumn, walk).data().toString(), QStringLiteral("node 3"));
     QCOMPARE(model.index(0, OptimizeStatsModel::PathColumn, walk).data().toString(), QStringLiteral("rotation"));
+    // Keys in the file are shown where they differ from the rule's result, on the track and on the clip.
+    QCOMPARE(model.index(0, OptimizeStatsModel::KeysAfterColumn, walk).data().toULongLong(), 4ull);
+    QCOMPARE(model.index(0, OptimizeStatsModel::FileKeysAfterColumn, walk).data().toString(), QString());
+    QCOMPARE(model.index(1, OptimizeStatsModel::KeysAfterColumn, walk).data().toULongLong(), 4ull);
+    QCOMPARE(model.index(1, OptimizeStatsModel::FileKeysAfterColumn, walk).data().toULongLong(), 10ull);
+    QCOMPARE(model.index(0, OptimizeStatsModel::KeysAfterColumn).data().toULongLong(), 8ull);
+    QCOMPARE(model.index(0, OptimizeStatsModel::FileKeysAfterColumn).data().toULongLong(), 14ull);
     QCOMPARE(model.parent(first), walk);
     QCOMPARE(model.rowCount(first), 0);
     QCOMPARE(model.rowCount(model.index(1, 0)), 0);

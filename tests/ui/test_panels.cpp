@@ -256,7 +256,7 @@ void TestPanels::optimizePanelOnTheSample()
     for (const Clip& clip : reread.character().clips)
         for (const Channel& channel : clip.channels)
             keys += channel.keyCount();
-    QCOMPARE(keys, panel.model()->stats().totals.keysAfter);
+    QCOMPARE(keys, panel.model()->stats().totals.fileKeysAfter);
 }
 
 QTEST_MAIN(TestPanels)

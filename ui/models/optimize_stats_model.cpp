@@ -7,12 +7,19 @@ namespace {
 // internalId: 0 for a clip row, clip + 1 for a track row of that clip.
 constexpr quintptr kClipRow = 0;
 
+// Blank where the file stores what the rule kept, so that the cells that differ stand out.
+QVariant fileKeys(std::uint64_t keysAfter, std::uint64_t fileKeysAfter)
+{
+    return fileKeysAfter == keysAfter ? QVariant(QString()) : QVariant(qulonglong(fileKeysAfter));
+}
+
 QVariant totalsData(const ClipStats& clip, int column, bool rotationAsDistance)
 {
     const ReductionTotals& totals = clip.totals;
     switch (column) {
     case OptimizeStatsModel::KeysBeforeColumn: return qulonglong(totals.keysBefore);
     case OptimizeStatsModel::KeysAfterColumn: return qulonglong(totals.keysAfter);
+    case OptimizeStatsModel::FileKeysAfterColumn: return fileKeys(totals.keysAfter, totals.fileKeysAfter);
     case OptimizeStatsModel::SameTimeColumn: return qulonglong(totals.removedSameTime);
     case OptimizeStatsModel::ConstantColumn: return qulonglong(totals.removedConstant);
     case OptimizeStatsModel::ToleranceColumn: return qulonglong(totals.removedByTolerance);
@@ -35,6 +42,7 @@ QVariant trackData(const TrackStats& track, int column, bool rotationAsDistance)
     case OptimizeStatsModel::InterpolationColumn: return QLatin1String(toString(track.interpolation));
     case OptimizeStatsModel::KeysBeforeColumn: return qulonglong(track.keysBefore);
     case OptimizeStatsModel::KeysAfterColumn: return qulonglong(track.keysAfter);
+    case OptimizeStatsModel::FileKeysAfterColumn: return fileKeys(track.keysAfter, track.fileKeysAfter);
     case OptimizeStatsModel::SameTimeColumn: return qulonglong(track.removedSameTime);
     case OptimizeStatsModel::ConstantColumn: return qulonglong(track.removedConstant);
     case OptimizeStatsModel::ToleranceColumn: return qulonglong(track.removedByTolerance);
@@ -118,9 +126,10 @@ QVariant OptimizeStatsModel::headerData(int section, Qt::Orientation orientation
     if (orientation != Qt::Horizontal || role != Qt::DisplayRole)
         return {};
     static const char* const names[ColumnCount] = {
-        QT_TR_NOOP("Clip / node"),  QT_TR_NOOP("Path"),        QT_TR_NOOP("Interpolation"), QT_TR_NOOP("Keys before"),
-        QT_TR_NOOP("Keys after"),   QT_TR_NOOP("Same time"),   QT_TR_NOOP("Constant"),      QT_TR_NOOP("By tolerance"),
-        QT_TR_NOOP("Bytes before"), QT_TR_NOOP("Bytes after"), QT_TR_NOOP("Saved %"),       QT_TR_NOOP("Max error"),
+        QT_TR_NOOP("Clip / node"),  QT_TR_NOOP("Path"),         QT_TR_NOOP("Interpolation"), QT_TR_NOOP("Keys before"),
+        QT_TR_NOOP("Keys after"),   QT_TR_NOOP("Keys in file"), QT_TR_NOOP("Same time"),     QT_TR_NOOP("Constant"),
+        QT_TR_NOOP("By tolerance"), QT_TR_NOOP("Bytes before"), QT_TR_NOOP("Bytes after"),   QT_TR_NOOP("Saved %"),
+        QT_TR_NOOP("Max error"),
     };
     return section >= 0 && section < ColumnCount ? tr(names[section]) : QVariant();
 }

@@ -1,8 +1,10 @@
 #pragma once
 // Keyframe reduction statistics (core/optimize FileStats) as a tree: one row per clip with its totals,
-// its tracks below it. Columns: Clip / node | Path | Interpolation | Keys before | Keys after | Same time |
-// Constant | By tolerance | Bytes before | Bytes after | Saved % | Max error. The model shows the stats it
-// was given with setStats(); it owns that copy (statistics are small plain structs).
+// its tracks below it. Columns: Clip / node | Path | Interpolation | Keys before | Keys after | Keys in file |
+// Same time | Constant | By tolerance | Bytes before | Bytes after | Saved % | Max error. "Keys after" is the
+// reduction rule's result, "Keys in file" what the written file stores (optimize_stats.h); the second is
+// shown only where it differs, and bytes are those of the file. The model shows the stats it was given with
+// setStats(); it owns that copy (statistics are small plain structs).
 
 #include "core/optimize/optimize_stats.h"
 
@@ -19,6 +21,7 @@ public:
         InterpolationColumn,
         KeysBeforeColumn,
         KeysAfterColumn,
+        FileKeysAfterColumn,
         SameTimeColumn,
         ConstantColumn,
         ToleranceColumn,

@@ -255,6 +255,9 @@ void OptimizePanel::startAnalysis()
                                .arg(totals.bytesBefore)
                                .arg(totals.bytesAfter)
                                .arg(maxErrors);
+            if (totals.fileKeysAfter != totals.keysAfter)
+                text += tr("; the file stores %1 keys, where the reduced keys would cost more bytes")
+                            .arg(totals.fileKeysAfter);
             if (!result.measureError.isEmpty())
                 text += tr(" (file size not measured: %1)").arg(result.measureError);
             m_summary->setText(text);

@@ -91,11 +91,14 @@ void ReductionChart::showHovered(bool status, int index, QBarSet* set)
     }
     const BoneKeyCounts& bone = m_bones[m_bones.size() - 1 - std::size_t(index)];
     Q_UNUSED(set);
-    QToolTip::showText(QCursor::pos(), tr("%1: %2 → %3 keys over %4 tracks")
-                                           .arg(QString::fromStdString(bone.name))
-                                           .arg(bone.keysBefore)
-                                           .arg(bone.keysAfter)
-                                           .arg(bone.tracks));
+    QString text = tr("%1: %2 → %3 keys over %4 tracks")
+                       .arg(QString::fromStdString(bone.name))
+                       .arg(bone.keysBefore)
+                       .arg(bone.keysAfter)
+                       .arg(bone.tracks);
+    if (bone.fileKeysAfter != bone.keysAfter)
+        text += tr("; the file stores %1 (fewer bytes than the reduced keys)").arg(bone.fileKeysAfter);
+    QToolTip::showText(QCursor::pos(), text);
 }
 
 } // namespace rigscope::ui

@@ -211,7 +211,7 @@ void verifyCurves(const RoundTrip& r, double tolerance)
         for (std::size_t i = 0; i < opt.channels.size(); ++i) {
             const Channel& a = opt.channels[i];
             const Channel& b = re.channels[i];
-            QCOMPARE(std::uint64_t(b.keyCount()), r.stats.clips[c].tracks[i].keysAfter);
+            QCOMPARE(std::uint64_t(b.keyCount()), r.stats.clips[c].tracks[i].fileKeysAfter);
             QCOMPARE(b.targetNode, a.targetNode);
             QCOMPARE(b.path, a.path);
             QCOMPARE(b.interpolation, a.interpolation);

@@ -192,8 +192,9 @@ void TestOptimizeFileSize::sizeNeverGrows()
         QCOMPARE(r.reimported.clips[c].channels.size(), r.stats.clips[c].tracks.size());
         for (std::size_t i = 0; i < r.stats.clips[c].tracks.size(); ++i) {
             const TrackStats& t = r.stats.clips[c].tracks[i];
-            QCOMPARE(std::uint64_t(r.reimported.clips[c].channels[i].keyCount()), t.keysAfter);
+            QCOMPARE(std::uint64_t(r.reimported.clips[c].channels[i].keyCount()), t.fileKeysAfter);
             QCOMPARE(t.keysBefore - t.keysAfter, t.removedSameTime + t.removedConstant + t.removedByTolerance);
+            QVERIFY(t.fileKeysAfter >= t.keysAfter || OptimizeMode(mode) == OptimizeMode::Meep);
             if (OptimizeMode(mode) == OptimizeMode::Lossy && !quantize)
                 QVERIFY2(t.maxError <= tolerance, qPrintable(QStringLiteral("clip %1 track %2").arg(c).arg(i)));
         }
@@ -224,12 +225,15 @@ void TestOptimizeFileSize::sharedTimeAccessorsAfterExport()
     const QString out = m_dir.filePath(QStringLiteral("shared_lossless.glb"));
     const test::OptimizedRoundTrip r = test::optimizeWriteAndReimport(m_shared, {OptimizeMode::Lossless, {}}, out);
     // Removing one key per channel would cost 5 time arrays of 60 keys (and 4 more bytes of values per key
-    // than it saves): every channel keeps the one shared array.
+    // than it saves): every channel keeps the one shared array. The reduction's own result is still reported.
     QCOMPARE(timeAccessors(*r.written.model), std::size_t(1));
     QCOMPARE(r.stats.timeAccessorsBefore, std::uint64_t(1));
-    QCOMPARE(r.stats.totals.keysAfter, r.stats.totals.keysBefore);
-    for (const TrackStats& t : r.stats.clips[0].tracks)
-        QVERIFY(t.keptSourceKeys);
+    QCOMPARE(r.stats.totals.fileKeysAfter, r.stats.totals.keysBefore);
+    for (const TrackStats& t : r.stats.clips[0].tracks) {
+        QCOMPARE(t.fileKeysAfter, t.keysBefore);
+        QCOMPARE(t.keysAfter, t.keysBefore - 1);
+        QCOMPARE(t.removedConstant, std::uint64_t(1));
+    }
     // The shared array is attributed to the first track only.
     QCOMPARE(r.stats.clips[0].tracks[0].bytesBefore, std::uint64_t(61 * 4 + 61 * 12));
     QCOMPARE(r.stats.clips[0].tracks[1].bytesBefore, std::uint64_t(61 * 12));
