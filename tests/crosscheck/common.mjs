@@ -5,7 +5,7 @@ import { existsSync, mkdtempSync, readFileSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 
-// CTest maps this exit code to "Skipped" (SKIP_RETURN_CODE in CMakeLists.txt).
+// CTest maps this exit code to "Skipped" (SKIP_RETURN_CODE in CMakeLists.txt); never used under CI=true.
 export const SKIP = 77;
 
 // --name value pairs; a bare --name is true.
@@ -21,7 +21,12 @@ export function parseArgs(argv) {
     return out;
 }
 
+// In CI (CI=true) nothing may pass unchecked: a cross-check that cannot run is a failure there.
 export function skip(message) {
+    if (process.env.CI === 'true') {
+        console.error(`FAIL: ${message} (CI=true: a cross-check that cannot run fails)`);
+        process.exit(1);
+    }
     console.log(`SKIP: ${message}`);
     process.exit(SKIP);
 }

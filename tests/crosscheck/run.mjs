@@ -1,6 +1,7 @@
 // Runs one cross-check script when three.js is installed (npm ci in this folder), else reports a skip.
 //   node run.mjs SCRIPT.mjs ARGS...
-// Exit 77 (CTest SKIP_RETURN_CODE) when node_modules/three is missing; otherwise the script's exit code.
+// Exit 77 (CTest SKIP_RETURN_CODE) when node_modules/three is missing, 1 then under CI=true; otherwise the
+// script's exit code.
 
 import { existsSync } from 'node:fs';
 import { dirname, join } from 'node:path';
