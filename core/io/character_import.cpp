@@ -479,7 +479,7 @@ struct Importer {
                 const tinygltf::AnimationChannel& src = anim.channels[ci];
                 if (src.target_node < 0) {
                     c.warnings.push_back(place + ".channels[" + std::to_string(ci) +
-                                         "]: no target node; channel ignored");
+                                         "]: no target node; not a clip channel (written back as it is)");
                     continue;
                 }
                 const tinygltf::AnimationSampler& sampler = anim.samplers[std::size_t(src.sampler)];

@@ -10,6 +10,7 @@
 #include "core/io/parse_failure.h"
 #include "core/io/safe_fs.h"
 #include "core/io/structural_validation.h"
+#include "core/io/untargeted_channels.h"
 
 #include <QDir>
 #include <QFile>
@@ -123,6 +124,8 @@ Result<GltfDocument> parse(const std::string& path, std::span<const unsigned cha
     fs.folder = info.absoluteDir().canonicalPath().toStdString();
     fs.allowOutside = options.allowPathsOutsideFolder;
     fs.maxBytes = options.maxFileBytes;
+    fs.onDiskRead = options.onExternalFileRead;
+    io::findRepeatedFiles(fs, json);
 
     tinygltf::TinyGLTF loader;
     loader.SetFsCallbacks(io::makeSafeFsCallbacks(&fs));
@@ -151,7 +154,9 @@ Result<GltfDocument> parse(const std::string& path, std::span<const unsigned cha
         failure.file = path;
         return failure;
     }
-    document.warnings = splitLines(warn);
+    if (io::droppedUntargetedChannels(err))
+        io::restoreUntargetedChannels(*document.model, json);
+    document.warnings = io::explainLoadWarnings(splitLines(warn), fs);
     if (binary)
         io::acceptShortGlbBuffer(*document.model, binData, std::size_t(binLength > 0 ? binLength : 0),
                                  document.warnings);

@@ -8,6 +8,7 @@
 #include "core/common/result.h"
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -21,8 +22,12 @@ namespace rigscope {
 struct ReadOptions {
     // External buffer URIs with "../" or absolute paths escape the model's folder; refused unless allowed.
     bool allowPathsOutsideFolder = false;
-    std::uint64_t maxFileBytes = 2ull << 30; // any single file read (the model or an external buffer)
-    std::uint32_t maxJsonDepth = 512;        // deeper JSON nesting is refused before parsing
+    // Any single file read (the model, an external buffer or image), in bytes. A file several URIs name is
+    // one file: read once, counted once.
+    std::uint64_t maxFileBytes = 2ull << 30;
+    std::uint32_t maxJsonDepth = 512; // deeper JSON nesting is refused before parsing
+    // Called with the path of each external file as it is read from disk (tests count reads); may be empty.
+    std::function<void(const std::string& path)> onExternalFileRead;
 };
 
 // Owns one tinygltf::Model with value semantics: a copy is a deep copy (editing it never changes the

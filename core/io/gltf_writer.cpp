@@ -6,6 +6,7 @@
 #include "core/io/gltf_document.h"
 #include "core/io/image_passthrough.h"
 #include "core/io/serialized_json.h"
+#include "core/io/untargeted_channels.h"
 
 #include <QDir>
 #include <QFileInfo>
@@ -312,6 +313,11 @@ Result<std::string> serializeGltfModel(const tinygltf::Model& model, bool binary
         Result<std::string> restored = restoreEmptyObjects(stream.str(), binary);
         if (!restored)
             return Error{file, restored.error().place, restored.error().message};
+        if (hasUntargetedChannels(model)) {
+            restored = dropUntargetedNodeIndices(std::move(*restored), binary);
+            if (!restored)
+                return Error{file, restored.error().place, restored.error().message};
+        }
         Result<std::string> compact = rewriteSerializedJson(
             std::move(*restored), binary,
             [](std::string_view json) -> std::optional<std::string> { return compactJsonNumbers(json); });

@@ -11,6 +11,10 @@ bool keepEncodedImage(tinygltf::Image* image, int, std::string*, std::string*, i
     // did); nothing is copied, the bufferView itself is the image.
     if (image->bufferView >= 0)
         return true;
+    // An external file: the uri is the image, written back as it was. Its bytes are not kept, so that 32
+    // images naming one texture do not hold 32 copies of it (a writer that needs them reads the file).
+    if (!image->uri.empty())
+        return true;
     if (bytes != nullptr && size > 0)
         image->image.assign(bytes, bytes + size);
     return true;

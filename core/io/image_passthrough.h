@@ -3,8 +3,10 @@
 // hazards at once: stb_image receiving an unchecked bufferView range, and decompression bombs.
 //
 // Convention while a model is in core: for an image stored in a bufferView, Image::image stays empty (the
-// bytes are in the buffer); for an image given by a data: URI or an external file, Image::image holds the
-// ENCODED file bytes as read (not pixels), and width/height/component stay as the file said (usually 0/-1).
+// bytes are in the buffer); for an image given by an external file it stays empty too (Image::uri names
+// the file, which the reader checked like a buffer's: it exists, is a regular file inside the folder and
+// within the size limit); for a data: URI image, Image::image holds the ENCODED bytes (not pixels).
+// width/height/component stay as the file said (usually 0/-1).
 // On export, bufferView images keep their bufferView, external images keep their uri, and data: URI images
 // are written back as a data: URI of the same bytes and mimeType.
 

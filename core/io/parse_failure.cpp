@@ -119,4 +119,32 @@ Error explainParseFailure(std::string_view json, const tinygltf::Model& partial,
     return makeError(place, tidyFirstLine(err));
 }
 
+std::vector<std::string> explainLoadWarnings(std::vector<std::string> warnings, const SafeFsContext& fs)
+{
+    static constexpr std::string_view kNotFound = "File not found : ";
+    static constexpr std::string_view kImage = "Failed to load external 'uri' for image[";
+    std::vector<std::string> explained;
+    explained.reserve(warnings.size());
+    for (std::size_t i = 0; i < warnings.size(); ++i) {
+        const std::string& line = warnings[i];
+        const auto refusal =
+            line.rfind(kNotFound, 0) == 0 ? fs.refusals.find(line.substr(kNotFound.size())) : fs.refusals.end();
+        if (refusal == fs.refusals.end()) {
+            explained.push_back(std::move(warnings[i]));
+            continue;
+        }
+        std::string place = "uri";
+        if (i + 1 < warnings.size() && warnings[i + 1].rfind(kImage, 0) == 0) {
+            const std::string& next = warnings[i + 1];
+            const std::size_t end = next.find(']', kImage.size());
+            if (end != std::string::npos)
+                place = "images[" + next.substr(kImage.size(), end - kImage.size()) + "]: uri";
+            ++i;
+        }
+        explained.push_back(place + " '" + printableText(refusal->first) + "' " + refusal->second +
+                            "; the image is kept as a reference");
+    }
+    return explained;
+}
+
 } // namespace rigscope::io

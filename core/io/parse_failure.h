@@ -16,6 +16,7 @@
 
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace rigscope::io {
 
@@ -23,5 +24,11 @@ namespace rigscope::io {
 // The Error has no file (the caller adds it).
 Error explainParseFailure(std::string_view json, const tinygltf::Model& partial, const std::string& err,
                           const SafeFsContext& fs);
+
+// tinygltf's warnings, one per line, with an image the callbacks refused given its real reason: its
+// "File not found : URI" and "Failed to load external 'uri' for image[N] ..." lines become one line,
+// "images[N]: uri 'URI' <reason>; the image is kept as a reference" (tinygltf says "not found" whatever
+// the refusal was). Other lines are kept as they are.
+std::vector<std::string> explainLoadWarnings(std::vector<std::string> warnings, const SafeFsContext& fs);
 
 } // namespace rigscope::io

@@ -1,7 +1,11 @@
 #include "core/io/safe_fs.h"
 
+#include "core/io/json_preflight.h"
+
 #include <QFile>
 #include <QFileInfo>
+
+#include <nlohmann/json.hpp>
 
 #include <new>
 
@@ -18,6 +22,12 @@ void recordRefusal(SafeFsContext& context, const std::string& path, const std::s
         return;
     context.refusedUri = path.substr(prefix.size());
     context.lastRefusal = reason;
+    context.refusals[context.refusedUri] = reason;
+}
+
+std::string canonicalPath(const std::string& path)
+{
+    return QFileInfo(QString::fromStdString(path)).canonicalFilePath().toStdString();
 }
 
 bool fileExists(const std::string& path, void* user)
@@ -44,6 +54,23 @@ bool readWholeFile(std::vector<unsigned char>* out, std::string* err, const std:
             *err += reason;
         return false;
     }
+    // A file several URIs name (32 images of one texture) is read once; each request gets its bytes.
+    const std::string canonical = context->repeatedFiles.empty() ? std::string() : canonicalPath(path);
+    const bool repeated = !canonical.empty() && context->repeatedFiles.count(canonical) > 0;
+    if (repeated) {
+        if (const auto cached = context->readOnce.find(canonical); cached != context->readOnce.end()) {
+            try {
+                out->assign(cached->second->begin(), cached->second->end());
+            } catch (const std::bad_alloc&) {
+                if (err)
+                    *err += "out of memory";
+                return false;
+            }
+            return true;
+        }
+    }
+    if (context->onDiskRead)
+        context->onDiskRead(path);
     QFile file(QString::fromStdString(path));
     if (!file.open(QIODevice::ReadOnly)) {
         if (err)
@@ -62,6 +89,13 @@ bool readWholeFile(std::vector<unsigned char>* out, std::string* err, const std:
         if (err)
             *err += "short read";
         return false;
+    }
+    if (repeated) {
+        try {
+            context->readOnce[canonical] = std::make_shared<const std::vector<unsigned char>>(*out);
+        } catch (const std::bad_alloc&) {
+            // Not kept: the next request reads the file again.
+        }
     }
     return true;
 }
@@ -100,6 +134,30 @@ std::string refuseReason(const SafeFsContext& context, const std::string& path)
         return "is larger than the limit of " + std::to_string(context.maxBytes) + " bytes (" +
                std::to_string(info.size()) + " bytes)";
     return {};
+}
+
+void findRepeatedFiles(SafeFsContext& context, std::string_view json)
+{
+    const nlohmann::json root = nlohmann::json::parse(json.begin(), json.end(), nullptr, /*allow_exceptions=*/false);
+    if (!root.is_object())
+        return;
+    std::map<std::string, int> named; // canonical path -> URIs naming it
+    for (const char* array : {"buffers", "images"}) {
+        const auto items = root.find(array);
+        if (items == root.end() || !items->is_array())
+            continue;
+        for (const nlohmann::json& item : *items) {
+            const auto uri = item.is_object() ? item.find("uri") : item.end();
+            if (uri == item.end() || !uri->is_string())
+                continue;
+            const std::string& text = uri->get_ref<const std::string&>();
+            if (text.rfind("data:", 0) == 0)
+                continue;
+            const std::string canonical = canonicalPath(context.folder + "/" + decodeUriPercent(text));
+            if (!canonical.empty() && ++named[canonical] == 2)
+                context.repeatedFiles.insert(canonical);
+        }
+    }
 }
 
 tinygltf::FsCallbacks makeSafeFsCallbacks(SafeFsContext* context)

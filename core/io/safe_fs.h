@@ -7,7 +7,13 @@
 #include <tiny_gltf.h>
 
 #include <cstdint>
+#include <functional>
+#include <map>
+#include <memory>
+#include <set>
 #include <string>
+#include <string_view>
+#include <vector>
 
 namespace rigscope::io {
 
@@ -20,7 +26,18 @@ struct SafeFsContext {
     // directory, is refused like any other but not recorded: it would hide the reason with "does not exist".
     std::string refusedUri;
     std::string lastRefusal;
+    // Every refusal inside the folder by URI (as refusedUri), so that each image warning can say why.
+    std::map<std::string, std::string> refusals;
+    // Files that several URIs of the model name (canonical paths, findRepeatedFiles): read from disk once,
+    // later requests are served from `readOnce`, which lives as long as the context.
+    std::set<std::string> repeatedFiles;
+    std::map<std::string, std::shared_ptr<const std::vector<unsigned char>>> readOnce;
+    std::function<void(const std::string& path)> onDiskRead; // called before each read from disk (may be empty)
 };
+
+// Fills context.repeatedFiles from the buffers' and images' URIs in `json` (data: URIs aside; files that do
+// not exist are left to the callbacks to refuse). Invalid JSON leaves it empty.
+void findRepeatedFiles(SafeFsContext& context, std::string_view json);
 
 // Callbacks bound to `context`, which must outlive every tinygltf call that uses them. Writing is refused:
 // core writes files itself, atomically.

@@ -230,12 +230,14 @@ Result<void> checkAnimations(const tinygltf::Model& m)
             } else if (ch.target_path == "weights") {
                 expectedType = TINYGLTF_TYPE_SCALAR;
                 components = ch.target_node >= 0 ? morphTargetCount(m, ch.target_node) : 0;
-                if (components == 0)
+                if (components == 0 && ch.target_node >= 0)
                     return makeError(cp, "animates weights of a node whose mesh has no morph targets");
             } else {
                 return makeError(cp + ".target",
                                  "path '" + ch.target_path + "' is not translation, rotation, scale or weights");
             }
+            if (ch.target_node < 0)
+                continue; // animates no node: readers ignore it, and so does the importer
             const tinygltf::AnimationSampler& sampler = anim.samplers[std::size_t(ch.sampler)];
             const tinygltf::Accessor& input = m.accessors[std::size_t(sampler.input)];
             const tinygltf::Accessor& output = m.accessors[std::size_t(sampler.output)];

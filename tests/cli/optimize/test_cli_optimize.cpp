@@ -1,5 +1,7 @@
 // rigscope-cli optimize as a program: exit codes, one-line errors, the JSON report and the written file.
 #include "core/io/character_import.h"
+#include "core/io/gltf_document.h"
+#include "tests/core/io/file_checks.h"
 #include "tests/core/optimize/optimize_fixtures.h"
 #include "tests/support/test_support.h"
 
@@ -79,14 +81,15 @@ const char* const kTrackFields[] = {"node",
                                     "interpolation",
                                     "keysBefore",
                                     "keysAfter",
+                                    "fileKeysAfter",
                                     "removedSameTime",
                                     "removedConstant",
                                     "removedByTolerance",
                                     "bytesBefore",
                                     "bytesAfter",
                                     "maxError"};
-const char* const kCountFields[] = {"keysBefore",         "keysAfter",   "removedSameTime", "removedConstant",
-                                    "removedByTolerance", "bytesBefore", "bytesAfter"};
+const char* const kCountFields[] = {"keysBefore",      "keysAfter",          "fileKeysAfter", "removedSameTime",
+                                    "removedConstant", "removedByTolerance", "bytesBefore",   "bytesAfter"};
 
 } // namespace
 
@@ -103,6 +106,7 @@ private Q_SLOTS:
     void jsonReport_data();
     void jsonReport();
     void lossyWritesFile();
+    void keepsClipWithUntargetedChannel();
     void humanTable();
     void help();
 
@@ -311,13 +315,71 @@ void TestCliOptimize::lossyWritesFile()
         for (qsizetype i = 0; i < tracks.size(); ++i) {
             const QJsonObject track = tracks[i].toObject();
             QCOMPARE(qint64(written->clips[std::size_t(c)].channels[std::size_t(i)].keyCount()),
-                     track.value(QStringLiteral("keysAfter")).toInteger());
+                     track.value(QStringLiteral("fileKeysAfter")).toInteger());
             const double limit = track.value(QStringLiteral("path")).toString() == QLatin1String("rotation")
                                      ? 0.5 * M_PI / 180.0
                                      : 0.002;
             QVERIFY(track.value(QStringLiteral("maxError")).toDouble() <= limit);
         }
     }
+    RIGSCOPE_VALIDATE_GLTF(out);
+}
+
+// Three clips; the middle one's only channel has no target node (glTF allows it: readers ignore it).
+QByteArray untargetedClipGlb()
+{
+    QByteArray bin;
+    for (float f : {0.0f, 1.0f, 2.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 1.0f, 0.0f, 0.0f})
+        bin.append(reinterpret_cast<const char*>(&f), sizeof f);
+    const QByteArray json = R"({"asset":{"version":"2.0"},"scene":0,"scenes":[{"nodes":[0]}],"nodes":[{"name":"root"}],
+        "buffers":[{"byteLength":48}],
+        "bufferViews":[{"buffer":0,"byteOffset":0,"byteLength":12},{"buffer":0,"byteOffset":12,"byteLength":36}],
+        "accessors":[{"bufferView":0,"componentType":5126,"count":3,"type":"SCALAR","min":[0],"max":[2]},
+                     {"bufferView":1,"componentType":5126,"count":3,"type":"VEC3"}],
+        "animations":[
+          {"name":"Walk","samplers":[{"input":0,"output":1}],"channels":[{"sampler":0,"target":{"node":0,"path":"translation"}}]},
+          {"name":"Pointer","samplers":[{"input":0,"output":1}],"channels":[{"sampler":0,"target":{"path":"translation"},"extras":{"why":"kept"}}]},
+          {"name":"Run","samplers":[{"input":0,"output":1}],"channels":[{"sampler":0,"target":{"node":0,"path":"translation"}}]}]})";
+    return test::makeGlb(json, bin);
+}
+
+void TestCliOptimize::keepsClipWithUntargetedChannel()
+{
+    const QString in = m_dir.filePath(QStringLiteral("untargeted.glb"));
+    const QString out = m_dir.filePath(QStringLiteral("untargeted_out.glb"));
+    QVERIFY(test::writeFile(in, untargetedClipGlb()));
+    const QByteArray inputBytes = untargetedClipGlb();
+    const test::CliRun run =
+        test::runCli({QStringLiteral("optimize"), in, QStringLiteral("-o"), out, QStringLiteral("--json")});
+    QCOMPARE(run.exitCode, 0);
+    const QJsonObject json = parseJson(run.out);
+    const QJsonArray clips = json.value(QStringLiteral("clips")).toArray();
+    QCOMPARE(clips.size(), qsizetype(3));
+    QCOMPARE(clips[1].toObject().value(QStringLiteral("name")).toString(), QStringLiteral("Pointer"));
+    QCOMPARE(clips[1].toObject().value(QStringLiteral("tracks")).toArray().size(), qsizetype(0));
+    // The report says what happened to the channel.
+    const QJsonArray warnings = json.value(QStringLiteral("warnings")).toArray();
+    QCOMPARE(warnings.size(), qsizetype(1));
+    QVERIFY2(warnings[0].toString().contains(QStringLiteral("animations[1].channels[0]: no target node")),
+             qPrintable(warnings[0].toString()));
+    QCOMPARE(test::readAll(in), inputBytes);
+
+    // Every clip at its index, so --clip N means the same before and after; the channel as it was.
+    Result<GltfDocument> written = readGltfDocument(out.toStdString());
+    QVERIFY2(written.ok(), written.ok() ? "" : written.error().toString().c_str());
+    const std::vector<tinygltf::Animation>& animations = written->model->animations;
+    QCOMPARE(animations.size(), std::size_t(3));
+    QCOMPARE(animations[0].name, std::string("Walk"));
+    QCOMPARE(animations[1].name, std::string("Pointer"));
+    QCOMPARE(animations[2].name, std::string("Run"));
+    QCOMPARE(animations[1].channels.size(), std::size_t(1));
+    QCOMPARE(animations[1].channels[0].target_node, -1);
+    QCOMPARE(animations[1].channels[0].target_path, std::string("translation"));
+    QCOMPARE(animations[1].channels[0].extras.Get("why").Get<std::string>(), std::string("kept"));
+    QVERIFY(!test::readAll(out).contains("\"node\":-1"));
+    const test::CliRun text = test::runCli({QStringLiteral("optimize"), in});
+    QCOMPARE(text.exitCode, 0);
+    QVERIFY2(text.out.contains("warning: animations[1].channels[0]: no target node"), text.out.constData());
     RIGSCOPE_VALIDATE_GLTF(out);
 }
 

@@ -12,6 +12,8 @@
 #include <QTemporaryDir>
 #include <QTest>
 
+#include <tiny_gltf.h>
+
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -140,6 +142,51 @@ private Q_SLOTS:
         QCOMPARE(QString::fromStdString(read.error().message), words);
         // Never a probe relative to the current directory.
         QVERIFY(read.error().message.find("./") == std::string::npos);
+    }
+
+    // tinygltf words every refused image "File not found"; the warning gives the reason the reader refused it.
+    void refusedExternalImageSaysWhy_data()
+    {
+        QTest::addColumn<QString>("kind");
+        QTest::addColumn<QString>("reason");
+        QTest::newRow("symbolic link out of the folder") << "symlink"
+                                                         << "resolves outside the model's folder (a symbolic link)";
+        QTest::newRow("FIFO") << "fifo"
+                              << "is a FIFO, not a regular file";
+        QTest::newRow("device (a link to /dev/zero)") << "device"
+                                                      << "is a device or other special file, not a regular file";
+        QTest::newRow("directory") << "directory"
+                                   << "is a directory, not a file";
+        QTest::newRow("absent") << "absent"
+                                << "does not exist";
+    }
+
+    void refusedExternalImageSaysWhy()
+    {
+        QFETCH(QString, kind);
+        QFETCH(QString, reason);
+        QTemporaryDir outside;
+        QTemporaryDir dir;
+        const QString model = dir.filePath(QStringLiteral("textured.gltf"));
+        QVERIFY(writeFile(model, R"({"asset":{"version":"2.0"},"images":[{"uri":"tex.png","name":"skin"}]})"));
+        const QString image = dir.filePath(QStringLiteral("tex.png"));
+        if (kind == QLatin1String("symlink")) {
+            const QString target = outside.filePath(QStringLiteral("real.png"));
+            QVERIFY(writeFile(target, QByteArray(64, 'p')));
+            QVERIFY(QFile::link(target, image));
+        } else if (kind == QLatin1String("fifo")) {
+            QCOMPARE(::mkfifo(image.toLocal8Bit().constData(), 0600), 0);
+        } else if (kind == QLatin1String("device")) {
+            QVERIFY(QFile::link(QStringLiteral("/dev/zero"), image));
+        } else if (kind == QLatin1String("directory")) {
+            QVERIFY(QDir(dir.path()).mkdir(QStringLiteral("tex.png")));
+        }
+        Result<GltfDocument> read = readGltfDocument(model.toStdString());
+        QVERIFY2(read.ok(), read.ok() ? "" : read.error().toString().c_str());
+        QCOMPARE(read->warnings.size(), std::size_t(1));
+        QCOMPARE(QString::fromStdString(read->warnings[0]),
+                 QStringLiteral("images[0]: uri 'tex.png' %1; the image is kept as a reference").arg(reason));
+        QCOMPARE(read->model->images.at(0).uri, std::string("tex.png"));
     }
 
     void sceneWithoutPropertiesIsWrittenAsAnObject_data()

@@ -3,7 +3,10 @@
 #include "tests/core/io/io_fixtures.h"
 
 #include "core/io/character_import.h"
+#include "core/io/gltf_document.h"
+#include "tests/core/io/file_checks.h"
 
+#include <QFileInfo>
 #include <QTemporaryDir>
 #include <QTest>
 
@@ -38,6 +41,49 @@ private:
     }
 
 private Q_SLOTS:
+    // Many images naming one file (issue 18: 32 images of one 64 MiB texture took 2.2 GB): the file is read
+    // from disk once, no image holds a copy of its bytes, and a written copy still names it.
+    void imagesNamingOneFileReadItOnce_data()
+    {
+        QTest::addColumn<QString>("output");
+        QTest::newRow(".gltf") << "copy.gltf";
+        QTest::newRow(".glb") << "copy.glb";
+    }
+    void imagesNamingOneFileReadItOnce()
+    {
+        QFETCH(QString, output);
+        QTemporaryDir dir;
+        constexpr int kImages = 32;
+        constexpr int kTextureBytes = 256 * 1024;
+        QVERIFY(writeFile(dir.filePath(QStringLiteral("tex.png")), QByteArray(kTextureBytes, 't')));
+        QByteArray images;
+        for (int i = 0; i < kImages; ++i)
+            images += QByteArray(i ? "," : "") + (i % 2 ? R"({"uri":"tex.png"})" : R"({"uri":"./tex%2Epng"})");
+        const QString model = dir.filePath(QStringLiteral("textured.gltf"));
+        QVERIFY(writeFile(model, R"({"asset":{"version":"2.0"},"images":[)" + images + "]}"));
+        ReadOptions options;
+        QStringList reads;
+        options.onExternalFileRead = [&](const std::string& path) { reads.append(QString::fromStdString(path)); };
+        options.maxFileBytes = kTextureBytes; // per distinct file: 32 references are not 32 times the size
+        Result<GltfDocument> read = readGltfDocument(model.toStdString(), options);
+        QVERIFY2(read.ok(), read.ok() ? "" : read.error().toString().c_str());
+        QVERIFY2(read->warnings.empty(), read->warnings.empty() ? "" : read->warnings.front().c_str());
+        QCOMPARE(reads.size(), 1);
+        QCOMPARE(read->model->images.size(), std::size_t(kImages));
+        for (const tinygltf::Image& image : read->model->images) {
+            QVERIFY(image.image.empty());
+            QVERIFY(image.uri == "tex.png" || image.uri == "./tex%2Epng");
+        }
+        const QString copy = dir.filePath(output);
+        Result<void> written = writeGltfDocument(*read, copy.toStdString());
+        QVERIFY2(written.ok(), written.ok() ? "" : written.error().toString().c_str());
+        QVERIFY(QFileInfo(copy).size() < kTextureBytes / 16); // references, not 32 embedded copies
+        Result<GltfDocument> reread = readGltfDocument(copy.toStdString());
+        QVERIFY2(reread.ok(), reread.ok() ? "" : reread.error().toString().c_str());
+        QCOMPARE(reread->model->images.size(), std::size_t(kImages));
+        QCOMPARE(reread->model->images[1].uri, std::string("tex.png"));
+    }
+
     void primitivesOnOneAccessorShareItsArrays_data()
     {
         QTest::addColumn<bool>("indexed");
