@@ -234,6 +234,16 @@ void TestOptimizeFileSize::sharedTimeAccessorsAfterExport()
         QCOMPARE(t.keysAfter, t.keysBefore - 1);
         QCOMPARE(t.removedConstant, std::uint64_t(1));
     }
+    // Meep likewise: its statistics are three.js's rule (one key fewer per track), the file keeps the source's.
+    const test::OptimizedRoundTrip meep = test::optimizeWriteAndReimport(
+        m_shared, {OptimizeMode::Meep, {}}, m_dir.filePath(QStringLiteral("shared_meep.glb")));
+    for (std::size_t i = 0; i < meep.stats.clips[0].tracks.size(); ++i) {
+        const TrackStats& t = meep.stats.clips[0].tracks[i];
+        QCOMPARE(t.keysAfter, t.keysBefore - 1);
+        QCOMPARE(t.fileKeysAfter, t.keysBefore);
+        QCOMPARE(std::uint64_t(meep.reimported.clips[0].channels[i].keyCount()), t.fileKeysAfter);
+    }
+    QCOMPARE(meep.stats.totals.percentKeysSaved(), 100.0 * 5.0 / (5.0 * 61.0));
     // The shared array is attributed to the first track only.
     QCOMPARE(r.stats.clips[0].tracks[0].bytesBefore, std::uint64_t(61 * 4 + 61 * 12));
     QCOMPARE(r.stats.clips[0].tracks[1].bytesBefore, std::uint64_t(61 * 12));
