@@ -11,6 +11,7 @@
 #include "core/io/parse_failure.h"
 #include "core/io/safe_fs.h"
 #include "core/io/structural_validation.h"
+#include "core/io/untargeted_channels.h"
 
 #include <QDir>
 #include <QFile>
@@ -124,6 +125,8 @@ Result<GltfDocument> parse(const std::string& path, std::span<const unsigned cha
     fs.folder = info.absoluteDir().canonicalPath().toStdString();
     fs.allowOutside = options.allowPathsOutsideFolder;
     fs.maxBytes = options.maxFileBytes;
+    fs.onDiskRead = options.onExternalFileRead;
+    io::findRepeatedFiles(fs, json);
 
     tinygltf::TinyGLTF loader;
     loader.SetFsCallbacks(io::makeSafeFsCallbacks(&fs));
@@ -153,8 +156,10 @@ Result<GltfDocument> parse(const std::string& path, std::span<const unsigned cha
         failure.file = path;
         return failure;
     }
+    if (io::droppedUntargetedChannels(err))
+        io::restoreUntargetedChannels(*document.model, json);
     io::restoreDroppedValues(*document.model);
-    document.warnings = splitLines(warn);
+    document.warnings = io::explainLoadWarnings(splitLines(warn), fs);
     if (binary)
         io::acceptShortGlbBuffer(*document.model, binData, std::size_t(binLength > 0 ? binLength : 0),
                                  document.warnings);
