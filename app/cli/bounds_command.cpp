@@ -14,6 +14,7 @@
 #include "app/cli/cli_output.h"
 #include "core/animation/sample_times.h"
 #include "core/common/json_writer.h"
+#include "core/evaluation/bind_pose_check.h"
 #include "core/evaluation/clip_bounds.h"
 #include "core/io/character_import.h"
 #include "core/rig/clip_lookup.h"
@@ -265,10 +266,8 @@ int runBounds(const QStringList& arguments)
         for (double t : request.times) {
             if (t > double(duration)) {
                 printError(QStringLiteral("%1: --time %2 is past the end of clip '%3' (duration %4 s)")
-                               .arg(fileLabel(request.file))
-                               .arg(t)
-                               .arg(QString::fromStdString(clip->name))
-                               .arg(double(duration)));
+                               .arg(fileLabel(request.file), QString::number(t), QString::fromStdString(clip->name),
+                                    QString::number(double(duration))));
                 return ExitUsage;
             }
             times.push_back(float(t));
@@ -280,10 +279,8 @@ int runBounds(const QStringList& arguments)
         if (request.fps) {
             if (double(duration) * *request.fps > double(kMaxSamples)) {
                 printError(QStringLiteral("%1: --fps %2 gives more than %3 samples over %4 s")
-                               .arg(fileLabel(request.file))
-                               .arg(*request.fps)
-                               .arg(kMaxSamples)
-                               .arg(double(duration)));
+                               .arg(fileLabel(request.file), QString::number(*request.fps),
+                                    QString::number(kMaxSamples), QString::number(double(duration))));
                 return ExitUsage;
             }
             const std::vector<float> rate = rateSampleTimes(duration, *request.fps);
@@ -312,11 +309,16 @@ int runBounds(const QStringList& arguments)
         printError(
             QStringLiteral("%1: %2 at t=%3 s: skinned or attached vertices are not finite (a position, joint "
                            "transform or key overflows); no bounds can be given")
-                .arg(fileLabel(request.file), clip ? QStringLiteral("clip '%1'").arg(QString::fromStdString(clip->name))
-                                                   : QStringLiteral("rest pose"))
-                .arg(double(bad->time)));
+                .arg(fileLabel(request.file),
+                     clip ? QStringLiteral("clip '") + QString::fromStdString(clip->name) + QLatin1Char('\'')
+                          : QStringLiteral("rest pose"),
+                     QString::number(double(bad->time))));
         return ExitInvalidInput;
     }
+
+    // The GUI's explanation of a bind box that does not hold the rest pose (a scaled mesh node, stale inverse
+    // bind matrices): without it "100 % outside the bind-pose box" reads as a broken measurement.
+    const BindPoseCheck bindCheck = checkRestBindPose(evaluation);
 
     if (request.json) {
         // Written as text directly: with thousands of samples a QJsonObject tree was most of the output's
@@ -349,21 +351,25 @@ int runBounds(const QStringList& arguments)
         writeVolumes(json, "character", bounds.character.box, bounds.character.sphere);
         json.endObject();
         writeVolumes(json, "bindPose", evaluator.bindPose().box, evaluator.bindPose().sphere);
+        json.key("findings");
+        json.beginArray();
+        if (!bindCheck.agrees)
+            json.value(bindCheck.explanation);
+        json.endArray();
         json.endObject();
         printJsonText(json.text());
         return ExitOk;
     }
 
+    const std::size_t meshCount = selection->empty() ? meshData.size() : selection->size();
+    const QString pose = clip ? QStringLiteral("clip '%1' (%2 s)")
+                                    .arg(printable(clip->name), QString::number(double(clip->duration())))
+                              : QStringLiteral("rest pose");
     QString out = QStringLiteral("%1: %2, %3 sample%4, %5 skinned mesh%6 (%7 vertices)\n")
-                      .arg(request.file, clip ? QStringLiteral("clip '%1' (%2 s)")
-                                                    .arg(QString::fromStdString(clip->name))
-                                                    .arg(double(clip->duration()))
-                                              : QStringLiteral("rest pose"))
-                      .arg(bounds.frames.size())
-                      .arg(bounds.frames.size() == 1 ? "" : "s")
-                      .arg(selection->empty() ? meshData.size() : selection->size())
-                      .arg((selection->empty() ? meshData.size() : selection->size()) == 1 ? "" : "es")
-                      .arg(evaluator.selectedVertexCount());
+                      .arg(printable(request.file), pose, QString::number(bounds.frames.size()),
+                           bounds.frames.size() == 1 ? QString() : QStringLiteral("s"), QString::number(meshCount),
+                           meshCount == 1 ? QString() : QStringLiteral("es"),
+                           QString::number(evaluator.selectedVertexCount()));
     for (const FrameBounds& frame : bounds.frames)
         out += QStringLiteral("t=%1 s: %2, %3% outside the bind-pose box\n    character: %4\n")
                    .arg(double(frame.time), 0, 'g', 7)
@@ -373,6 +379,8 @@ int runBounds(const QStringList& arguments)
     out += QStringLiteral("clip bounds: %1\n    character: %2\n")
                .arg(text(bounds.box, bounds.sphere), text(bounds.character.box, bounds.character.sphere));
     out += QStringLiteral("bind pose: %1\n").arg(text(evaluator.bindPose().box, evaluator.bindPose().sphere));
+    if (!bindCheck.agrees)
+        out += QStringLiteral("finding: ") + printable(bindCheck.explanation) + QLatin1Char('\n');
     printOut(out);
     return ExitOk;
 }

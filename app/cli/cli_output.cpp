@@ -46,6 +46,16 @@ void printError(const Error& error)
     printError(QString::fromStdString(error.toString()));
 }
 
+QString printable(std::string_view text)
+{
+    return QString::fromStdString(printableText(text, SIZE_MAX));
+}
+
+QString printable(const QString& text)
+{
+    return printableText(text);
+}
+
 void printOut(const QString& text)
 {
     const QByteArray utf8 = text.toUtf8();

@@ -12,12 +12,20 @@
 #include <glm/glm.hpp>
 
 #include <string>
+#include <string_view>
 
 namespace rigscope::cli {
 
 // "rigscope-cli: <message>" on stderr, one line.
 void printError(const QString& message);
 void printError(const Error& error);
+
+// Text from a file or the command line (a name, a path, a finding quoting a name) as a table line shows it:
+// control characters and bidirectional overrides escaped (core/common/printable_text.h), no length limit.
+// Build lines with it by concatenation or one multi-argument QString::arg: a name holding "%1" passed to
+// a chained .arg() would be substituted again.
+QString printable(std::string_view text);
+QString printable(const QString& text);
 
 // Writes text to stdout as UTF-8. A failed write is remembered for finishStandardOutput.
 void printOut(const QString& text);

@@ -69,24 +69,30 @@ QJsonObject toJson(const Character& c, const QString& file)
                        {QStringLiteral("clips"), clips}, {QStringLiteral("warnings"), warnings}};
 }
 
+// A name as the summary shows it; an unnamed object by its place in the file.
+QString label(const std::string& name, const char* array, std::size_t index)
+{
+    return name.empty() ? QLatin1String(array) + QLatin1Char('[') + QString::number(index) + QLatin1Char(']')
+                        : printable(name);
+}
+
 QString summary(const Character& c, const QString& file)
 {
     QString out;
-    out += file + QLatin1Char('\n');
-    out += QStringLiteral("  nodes:  %1 (%2 roots in the scene)\n").arg(c.nodes.size()).arg(c.sceneRoots.size());
+    out += printable(file) + QLatin1Char('\n');
+    out += QStringLiteral("  nodes:  %1 (%2 roots in the scene)\n")
+               .arg(QString::number(c.nodes.size()), QString::number(c.sceneRoots.size()));
     out += QStringLiteral("  skins:  %1\n").arg(c.skins.size());
     for (std::size_t i = 0; i < c.skins.size(); ++i) {
         const Skin& s = c.skins[i];
-        const QString name = s.name.empty() ? QStringLiteral("skins[%1]").arg(i) : QString::fromStdString(s.name);
-        out += QStringLiteral("    %1: %2 joints").arg(name).arg(s.joints.size());
+        out += QStringLiteral("    %1: %2 joints").arg(label(s.name, "skins", i), QString::number(s.joints.size()));
         if (s.skeleton >= 0)
-            out += QStringLiteral(", skeleton '%1'").arg(QString::fromStdString(c.nodes[std::size_t(s.skeleton)].name));
+            out += QStringLiteral(", skeleton '%1'").arg(printable(c.nodes[std::size_t(s.skeleton)].name));
         out += QLatin1Char('\n');
     }
     out += QStringLiteral("  meshes: %1\n").arg(c.meshes.size());
     for (std::size_t i = 0; i < c.meshes.size(); ++i) {
         const Mesh& m = c.meshes[i];
-        const QString name = m.name.empty() ? QStringLiteral("meshes[%1]").arg(i) : QString::fromStdString(m.name);
         std::size_t vertices = 0, triangles = 0;
         int influences = 0;
         for (const Primitive& p : m.primitives) {
@@ -95,29 +101,22 @@ QString summary(const Character& c, const QString& file)
             influences = std::max(influences, p.influences);
         }
         out += QStringLiteral("    %1: %2 primitive(s), %3 vertices, %4 triangles, %5 influences per vertex\n")
-                   .arg(name)
-                   .arg(m.primitives.size())
-                   .arg(vertices)
-                   .arg(triangles)
-                   .arg(influences);
+                   .arg(label(m.name, "meshes", i), QString::number(m.primitives.size()), QString::number(vertices),
+                        QString::number(triangles), QString::number(influences));
     }
     out += QStringLiteral("  clips:  %1\n").arg(c.clips.size());
     for (std::size_t i = 0; i < c.clips.size(); ++i) {
         const Clip& clip = c.clips[i];
-        const QString name =
-            clip.name.empty() ? QStringLiteral("animations[%1]").arg(i) : QString::fromStdString(clip.name);
         out += QStringLiteral("    %1: %2 s, %3 channels, %4 keys\n")
-                   .arg(name)
-                   .arg(double(clip.duration()), 0, 'f', 3)
-                   .arg(clip.channels.size())
-                   .arg(keyCount(clip));
+                   .arg(label(clip.name, "animations", i), QString::number(double(clip.duration()), 'f', 3),
+                        QString::number(clip.channels.size()), QString::number(keyCount(clip)));
     }
     if (c.warnings.empty()) {
         out += QStringLiteral("  warnings: none\n");
     } else {
         out += QStringLiteral("  warnings: %1\n").arg(c.warnings.size());
         for (const std::string& w : c.warnings)
-            out += QStringLiteral("    %1\n").arg(QString::fromStdString(w));
+            out += QStringLiteral("    ") + printable(w) + QLatin1Char('\n');
     }
     return out;
 }

@@ -7,6 +7,7 @@
 #include "core/io/character_import.h"
 #include "core/io/gltf_document.h"
 #include "core/mapping/bone_mapping.h"
+#include "core/mapping/mapping_checks.h"
 #include "core/profile/mapping_extras.h"
 #include "core/profile/mapping_formats.h"
 #include "core/profile/mapping_profile.h"
@@ -124,17 +125,18 @@ QString toTable(const MapRun& run, const QString& file)
     const std::vector<int>& joints =
         run.character.skins.empty() ? noJoints : run.character.skins[std::size_t(run.mapping.skin)].joints;
     if (run.character.skins.empty()) {
-        out += QStringLiteral("%1: no skin, nothing to map\n").arg(file);
+        out += printable(file) + QStringLiteral(": no skin, nothing to map\n");
     } else {
         out += QStringLiteral("%1: skin %2, %3 joints, algorithm %4\n")
-                   .arg(file)
-                   .arg(run.mapping.skin)
-                   .arg(joints.size())
-                   .arg(QLatin1String(toString(run.mapping.algorithm)));
+                   .arg(printable(file), QString::number(run.mapping.skin), QString::number(joints.size()),
+                        QLatin1String(toString(run.mapping.algorithm)));
     }
+    std::vector<QString> names;
     int nameWidth = 4;
-    for (int node : joints)
-        nameWidth = std::max(nameWidth, int(qs(run.character.nodes[std::size_t(node)].name).size()));
+    for (int node : joints) {
+        names.push_back(printable(run.character.nodes[std::size_t(node)].name));
+        nameWidth = std::max(nameWidth, int(names.back().size()));
+    }
     if (!joints.empty())
         out += QStringLiteral("%1  %2  %3  %4\n")
                    .arg(QStringLiteral("#"), 4)
@@ -148,11 +150,8 @@ QString toTable(const MapRun& run, const QString& file)
         const QString confidence = human ? QString::number(roundedConfidence(bone.confidence), 'f', 3) +
                                                (bone.setByHand ? QStringLiteral(" (by hand)") : QString())
                                          : QString();
-        QString line = QStringLiteral("%1  %2  %3  %4")
-                           .arg(int(i), 4)
-                           .arg(qs(run.character.nodes[std::size_t(joints[i])].name), -nameWidth)
-                           .arg(type, -24)
-                           .arg(confidence);
+        QString line = QStringLiteral("%1  ").arg(int(i), 4) + names[i].leftJustified(nameWidth) +
+                       QStringLiteral("  %1  %2").arg(type.leftJustified(24), confidence);
         while (line.endsWith(QLatin1Char(' '))) // unassigned rows end in padding
             line.chop(1);
         out += line + QLatin1Char('\n');
@@ -163,7 +162,7 @@ QString toTable(const MapRun& run, const QString& file)
     out += QStringLiteral("missing: %1\n")
                .arg(missing.isEmpty() ? QStringLiteral("none") : missing.join(QStringLiteral(", ")));
     for (const std::string& finding : run.findings)
-        out += QStringLiteral("finding: %1\n").arg(qs(finding));
+        out += QStringLiteral("finding: ") + printable(finding) + QLatin1Char('\n');
     return out;
 }
 
@@ -362,6 +361,10 @@ int runMap(const QStringList& arguments)
         for (std::string& line : run.profileReport->findings())
             run.findings.push_back(std::move(line));
     }
+
+    // The mapper's "missing types" line was written before the file's own mapping, --types seed or the
+    // profile changed the mapping: restated for the mapping as it now is, so it agrees with "missing:".
+    run.findings = withCurrentMissingTypes(run.findings, run.mapping);
 
     // Extras first checked on a copy in memory: a problem with the model's content is invalid input (3),
     // only a failure to write the file is a write failure (1).

@@ -25,8 +25,7 @@ const char* const kCommand = "optimize";
 QString nodeLabel(const TrackStats& track)
 {
     // Names are what artists recognise; an unnamed node is named by its place in the file.
-    return track.nodeName.empty() ? QStringLiteral("nodes[%1]").arg(track.node)
-                                  : QString::fromStdString(track.nodeName);
+    return track.nodeName.empty() ? QStringLiteral("nodes[%1]").arg(track.node) : printable(track.nodeName);
 }
 
 // The counts TrackStats and ReductionTotals share, under the names the JSON gives them.
@@ -100,11 +99,11 @@ QString totalsLine(const QString& label, const ReductionTotals& t)
 
 QString table(const FileStats& stats, const QString& file, OptimizeMode mode)
 {
-    QString out = QStringLiteral("%1 (mode %2)\n").arg(file, QString::fromLatin1(toString(mode)));
+    QString out = QStringLiteral("%1 (mode %2)\n").arg(printable(file), QString::fromLatin1(toString(mode)));
     for (std::size_t c = 0; c < stats.clips.size(); ++c) {
         const ClipStats& clip = stats.clips[c];
         const QString name =
-            clip.name.empty() ? QStringLiteral("animations[%1]").arg(c) : QString::fromStdString(clip.name);
+            clip.name.empty() ? QStringLiteral("animations[%1]").arg(c) : printable(clip.name);
         out += QStringLiteral("clip '%1'\n").arg(name);
         out += QStringLiteral("  %1 %2 %3 %4 %5 %6 %7 %8 %9 %10\n")
                    .arg(QStringLiteral("node"), -28)
@@ -118,8 +117,9 @@ QString table(const FileStats& stats, const QString& file, OptimizeMode mode)
                    .arg(QStringLiteral("bytes"), 17)
                    .arg(QStringLiteral("maxError"), 10);
         for (const TrackStats& t : clip.tracks) {
-            out += QStringLiteral("  %1 %2 %3 %4 %5 %6 %7 %8 %9 %10\n")
-                       .arg(nodeLabel(t).left(28), -28)
+            // The name is joined, not substituted: one holding "%2" would take the next argument.
+            out += QStringLiteral("  ") + nodeLabel(t).left(28).leftJustified(28) +
+                   QStringLiteral(" %1 %2 %3 %4 %5 %6 %7 %8 %9\n")
                        .arg(QString::fromLatin1(toString(t.path)), -11)
                        .arg(QString::fromLatin1(toString(t.interpolation)), -11)
                        .arg(t.keysBefore, 7)

@@ -124,4 +124,12 @@ BindPoseCheck checkBindPose(const CharacterEvaluation& evaluation, const PosedFr
     return check;
 }
 
+BindPoseCheck checkRestBindPose(const CharacterEvaluation& evaluation)
+{
+    FrameEvaluator evaluator(evaluation);
+    PosedFrame rest = evaluator.makeFrame();
+    evaluator.evaluate(nullptr, 0.0f, rest);
+    return checkBindPose(evaluation, rest);
+}
+
 } // namespace rigscope

@@ -26,4 +26,8 @@ struct BindPoseCheck {
 // skinned mesh selected.
 BindPoseCheck checkBindPose(const CharacterEvaluation& evaluation, const PosedFrame& restFrame);
 
+// The same check on a rest-pose frame of every skinned mesh, evaluated here: what the GUI shows when a file
+// opens and `rigscope-cli bounds` prints as a finding.
+BindPoseCheck checkRestBindPose(const CharacterEvaluation& evaluation);
+
 } // namespace rigscope

@@ -164,9 +164,24 @@ struct Importer {
 
         const int scene = m.defaultScene >= 0 ? m.defaultScene : (m.scenes.empty() ? -1 : 0);
         if (scene >= 0) {
-            for (int root : m.scenes[std::size_t(scene)].nodes)
+            // glTF requires the scene's nodes to be unique; one listed twice is one root, said once.
+            std::vector<bool> listed(c.nodes.size(), false);
+            std::size_t repeats = 0;
+            int firstRepeat = -1;
+            for (int root : m.scenes[std::size_t(scene)].nodes) {
+                if (listed[std::size_t(root)]) {
+                    if (repeats++ == 0)
+                        firstRepeat = root;
+                    continue;
+                }
+                listed[std::size_t(root)] = true;
                 if (c.nodes[std::size_t(root)].parent == -1)
                     c.sceneRoots.push_back(root);
+            }
+            if (repeats > 0)
+                c.warnings.push_back("scenes[" + std::to_string(scene) + "].nodes: " + std::to_string(repeats) +
+                                     " repeated entries (first: node " + std::to_string(firstRepeat) +
+                                     "), counted once");
         } else {
             for (int i = 0; i < int(c.nodes.size()); ++i)
                 if (c.nodes[std::size_t(i)].parent == -1)

@@ -9,6 +9,7 @@
 #include "core/io/lenient_rules.h"
 #include "core/io/parse_failure.h"
 #include "core/io/safe_fs.h"
+#include "core/io/special_file.h"
 #include "core/io/structural_validation.h"
 
 #include <QDir>
@@ -55,10 +56,8 @@ Result<FileBytes> readModelFile(const std::string& path, const ReadOptions& opti
         return fileError(path, {}, "file name contains a NUL byte");
     if (!info.exists())
         return fileError(path, {}, "no such file");
-    if (info.isDir())
-        return fileError(path, {}, "is a directory, not a glTF file");
-    if (!info.isFile())
-        return fileError(path, {}, "is not a regular file");
+    if (std::string special = io::specialFileReason(path); !special.empty())
+        return fileError(path, {}, std::move(special));
     if (std::uint64_t(info.size()) > options.maxFileBytes)
         return fileError(path, {},
                          "file of " + std::to_string(info.size()) + " bytes is larger than the limit of " +

@@ -1,6 +1,7 @@
 #include "core/io/json_preflight.h"
 
 #include "core/common/printable_text.h"
+#include "core/io/json_failure_place.h"
 
 #include <nlohmann/json.hpp>
 
@@ -317,6 +318,56 @@ Result<void> checkWhatTinygltfWouldReport(const Json& root, const PreflightOptio
     return {};
 }
 
+// One humanBones entry's "node": an index into nodes. The walk skips extensions, and tinygltf would cast
+// 4294967316 to node 20 and 2147483648 to -2147483648, so VRM's indices are checked here, as written.
+Result<void> checkVrmNode(const Json& entry, const std::string& at, std::size_t nodeCount)
+{
+    const auto node = entry.is_object() ? entry.find("node") : entry.end();
+    if (!entry.is_object() || node == entry.end() || !node->is_number())
+        return {}; // a missing or non-numeric index is core/profile/vrm_humanoid.cpp's to report
+    const std::string written = printableText(node->dump(), 40);
+    if (node->is_number_float())
+        return makeError(at + ".node", "node " + written + " is not a node index (not an integer)");
+    if (!node->is_number_unsigned())
+        return makeError(at + ".node", "node " + written + " is not a node index (negative)");
+    if (node->get<std::uint64_t>() >= nodeCount)
+        return makeError(at + ".node",
+                         "node " + written + " is not in the file (" + std::to_string(nodeCount) + " nodes)");
+    return {};
+}
+
+Result<void> checkVrmHumanBoneNodes(const Json& root)
+{
+    const auto extensions = root.find("extensions");
+    if (extensions == root.end() || !extensions->is_object())
+        return {};
+    const Json* nodes = arrayMember(root, "nodes");
+    const std::size_t nodeCount = nodes ? nodes->size() : 0;
+    for (const char* name : {"VRMC_vrm", "VRM"}) {
+        const auto block = extensions->find(name);
+        if (block == extensions->end() || !block->is_object())
+            continue;
+        const auto humanoid = block->find("humanoid");
+        if (humanoid == block->end() || !humanoid->is_object())
+            continue;
+        const auto bones = humanoid->find("humanBones");
+        if (bones == humanoid->end())
+            continue;
+        const std::string place = std::string("extensions.") + name + ".humanoid.humanBones";
+        if (bones->is_object()) { // VRM 1.0: {"hips": {"node": 3}, ...}
+            for (auto it = bones->begin(); it != bones->end(); ++it)
+                if (Result<void> r = checkVrmNode(it.value(), place + "." + printableText(it.key(), 100), nodeCount);
+                    !r)
+                    return r;
+        } else if (bones->is_array()) { // VRM 0.x: [{"bone": "hips", "node": 3}, ...]
+            for (std::size_t i = 0; i < bones->size(); ++i)
+                if (Result<void> r = checkVrmNode((*bones)[i], place + "[" + std::to_string(i) + "]", nodeCount); !r)
+                    return r;
+        }
+    }
+    return {};
+}
+
 } // namespace
 
 std::string textPosition(std::string_view text, std::size_t byte)
@@ -361,6 +412,13 @@ Result<void> preflightGltfJson(std::string_view json, const PreflightOptions& op
         root = Json::parse(json.begin(), json.end());
     } catch (const Json::parse_error& e) {
         return makeError("JSON", "not valid JSON at " + textPosition(json, e.byte));
+    } catch (const Json::exception&) {
+        const JsonFailurePlace failure = locateJsonFailure(json);
+        const std::string place = failure.place.empty() ? "JSON" : failure.place;
+        if (failure.numberOutOfRange)
+            return makeError(place, "number " + printableText(failure.token, 40) +
+                                        " out of range (beyond a double) at " + textPosition(json, failure.byte));
+        return makeError(place, "not valid JSON at " + textPosition(json, failure.byte));
     }
     if (!root.is_object())
         return makeError("JSON", "top level is not an object");
@@ -369,6 +427,8 @@ Result<void> preflightGltfJson(std::string_view json, const PreflightOptions& op
     if (!walker.walk(root, Place{}, false, false))
         return makeError(walker.place, walker.error);
     if (Result<void> r = checkWhatTinygltfWouldReport(root, options); !r)
+        return r;
+    if (Result<void> r = checkVrmHumanBoneNodes(root); !r)
         return r;
     if (Result<void> r = checkUris(root, "buffers", options); !r)
         return r;

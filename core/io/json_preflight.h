@@ -2,13 +2,15 @@
 // Checks on the glTF JSON that must happen before tinygltf parses it, because tinygltf would act on the
 // bad value before anyone could look at the parsed model:
 // - integer properties (indices into arrays, enums, sparse counts) outside 0..INT_MAX: tinygltf casts
-//   them to int and they wrap silently into valid-looking indices;
+//   them to int and they wrap silently into valid-looking indices; likewise the node indices of a VRM
+//   humanoid (extensions.VRMC_vrm / extensions.VRM), which must also be below the node count;
 // - image bufferView ranges: tinygltf hands &buffer[byteOffset] with byteLength to the image decoder
 //   without checking either against the buffer;
 // - properties tinygltf does check, but with messages that name no place (byteStride, accessor type,
 //   primitive indices, GLB buffer length): checked first so the error says where;
 // - external URIs that leave the model's folder ("../", absolute paths, schemes) or decode to control
 //   bytes such as "%00" (tinygltf then opens the folder itself and allocates its "size").
+// - a number beyond a double (1e400), which nlohmann reports without a place: located and named.
 // Call after checkJsonNesting: the walk recurses once per nesting level.
 
 #include "core/common/result.h"

@@ -1,11 +1,11 @@
 #include "core/io/safe_fs.h"
 
+#include "core/io/special_file.h"
+
 #include <QFile>
 #include <QFileInfo>
 
 #include <new>
-
-#include <sys/stat.h>
 
 namespace rigscope::io {
 
@@ -82,16 +82,8 @@ std::string refuseReason(const SafeFsContext& context, const std::string& path)
     const QFileInfo info(QString::fromStdString(path));
     if (!info.exists())
         return info.isSymLink() ? "is a symbolic link to nothing" : "does not exist";
-    if (info.isDir())
-        return "is a directory, not a file";
-    if (!info.isFile()) {
-        struct stat status {};
-        if (::stat(path.c_str(), &status) == 0 && S_ISFIFO(status.st_mode))
-            return "is a FIFO, not a regular file";
-        if (::stat(path.c_str(), &status) == 0 && S_ISSOCK(status.st_mode))
-            return "is a socket, not a regular file";
-        return "is a device or other special file, not a regular file";
-    }
+    if (std::string special = specialFileReason(path); !special.empty())
+        return special;
     const std::string canonical = info.canonicalFilePath().toStdString();
     if (!context.allowOutside && canonical.compare(0, context.folder.size() + 1, context.folder + "/") != 0)
         return info.isSymLink() ? "resolves outside the model's folder (a symbolic link)"

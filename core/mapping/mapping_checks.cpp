@@ -127,16 +127,22 @@ std::string secondTierCoverageFinding(const BoneMapping& mapping)
     return text;
 }
 
-std::vector<std::string> findingsFor(const BoneMapping& mapping, const SkeletonView& view)
+std::vector<std::string> withCurrentMissingTypes(const std::vector<std::string>& findings, const BoneMapping& mapping)
 {
     static constexpr std::string_view kMissingPrefix = "missing types:";
     std::vector<std::string> lines;
-    for (const std::string& line : mapping.findings) {
+    for (const std::string& line : findings) {
         if (line.compare(0, kMissingPrefix.size(), kMissingPrefix) != 0)
             lines.push_back(line);
     }
     if (std::string missing = missingTypesFinding(mapping); !missing.empty())
         lines.push_back(std::move(missing));
+    return lines;
+}
+
+std::vector<std::string> findingsFor(const BoneMapping& mapping, const SkeletonView& view)
+{
+    std::vector<std::string> lines = withCurrentMissingTypes(mapping.findings, mapping);
     for (const MappingViolation& violation : checkMappingRules(mapping, view))
         lines.push_back(describeViolation(violation, view));
     return lines;

@@ -1,6 +1,7 @@
 #include "core/profile/mapping_formats.h"
 
 #include "core/io/character_import.h"
+#include "core/io/special_file.h"
 #include "core/profile/engine_mappings.h"
 #include "core/profile/profile_json.h"
 
@@ -142,9 +143,10 @@ Result<std::vector<std::string>> exportMapping(MappingFormat format, const GltfD
 
 Result<ImportedMapping> importMappingFile(const std::string& path)
 {
+    // Checked before opening: opening a FIFO would wait for a writer.
+    if (std::string special = io::specialFileReason(path); !special.empty())
+        return Error{path, {}, std::move(special)};
     QFile input(QString::fromStdString(path));
-    if (QFileInfo(input).isDir())
-        return Error{path, {}, "cannot read: is a folder, not a file"};
     if (!input.open(QIODevice::ReadOnly))
         return Error{path, {}, "cannot read: " + input.errorString().toLower().toStdString()};
     const QByteArray head = input.peek(4096);

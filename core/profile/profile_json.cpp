@@ -1,6 +1,7 @@
 #include "core/profile/profile_json.h"
 
 #include "core/io/atomic_write.h"
+#include "core/io/special_file.h"
 
 #include <QFile>
 #include <QFileInfo>
@@ -270,9 +271,10 @@ Result<MappingProfile> parseMappingProfile(const QByteArray& json, const std::st
 
 Result<MappingProfile> importMappingProfile(const std::string& path)
 {
+    // Checked before opening: opening a FIFO would wait for a writer.
+    if (std::string special = io::specialFileReason(path); !special.empty())
+        return Error{path, {}, std::move(special)};
     QFile input(QString::fromStdString(path));
-    if (QFileInfo(input).isDir())
-        return Error{path, {}, "cannot read: is a folder, not a file"};
     if (!input.open(QIODevice::ReadOnly))
         return Error{path, {}, "cannot read: " + input.errorString().toLower().toStdString()};
     if (input.size() > kMaxMappingProfileBytes)

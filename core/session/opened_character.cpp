@@ -5,12 +5,9 @@
 namespace rigscope {
 
 OpenedCharacter::OpenedCharacter(GltfDocument file_, Character character_)
-    : file(std::move(file_)), character(std::move(character_)), evaluation(character)
+    : file(std::move(file_)), character(std::move(character_)), evaluation(character),
+      bindPoseCheck(checkRestBindPose(evaluation))
 {
-    FrameEvaluator evaluator(evaluation);
-    PosedFrame rest = evaluator.makeFrame();
-    evaluator.evaluate(nullptr, 0.0f, rest);
-    bindPoseCheck = checkBindPose(evaluation, rest);
 }
 
 Result<OpenedFile> openCharacterFile(const std::string& path, std::stop_token stop, const OpenProgress& progress,
