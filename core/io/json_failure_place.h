@@ -11,9 +11,9 @@
 namespace rigscope::io {
 
 struct JsonFailurePlace {
-    std::string place;      // "" when the failure is at the top level
-    std::size_t byte = 0;   // nlohmann's position: 1-based, the byte it stopped at (see textPosition)
-    std::string token;      // the text it could not use, e.g. "1e400"
+    std::string place;    // "" when the failure is at the top level
+    std::size_t byte = 0; // nlohmann's position: 1-based, the byte it stopped at (see textPosition)
+    std::string token;    // the text it could not use, e.g. "1e400"
     bool numberOutOfRange = false;
 };
 
