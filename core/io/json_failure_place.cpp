@@ -34,9 +34,10 @@ public:
     bool parse_error(std::size_t position, const std::string& token, const nlohmann::detail::exception& failure)
     {
         m_failure.place = placeText();
-        m_failure.byte = position;
         m_failure.token = token;
         m_failure.numberOutOfRange = failure.id == 406;
+        // A number is reported after its last digit has been read: point at its first.
+        m_failure.byte = m_failure.numberOutOfRange && position >= token.size() ? position + 1 - token.size() : position;
         return false;
     }
 

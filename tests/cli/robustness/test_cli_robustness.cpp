@@ -103,6 +103,11 @@ private Q_SLOTS:
                                                  << "bufferViews[1]: range";
         QTest::newRow("translation beyond float") << "translation_beyond_float.gltf"
                                                   << "nodes[0].translation[0]: value 1e+39";
+        QTest::newRow("number beyond a double") << "number_beyond_double.gltf"
+                                                << "nodes[0].translation[1]: number 1e400 out of range";
+        QTest::newRow("VRM node wrapping at 2^32")
+            << "vrm1_node_wraps_to_valid.gltf"
+            << "extensions.VRMC_vrm.humanoid.humanBones.hips.node: node 4294967296 is not in the file";
     }
 
     void malformedFilesAreRefusedWithTheReason()

@@ -78,6 +78,25 @@ private Q_SLOTS:
         QTest::newRow("infinite normal") << "normal_infinite.gltf"
                                          << "meshes[0].primitives[0].attributes.NORMAL"
                                          << "normal 2 is not finite";
+        QTest::newRow("number beyond a double") << "number_beyond_double.gltf"
+                                                << "nodes[0].translation[1]"
+                                                << "number 1e400 out of range (beyond a double) at line 19, column 5 (byte 179)";
+        QTest::newRow("VRM 1.0 node 2^32 (tinygltf: node 0)")
+            << "vrm1_node_wraps_to_valid.gltf"
+            << "extensions.VRMC_vrm.humanoid.humanBones.hips.node"
+            << "node 4294967296 is not in the file (1 nodes)";
+        QTest::newRow("VRM 0.x node 2^31 (tinygltf: INT_MIN)") << "vrm0_node_past_int_max.gltf"
+                                                               << "extensions.VRM.humanoid.humanBones[0].node"
+                                                               << "node 2147483648 is not in the file (1 nodes)";
+        QTest::newRow("VRM 0.x negative node") << "vrm0_node_negative.gltf"
+                                               << "extensions.VRM.humanoid.humanBones[0].node"
+                                               << "node -1 is not a node index (negative)";
+        QTest::newRow("VRM 1.0 fractional node") << "vrm1_node_fraction.gltf"
+                                                 << "extensions.VRMC_vrm.humanoid.humanBones.hips.node"
+                                                 << "node 0.5 is not a node index (not an integer)";
+        QTest::newRow("VRM 1.0 node past the node count") << "vrm1_node_past_node_count.gltf"
+                                                          << "extensions.VRMC_vrm.humanoid.humanBones.hips.node"
+                                                          << "node 1 is not in the file (1 nodes)";
     }
 
     void refused()
@@ -165,6 +184,16 @@ private Q_SLOTS:
         QVERIFY2(!bytes.contains("null"), bytes.left(400).constData());
         Result<Character> again = loadCharacter(out.toStdString());
         QVERIFY2(again.ok(), again.ok() ? "" : again.error().toString().c_str());
+    }
+
+    void sceneRootListedTwiceIsOneRoot()
+    {
+        Result<Character> loaded = loadCharacter(corpusFile(QStringLiteral("scene_root_listed_twice.gltf")).toStdString());
+        QVERIFY2(loaded.ok(), loaded.ok() ? "" : loaded.error().toString().c_str());
+        QCOMPARE(loaded->sceneRoots, std::vector<int>{0});
+        QCOMPARE(loaded->warnings.size(), std::size_t(1));
+        QCOMPARE(loaded->warnings.front(),
+                 std::string("scenes[0].nodes: 1 repeated entries (first: node 0), counted once"));
     }
 
     void anAccessorSharedByPrimitivesReachesEachOfThem()

@@ -134,6 +134,34 @@ def main():
     d["meshes"][0]["primitives"][0]["attributes"]["NORMAL"] = 1
     write_json("normal_infinite.gltf", d)
 
+    # Issue 18: a number beyond a double (Python would write it as Infinity, so it is put in as text).
+    d = base_document()
+    d["nodes"][0]["translation"] = [0, 12345.5, 0]
+    write_json("number_beyond_double.gltf", d)
+    path = os.path.join(HERE, "number_beyond_double.gltf")
+    with open(path, encoding="utf-8") as f:
+        text = f.read().replace("12345.5", "1e400")
+    with open(path, "w", encoding="utf-8") as f:
+        f.write(text)
+    # Issue 18: VRM humanoid node indices that tinygltf would wrap into valid-looking ones, or cannot be one.
+    for name, version, node in (("vrm1_node_wraps_to_valid.gltf", 1, 4294967296),
+                                ("vrm0_node_past_int_max.gltf", 0, 2147483648),
+                                ("vrm0_node_negative.gltf", 0, -1),
+                                ("vrm1_node_fraction.gltf", 1, 0.5),
+                                ("vrm1_node_past_node_count.gltf", 1, 1)):
+        d = base_document()
+        if version == 1:
+            d["extensionsUsed"] = ["VRMC_vrm"]
+            d["extensions"] = {"VRMC_vrm": {"specVersion": "1.0", "humanoid": {"humanBones": {"hips": {"node": node}}}}}
+        else:
+            d["extensionsUsed"] = ["VRM"]
+            d["extensions"] = {"VRM": {"humanoid": {"humanBones": [{"bone": "hips", "node": node}]}}}
+        write_json(name, d)
+    # Issue 18: a scene listing its root twice (glTF requires unique entries): one root, with a warning.
+    d = base_document()
+    d["scenes"][0]["nodes"] = [0, 0]
+    write_json("scene_root_listed_twice.gltf", d)
+
 
 if __name__ == "__main__":
     main()
