@@ -426,8 +426,7 @@ int runMap(const QStringList& arguments)
         const MappingProfile exported =
             makeMappingProfile(run.character, run.mapping, QFileInfo(file).fileName().toStdString(), &skipped);
         if (!skipped.empty())
-            run.findings.push_back("exported profile: " + std::to_string(skipped.size()) +
-                                   " joints without a unique name were left out");
+            run.findings.push_back(skippedJointsFinding(run.character, run.mapping.skin, skipped));
         if (Result<void> written = exportMappingProfile(exported, exportPath.toStdString()); !written) {
             printError(namingFile(written.error(), exportPath.toStdString()));
             return ExitFailure;

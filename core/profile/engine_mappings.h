@@ -12,13 +12,24 @@
 #include <QByteArray>
 
 #include <string>
+#include <vector>
 
 namespace rigscope {
 
+// The text of one format and what it could not hold.
+struct EngineMappingText {
+    QByteArray text;
+    std::vector<std::string> findings; // one line per bone (or group of bones) left out, naming joint and reason
+};
+
 // The text of each format for `mapping` (bones parallel to character.skins[mapping.skin].joints). `name` is the
-// asset's m_Name (Unity). Joints without a name are left out.
-QByteArray serializeUnityHumanTemplate(const Character& character, const BoneMapping& mapping, const std::string& name);
-QByteArray serializeGodotBoneMap(const Character& character, const BoneMapping& mapping);
+// asset's m_Name (Unity). Every name written reads back exactly (parse* below) as the format spells it: YAML
+// single- or double-quoted with escapes, Godot strings with escapes. Left out, each with a finding: bones whose
+// joint name (as the format spells it) is shared by another joint of the skin, since both formats key bones by
+// name; names the format cannot hold (not UTF-8; a NUL in Godot). Joints without a name are left out silently.
+EngineMappingText serializeUnityHumanTemplate(const Character& character, const BoneMapping& mapping,
+                                              const std::string& name);
+EngineMappingText serializeGodotBoneMap(const Character& character, const BoneMapping& mapping);
 
 // Godot's name for a glTF node after import: the characters Godot forbids in node names (. : @ / " %) become '_'.
 std::string godotBoneName(const std::string& name);

@@ -113,8 +113,7 @@ Result<std::vector<std::string>> exportMapping(MappingFormat format, const GltfD
         const MappingProfile profile = makeMappingProfile(
             character, mapping, QFileInfo(QString::fromStdString(document.path)).fileName().toStdString(), &skipped);
         if (!skipped.empty())
-            findings.push_back("exported profile: " + std::to_string(skipped.size()) +
-                               " joints without a unique name were left out");
+            findings.push_back(skippedJointsFinding(character, mapping.skin, skipped));
         if (Result<void> written = exportMappingProfile(profile, path); !written)
             return written.error();
         return findings;
@@ -123,16 +122,20 @@ Result<std::vector<std::string>> exportMapping(MappingFormat format, const GltfD
         const std::string name = options.assetName.empty()
                                      ? QFileInfo(QString::fromStdString(document.path)).completeBaseName().toStdString()
                                      : options.assetName;
-        if (Result<void> written = writeText(serializeUnityHumanTemplate(character, mapping, name), path); !written)
+        EngineMappingText text = serializeUnityHumanTemplate(character, mapping, name);
+        if (Result<void> written = writeText(text.text, path); !written)
             return written.error();
-        return findings;
+        return std::move(text.findings);
     }
-    case MappingFormat::GodotBoneMap:
-        if (Result<void> written = writeText(serializeGodotBoneMap(character, mapping), path); !written)
+    case MappingFormat::GodotBoneMap: {
+        EngineMappingText text = serializeGodotBoneMap(character, mapping);
+        if (Result<void> written = writeText(text.text, path); !written)
             return written.error();
+        findings = std::move(text.findings);
         findings.push_back("Godot BoneMap: joint names written as Godot names imported nodes ('.', ':', '@', '/', "
                            "'\"', '%' become '_')");
         return findings;
+    }
     case MappingFormat::GltfExtras:
         if (Result<void> written = writeMappingExtras(document, mapping, path); !written)
             return written.error();

@@ -53,9 +53,12 @@ MappingProfile makeMappingProfile(const Character& character, const BoneMapping&
     assert(mapping.bones.size() == names.size());
     profile.rig.jointCount = static_cast<int>(names.size());
     profile.rig.jointNamesHash = jointNamesHash(names);
-    std::unordered_map<std::string, int> seen;
+    // A name two joints share addresses neither: an entry for the first would match both on import.
+    std::unordered_map<std::string, int> uses;
+    for (const std::string& name : names)
+        ++uses[name];
     for (std::size_t i = 0; i < names.size(); ++i) {
-        if (names[i].empty() || !seen.emplace(names[i], int(i)).second) {
+        if (names[i].empty() || uses[names[i]] > 1) {
             if (skipped)
                 skipped->push_back(int(i));
             continue;
@@ -66,6 +69,28 @@ MappingProfile makeMappingProfile(const Character& character, const BoneMapping&
             profile.version = 2;
     }
     return profile;
+}
+
+std::string skippedJointsFinding(const Character& character, int skin, const std::vector<int>& skipped)
+{
+    if (skipped.empty())
+        return {};
+    const std::vector<std::string> names = jointNames(character, skin);
+    std::string shared;
+    int unnamed = 0;
+    for (int joint : skipped) {
+        const std::string& name = names[std::size_t(joint)];
+        if (name.empty())
+            ++unnamed;
+        else if (shared.find("'" + name + "'") == std::string::npos)
+            shared += (shared.empty() ? "'" : ", '") + name + "'";
+    }
+    std::string text = "exported profile: " + std::to_string(skipped.size()) + " joints without a unique name were left out";
+    if (!shared.empty())
+        text += " (names shared by several joints: " + shared + ")";
+    if (unnamed > 0)
+        text += " (" + std::to_string(unnamed) + " unnamed)";
+    return text;
 }
 
 Result<void> validateMappingProfile(const MappingProfile& profile)

@@ -51,12 +51,16 @@ std::string jointNamesHash(const std::vector<std::string>& names);
 std::vector<std::string> jointNames(const Character& character, int skin);
 
 // A profile of `mapping` (whose bones must be parallel to the joints of character.skins[mapping.skin]).
-// `rigFile` is stored without its folders. Joints without a name, and every joint after the first with a
-// given name, cannot be addressed by name and get no entry (they still count in rig.jointCount and the hash);
-// `skipped`, when given, receives their joint indices.
+// `rigFile` is stored without its folders. Joints without a name, and every joint whose name another joint
+// of the skin shares, cannot be addressed by name and get no entry (they still count in rig.jointCount and
+// the hash); `skipped`, when given, receives their joint indices.
 // The profile's version is the lowest that holds its entries: 1 without second-tier types, else 2.
 MappingProfile makeMappingProfile(const Character& character, const BoneMapping& mapping, const std::string& rigFile,
                                   std::vector<int>* skipped = nullptr);
+
+// The finding for the joints makeMappingProfile skipped ("exported profile: 2 joints without a unique name
+// were left out (names shared by several joints: 'finger')"), or "" when none were.
+std::string skippedJointsFinding(const Character& character, int skin, const std::vector<int>& skipped);
 
 // The rules every profile obeys, checked on import and before export: supported version, non-empty unique
 // names, at most one entry per type (of the 55), second-tier types only from version 2 on, jointCount >= 0,

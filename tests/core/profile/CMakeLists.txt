@@ -5,3 +5,5 @@ rigscope_add_test(NAME test_profile_apply SOURCES test_profile_apply.cpp)
 rigscope_add_test(NAME test_profile_mapping_extras SOURCES test_mapping_extras.cpp LIBS TinyGLTF::TinyGLTF)
 target_include_directories(test_profile_mapping_extras SYSTEM PRIVATE /usr/include/stb)
 
+rigscope_add_test(NAME test_profile_export_roundtrip SOURCES test_export_roundtrip.cpp LIBS TinyGLTF::TinyGLTF)
+target_include_directories(test_profile_export_roundtrip SYSTEM PRIVATE /usr/include/stb)

@@ -102,12 +102,15 @@ private Q_SLOTS:
         QCOMPARE(profile.rig.jointCount, 5);
         QCOMPARE(profile.rig.jointNamesHash, jointNamesHash({"rig:Hips", "rig:Spine", "", "rig:Spine", "rig:Head"}));
         QCOMPARE(profile.algorithm, MappingAlgorithm::Meep);
-        QCOMPARE(skipped, (std::vector<int>{2, 3})); // unnamed, then the second 'rig:Spine'
-        QCOMPARE(profile.bones.size(), std::size_t(3));
+        // Both 'rig:Spine' joints: an entry for the first would match the second too on import (issue 18).
+        QCOMPARE(skipped, (std::vector<int>{1, 2, 3}));
+        QCOMPARE(skippedJointsFinding(character, 0, skipped),
+                 std::string("exported profile: 3 joints without a unique name were left out (names shared by "
+                             "several joints: 'rig:Spine') (1 unnamed)"));
+        QCOMPARE(profile.bones.size(), std::size_t(2));
         QCOMPARE(profile.bones[0].name, std::string("rig:Hips"));
-        QCOMPARE(profile.bones[1].type, std::optional(HumanoidBoneType::Spine));
-        QCOMPARE(profile.bones[2].name, std::string("rig:Head"));
-        QVERIFY(profile.bones[2].setByHand);
+        QCOMPARE(profile.bones[1].name, std::string("rig:Head"));
+        QVERIFY(profile.bones[1].setByHand);
         QVERIFY(!profile.bones[0].setByHand);
         QVERIFY(validateMappingProfile(profile).ok());
     }
