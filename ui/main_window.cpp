@@ -1,5 +1,6 @@
 #include "ui/main_window.h"
 
+#include "core/common/printable_text.h"
 #include "core/io/gltf_document.h"
 #include "core/profile/mapping_extras.h"
 #include "ui/animation/animation_controller.h"
@@ -53,7 +54,7 @@ constexpr const char* kStateKey = "window/state";
 
 QString oneLine(const Error& error)
 {
-    return QString::fromStdString(error.toString());
+    return printableText(QString::fromStdString(error.toString()));
 }
 
 bool isCharacterFile(const QString& path)
@@ -99,7 +100,9 @@ MainWindow::MainWindow(std::unique_ptr<UserInteraction> interaction, QWidget* pa
                 // synchronously, which with the viewport in the window cost 75-400 ms of the GUI thread per
                 // stage under software OpenGL (measured with tests/benchmarks/gui/bench_gui_stalls).
                 m_statusLabel->setText(
-                    tr("Opening %1: %2 (step %3 of %4)…").arg(QFileInfo(path).fileName(), what).arg(stage).arg(stages));
+                    tr("Opening %1: %2 (step %3 of %4)…")
+                        .arg(printableText(QFileInfo(path).fileName()), what, QString::number(stage),
+                             QString::number(stages)));
             });
     const auto idle = [this] {
         m_openProgress->setVisible(false);
@@ -311,7 +314,7 @@ bool MainWindow::reload()
 void MainWindow::reportReload(const QString& path)
 {
     const ReloadReport report = m_reloader->finish();
-    const QString name = QFileInfo(path).fileName();
+    const QString name = printableText(QFileInfo(path).fileName());
     if (report.dropped.isEmpty()) {
         m_statusLabel->setText(
             report.kept.isEmpty()
@@ -320,9 +323,8 @@ void MainWindow::reportReload(const QString& path)
         return;
     }
     m_statusLabel->setText(tr("Reloaded %1; %2 mapping edits kept, %3 dropped (their bones are gone)")
-                               .arg(name)
-                               .arg(report.kept.size())
-                               .arg(report.dropped.size()));
+                               .arg(name, QString::number(report.kept.size()),
+                                    QString::number(report.dropped.size())));
     m_interaction->showMessage(
         tr("Reloaded %1").arg(name),
         tr("%1 was reloaded. These mapping edits were dropped because "
@@ -376,11 +378,9 @@ void MainWindow::showOpened(const QString& path)
         for (const Primitive& primitive : mesh.primitives)
             vertices += primitive.vertexCount();
     m_statusLabel->setText(tr("%1: %2 nodes, %3 skins, %4 vertices, %5 clips")
-                               .arg(QFileInfo(path).fileName())
-                               .arg(character.nodes.size())
-                               .arg(character.skins.size())
-                               .arg(vertices)
-                               .arg(character.clips.size()));
+                               .arg(printableText(QFileInfo(path).fileName()), QString::number(character.nodes.size()),
+                                    QString::number(character.skins.size()), QString::number(vertices),
+                                    QString::number(character.clips.size())));
 }
 
 bool MainWindow::confirmDropEdits()
@@ -527,7 +527,7 @@ void MainWindow::writeRecentFiles(const QStringList& files)
 
 void MainWindow::updateTitle()
 {
-    const QString name = m_document->hasCharacter() ? QFileInfo(m_document->filePath()).fileName() : tr("no character");
+    const QString name = m_document->hasCharacter() ? printableText(QFileInfo(m_document->filePath()).fileName()) : tr("no character");
     setWindowTitle(QStringLiteral("%1[*] — RigScope").arg(name));
     setWindowModified(m_document->isDirty());
 }

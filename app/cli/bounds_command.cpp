@@ -111,8 +111,7 @@ std::optional<int> parseRequest(const QStringList& arguments, BoundsRequest& req
         const int n = parser.value(samples).toInt(&ok);
         if (!ok || n < 1 || n > kMaxSamples) {
             printError(QStringLiteral("bounds: --samples '%1' is not a count from 1 to %2")
-                           .arg(parser.value(samples))
-                           .arg(kMaxSamples));
+                           .arg(parser.value(samples), QString::number(kMaxSamples)));
             return ExitUsage;
         }
         request.samples = n;
@@ -141,8 +140,7 @@ std::optional<int> parseRequest(const QStringList& arguments, BoundsRequest& req
         const int n = parser.value(threads).toInt(&ok);
         if (!ok || n < 1 || n > kMaxThreads) {
             printError(QStringLiteral("bounds: --threads '%1' is not a count from 1 to %2")
-                           .arg(parser.value(threads))
-                           .arg(kMaxThreads));
+                           .arg(parser.value(threads), QString::number(kMaxThreads)));
             return ExitUsage;
         }
         request.threads = n;

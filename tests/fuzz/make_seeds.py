@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Writes the fuzzers' own seeds into seeds/: a small skinned, animated character (three joints, a clip
 with LINEAR, STEP and CUBICSPLINE channels), as .gltf and .glb, so that the pipeline target reaches the
-mapper, the bounds and the optimizer from its first input. run_fuzzers.sh adds the malformed corpus and the
+mapper, the bounds and the optimizer from its first input; the same with VRM 1.0 and 0.x humanoids for the
+VRM target, and a .ht and a .tres with names in every quoting style for the engine mapping target. run_fuzzers.sh adds the malformed corpus and the
 profile golden file. The seeds are committed; run this again after changing it.
 """
 import base64
@@ -78,6 +79,30 @@ def main():
         f.write(struct.pack("<4sII", b"glTF", 2, total))
         f.write(struct.pack("<I4s", len(body), b"JSON") + body)
         f.write(struct.pack("<I4s", len(data), b"BIN\0") + data)
+
+    # The VRM humanoid target: the same character with a VRM 1.0 and a VRM 0.x humanoid on its joints.
+    vrm1 = dict(text, extensionsUsed=["VRMC_vrm"], extensions={"VRMC_vrm": {"specVersion": "1.0", "humanoid": {
+        "humanBones": {"hips": {"node": 0}, "spine": {"node": 1}, "head": {"node": 2}}}}})
+    with open(os.path.join(HERE, "seeds", "skinned_vrm1.gltf"), "w") as f:
+        json.dump(vrm1, f, indent=1)
+    vrm0 = dict(text, extensionsUsed=["VRM"], extensions={"VRM": {"humanoid": {"humanBones": [
+        {"bone": "hips", "node": 0}, {"bone": "spine", "node": 1}, {"bone": "head", "node": 2}]}}})
+    with open(os.path.join(HERE, "seeds", "skinned_vrm0.gltf"), "w") as f:
+        json.dump(vrm0, f, indent=1)
+    # The engine mapping target: names in every quoting style and escape the formats have.
+    with open(os.path.join(HERE, "seeds", "quoted_names.ht"), "w", encoding="utf-8") as f:
+        f.write("%YAML 1.1\n%TAG !u! tag:unity3d.com,2011:\n--- !u!1105 &110500000\nHumanTemplate:\n"
+                "  m_Name: quoted\n  m_BoneTemplate:\n"
+                "    Hips: plain_hips\n"
+                "    Spine: 'single '' quote: #x'\n"
+                "    Chest: \"line\\nbreak \\\"q\\\" \\\\ \\x1b \\u202e \\U0001F600 \\N \\t\"\n"
+                "    Head: \"  edge  \"\n")
+    with open(os.path.join(HERE, "seeds", "quoted_names.tres"), "w", encoding="utf-8") as f:
+        f.write("[gd_resource type=\"BoneMap\" load_steps=2 format=3]\n\n[resource]\n"
+                "bone_map/Root = &\"\"\n"
+                "bone_map/Hips = &\"plain_hips\"\n"
+                "bone_map/Spine = &\"line\\nbreak \\\"q\\\" \\\\ \\u001b \\t\"\n"
+                "bone_map/Head = &\"\u00dcn\u00efc\u00f6d\u00e9 \u202e\"\n")
 
 
 if __name__ == "__main__":

@@ -22,3 +22,4 @@ rigscope_add_test(NAME test_ui_reload SOURCES test_reload.cpp fake_user_interact
 # Golden screenshots of the sample (tests/ui/golden); RIGSCOPE_UPDATE_GOLDEN=1 rewrites them.
 rigscope_add_test(NAME test_ui_golden_screenshots SOURCES test_golden_screenshots.cpp GUI LIBS rigscope_ui)
 target_compile_definitions(test_ui_golden_screenshots PRIVATE RIGSCOPE_UI_TEST_OUTPUT="${CMAKE_CURRENT_BINARY_DIR}")
+rigscope_add_test(NAME test_ui_printable_names SOURCES test_printable_names.cpp ui_test_rig.h GUI LIBS rigscope_ui)

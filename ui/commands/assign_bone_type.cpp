@@ -38,9 +38,9 @@ AssignBoneType::AssignBoneType(CharacterDocument& document, int joint, std::opti
     // A type moving between bones names both, so the Edit menu says what undo will give back.
     if (m_change.displacedJoint >= 0)
         setText(QCoreApplication::translate("AssignBoneType", "Move %1 from %2 to %3")
-                    .arg(typeText, document.jointName(m_change.displacedJoint), document.jointName(joint)));
+                    .arg(typeText, document.jointLabel(m_change.displacedJoint), document.jointLabel(joint)));
     else
-        setText(QCoreApplication::translate("AssignBoneType", "Set %1 to %2").arg(document.jointName(joint), typeText));
+        setText(QCoreApplication::translate("AssignBoneType", "Set %1 to %2").arg(document.jointLabel(joint), typeText));
 }
 
 void AssignBoneType::redo()

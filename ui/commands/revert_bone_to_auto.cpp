@@ -35,7 +35,7 @@ RevertBoneToAuto::RevertBoneToAuto(CharacterDocument& document, int joint, QUndo
     const QString typeText = type ? QString::fromLatin1(toString(*type).data(), qsizetype(toString(*type).size()))
                                   : QCoreApplication::translate("RevertBoneToAuto", "none");
     setText(QCoreApplication::translate("RevertBoneToAuto", "Revert %1 to auto (%2)")
-                .arg(document.jointName(joint), typeText));
+                .arg(document.jointLabel(joint), typeText));
 }
 
 void RevertBoneToAuto::redo()

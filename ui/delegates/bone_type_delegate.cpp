@@ -22,7 +22,7 @@ QString BoneTypeDelegate::itemText(int typeIndex, int joint) const
     const int holder = m_document.mapping().jointOf(bone);
     if (holder < 0 || holder == joint)
         return name;
-    return tr("%1 — taken by %2").arg(name, BoneMappingModel::withoutNamespace(m_document.jointName(holder)));
+    return tr("%1 — taken by %2").arg(name, BoneMappingModel::withoutNamespace(m_document.jointLabel(holder)));
 }
 
 QWidget* BoneTypeDelegate::createEditor(QWidget* parent, const QStyleOptionViewItem&, const QModelIndex& index) const

@@ -25,7 +25,7 @@ ProfilePreviewDialog::ProfilePreviewDialog(const ProfilePreview& preview, QWidge
     auto addList = [&](const QStringList& lines, const QString& title) {
         auto* list = new QListWidget(tabs);
         list->addItems(lines);
-        tabs->addTab(list, tr("%1 (%2)").arg(title).arg(lines.size()));
+        tabs->addTab(list, tr("%1 (%2)").arg(title, QString::number(lines.size())));
     };
     addList(preview.applied, tr("Applied"));
     addList(preview.unmatched, tr("Unmatched"));

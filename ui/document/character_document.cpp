@@ -1,5 +1,7 @@
 #include "ui/document/character_document.h"
 
+#include "core/common/printable_text.h"
+
 #include <cassert>
 
 namespace rigscope::ui {
@@ -84,6 +86,11 @@ QString CharacterDocument::jointName(int joint) const
     if (node < 0)
         return {};
     return QString::fromStdString(character().nodes[static_cast<std::size_t>(node)].name);
+}
+
+QString CharacterDocument::jointLabel(int joint) const
+{
+    return printableText(jointName(joint));
 }
 
 void CharacterDocument::setSelectedJoint(int joint)

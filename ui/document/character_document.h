@@ -51,7 +51,11 @@ public:
     int nodeOfJoint(int joint) const;
     // Joint index (into the mapped skin) of node `node`, or -1 when the node is not one of its joints.
     int jointOfNode(int node) const;
+    // The joint's node name as the file has it (identity: matching, reloading).
     QString jointName(int joint) const;
+    // The same name as a person sees it in tables, tooltips, menus and undo texts: control and bidirectional
+    // characters escaped (core/common/printable_text.h).
+    QString jointLabel(int joint) const;
 
     QString filePath() const { return m_filePath; }
     QUndoStack* undoStack() { return &m_undoStack; }

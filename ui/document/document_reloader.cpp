@@ -1,5 +1,6 @@
 #include "ui/document/document_reloader.h"
 
+#include "core/common/printable_text.h"
 #include "ui/animation/animation_controller.h"
 #include "ui/commands/reapply_hand_edits.h"
 #include "ui/document/character_document.h"
@@ -103,9 +104,9 @@ ReloadReport DocumentReloader::finish()
     if (!edits.empty()) {
         auto command = std::make_unique<ReapplyHandEdits>(m_document, edits);
         for (const std::string& name : command->transfer().kept)
-            report.kept << QString::fromStdString(name);
+            report.kept << printableText(QString::fromStdString(name));
         for (const std::string& name : command->transfer().dropped)
-            report.dropped << QString::fromStdString(name);
+            report.dropped << printableText(QString::fromStdString(name));
         if (!command->transfer().kept.empty()) {
             m_document.undoStack()->push(command.release());
             if (pending.saved)

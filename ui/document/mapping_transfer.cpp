@@ -1,5 +1,6 @@
 #include "ui/document/mapping_transfer.h"
 
+#include "core/common/printable_text.h"
 #include "ui/commands/apply_mapping_profile.h"
 #include "ui/document/character_document.h"
 #include "ui/document/profile_preview.h"
@@ -29,7 +30,7 @@ QString tr(const char* text)
 
 QString oneLine(const Error& error)
 {
-    return QString::fromStdString(error.toString());
+    return printableText(QString::fromStdString(error.toString()));
 }
 
 bool writesModelCopy(MappingFormat format)
@@ -170,9 +171,9 @@ TransferOutcome MappingTransfer::write(MappingFormat format, const QString& path
     }
     m_document.markSaved();
     TransferOutcome outcome{
-        true, tr("Mapping written as %1 to %2").arg(QString::fromLatin1(toString(format)), QFileInfo(path).fileName())};
+        true, tr("Mapping written as %1 to %2").arg(QString::fromLatin1(toString(format)), printableText(QFileInfo(path).fileName()))};
     if (!written->empty())
-        outcome.status += tr(" (notes: %1)").arg(QString::fromStdString(written->front())) +
+        outcome.status += tr(" (notes: %1)").arg(printableText(QString::fromStdString(written->front()))) +
                           (written->size() > 1 ? tr(" and %1 more").arg(written->size() - 1) : QString());
     return outcome;
 }
@@ -193,17 +194,16 @@ TransferOutcome MappingTransfer::importFrom()
     }
     // The command computes the result without applying it: the artist sees it first, and Apply pushes it as one
     // undoable step; Cancel drops it and the mapping stays as it was.
-    const QString name = QFileInfo(path).fileName();
+    const QString name = printableText(QFileInfo(path).fileName());
     auto command = std::make_unique<ApplyMappingProfile>(m_document, imported->profile, name);
     const ProfileApplyReport report = command->report();
     if (!m_interaction.confirmProfileApply(describeProfileApply(report, imported->profile, m_document, name)))
         return {false, tr("Mapping %1 not applied").arg(name)};
     m_document.undoStack()->push(command.release());
     return {true, tr("%1 (%2): %3 bones applied, %4 unmatched, %5 conflicts (see Findings)")
-                      .arg(name, QString::fromLatin1(toString(imported->format)))
-                      .arg(report.applied.size())
-                      .arg(report.unmatched.size())
-                      .arg(report.conflicts.size())};
+                      .arg(name, QString::fromLatin1(toString(imported->format)),
+                           QString::number(report.applied.size()), QString::number(report.unmatched.size()),
+                           QString::number(report.conflicts.size()))};
 }
 
 } // namespace rigscope::ui

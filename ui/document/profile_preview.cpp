@@ -1,5 +1,6 @@
 #include "ui/document/profile_preview.h"
 
+#include "core/common/printable_text.h"
 #include "ui/document/character_document.h"
 
 #include <QCoreApplication>
@@ -19,17 +20,17 @@ ProfilePreview describeProfileApply(const ProfileApplyReport& report, const Mapp
             entry.type ? QString::fromLatin1(toString(*entry.type).data(), qsizetype(toString(*entry.type).size()))
                        : QCoreApplication::translate("ProfilePreview", "no type");
         preview.applied << QCoreApplication::translate("ProfilePreview", "%1 ← %2 (%3 match)")
-                               .arg(document.jointName(match.joint), type, QLatin1String(toString(match.kind)));
+                               .arg(document.jointLabel(match.joint), type, QLatin1String(toString(match.kind)));
         if (match.joint >= 0 && std::size_t(match.joint) < covered.size())
             covered[std::size_t(match.joint)] = true;
     }
     for (const std::string& name : report.unmatched)
-        preview.unmatched << QString::fromStdString(name);
+        preview.unmatched << printableText(QString::fromStdString(name));
     for (const std::string& conflict : report.conflicts)
-        preview.conflicts << QString::fromStdString(conflict);
+        preview.conflicts << printableText(QString::fromStdString(conflict));
     for (std::size_t joint = 0; joint < covered.size(); ++joint)
         if (!covered[joint])
-            preview.uncovered << document.jointName(int(joint));
+            preview.uncovered << document.jointLabel(int(joint));
     return preview;
 }
 

@@ -153,7 +153,7 @@ QVariant BoneMappingModel::data(const QModelIndex& index, int role) const
     const QPalette palette = QApplication::palette();
     switch (index.column()) {
     case NameColumn: {
-        const QString name = m_document.jointName(joint);
+        const QString name = m_document.jointLabel(joint);
         if (role == Qt::DisplayRole)
             return m_namespacesShown ? name : withoutNamespace(name);
         if (role == Qt::ToolTipRole) {

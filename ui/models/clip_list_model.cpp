@@ -1,5 +1,6 @@
 #include "ui/models/clip_list_model.h"
 
+#include "core/common/printable_text.h"
 #include "ui/document/character_document.h"
 
 namespace rigscope::ui {
@@ -34,7 +35,7 @@ QVariant ClipListModel::data(const QModelIndex& index, int role) const
     if (role != Qt::DisplayRole)
         return {};
     switch (index.column()) {
-    case NameColumn: return clip.name.empty() ? tr("(clip %1)").arg(index.row()) : QString::fromStdString(clip.name);
+    case NameColumn: return clip.name.empty() ? tr("(clip %1)").arg(index.row()) : printableText(QString::fromStdString(clip.name));
     case DurationColumn: return QString::number(double(clip.duration()), 'f', 2);
     case ChannelsColumn: return static_cast<qulonglong>(clip.channels.size());
     case KeysColumn: {

@@ -1,5 +1,6 @@
 #include "ui/models/findings_model.h"
 
+#include "core/common/printable_text.h"
 #include "ui/document/character_document.h"
 #include "ui/models/mapping_review.h"
 
@@ -47,7 +48,7 @@ QVariant FindingsModel::data(const QModelIndex& index, int role) const
     case Qt::DisplayRole:
     case Qt::ToolTipRole:
         if (kind == Kind::ImportWarning)
-            return tr("import: %1").arg(QString::fromStdString(warnings[std::size_t(row)]));
+            return tr("import: %1").arg(printableText(QString::fromStdString(warnings[std::size_t(row)])));
         return m_review.findings()[row - static_cast<int>(warnings.size())];
     case Qt::DecorationRole:
         if (kind == Kind::Note)

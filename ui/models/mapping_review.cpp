@@ -1,5 +1,6 @@
 #include "ui/models/mapping_review.h"
 
+#include "core/common/printable_text.h"
 #include "ui/document/character_document.h"
 
 namespace rigscope::ui {
@@ -33,9 +34,9 @@ void MappingReview::review()
         m_violations = checkMappingRules(mapping, m_view);
         for (const MappingViolation& violation : m_violations)
             m_violationsOfJoint[std::size_t(violation.joint)]
-                << QString::fromStdString(describeViolation(violation, m_view));
+                << printableText(QString::fromStdString(describeViolation(violation, m_view)));
         for (const std::string& line : findingsFor(mapping, m_view))
-            m_findings << QString::fromStdString(line);
+            m_findings << printableText(QString::fromStdString(line));
         // Both tiers' coverage: the second tier's line goes before the violation lines, which stay last.
         m_findings.insert(m_findings.size() - qsizetype(m_violations.size()),
                           QString::fromStdString(secondTierCoverageFinding(mapping)));

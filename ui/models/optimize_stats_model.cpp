@@ -1,5 +1,7 @@
 #include "ui/models/optimize_stats_model.h"
 
+#include "core/common/printable_text.h"
+
 namespace rigscope::ui {
 
 namespace {
@@ -30,7 +32,7 @@ QVariant trackData(const TrackStats& track, int column, bool rotationAsDistance)
     switch (column) {
     case OptimizeStatsModel::NameColumn:
         return track.nodeName.empty() ? QStringLiteral("node %1").arg(track.node)
-                                      : QString::fromStdString(track.nodeName);
+                                      : printableText(QString::fromStdString(track.nodeName));
     case OptimizeStatsModel::PathColumn: return QLatin1String(toString(track.path));
     case OptimizeStatsModel::InterpolationColumn: return QLatin1String(toString(track.interpolation));
     case OptimizeStatsModel::KeysBeforeColumn: return qulonglong(track.keysBefore);
@@ -104,7 +106,7 @@ QVariant OptimizeStatsModel::data(const QModelIndex& index, int role) const
     if (index.internalId() == kClipRow) {
         const ClipStats& clip = m_stats.clips[std::size_t(index.row())];
         if (index.column() == NameColumn)
-            return clip.name.empty() ? tr("(clip %1)").arg(index.row()) : QString::fromStdString(clip.name);
+            return clip.name.empty() ? tr("(clip %1)").arg(index.row()) : printableText(QString::fromStdString(clip.name));
         if (index.column() == PathColumn)
             return tr("%n track(s)", nullptr, int(clip.totals.tracks));
         return totalsData(clip, index.column(), m_rotationAsDistance);

@@ -246,7 +246,7 @@ void BoneMappingPanel::showContextMenu(const QPoint& position)
     const int joint = BoneMappingModel::jointOfIndex(m_filter->mapToSource(m_tree->indexAt(position)));
     if (joint < 0)
         return;
-    const QString name = BoneMappingModel::withoutNamespace(m_document.jointName(joint));
+    const QString name = BoneMappingModel::withoutNamespace(m_document.jointLabel(joint));
     QMenu menu(this);
     QAction* revert =
         menu.addAction(tr("Revert %1 to Auto").arg(name), this, [this, joint] { revertJointToAuto(joint); });

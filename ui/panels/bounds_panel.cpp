@@ -1,5 +1,6 @@
 #include "ui/panels/bounds_panel.h"
 
+#include "core/common/printable_text.h"
 #include "core/evaluation/frame_evaluator.h"
 #include "core/session/opened_character.h"
 #include "ui/animation/animation_controller.h"
@@ -172,7 +173,7 @@ void BoundsPanel::refresh()
     }
     const BindPoseCheck& check = frame->character->bindPoseCheck;
     m_bind->setText(describe(bind.box, bind.sphere));
-    m_bindFinding->setText(check.agrees ? QString() : QString::fromStdString(check.explanation));
+    m_bindFinding->setText(check.agrees ? QString() : printableText(QString::fromStdString(check.explanation)));
     m_bindFinding->setVisible(!check.agrees);
     // Vertices a millionth of the mesh's size outside are float rounding, not a culling problem: said apart.
     const double outside = double(bounds.outsideBindPose) * 100.0;

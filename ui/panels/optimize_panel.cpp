@@ -1,5 +1,6 @@
 #include "ui/panels/optimize_panel.h"
 
+#include "core/common/printable_text.h"
 #include "core/optimize/keyframe_optimizer.h"
 #include "core/optimize/keys_per_bone.h"
 #include "core/optimize/optimized_export.h"
@@ -277,7 +278,7 @@ void OptimizePanel::startAnalysis()
             analysis.fileBytesBefore = analysis.stats.fileBytesBefore;
             analysis.fileBytesAfter = analysis.stats.fileBytesAfter;
         } else {
-            analysis.measureError = QString::fromStdString(measured.error().toString());
+            analysis.measureError = printableText(QString::fromStdString(measured.error().toString()));
         }
         return analysis;
     }));
@@ -313,11 +314,12 @@ bool OptimizePanel::writeOptimizedFile()
     const Result<void> written = exportOptimizedDocument(opened->file, *m_optimized, path.toStdString());
     if (!written.ok()) {
         m_interaction.showError(tr("Could not write the optimized file"),
-                                QString::fromStdString(written.error().toString()));
+                                printableText(QString::fromStdString(written.error().toString())));
         return false;
     }
     m_summary->setText(m_summary->text() +
-                       tr("\nWritten to %1 (%2 bytes)").arg(QFileInfo(path).fileName()).arg(QFileInfo(path).size()));
+                       tr("\nWritten to %1 (%2 bytes)")
+                           .arg(printableText(QFileInfo(path).fileName()), QString::number(QFileInfo(path).size())));
     return true;
 }
 

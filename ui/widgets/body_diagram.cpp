@@ -197,8 +197,8 @@ QString BodyDiagram::toolTipFor(HumanoidBoneType type) const
     if (joint < 0)
         return tr("%1: missing — click for candidates").arg(typeText(type));
     QString text = tr("%1: %2 (confidence %3)")
-                       .arg(typeText(type), m_document.jointName(joint))
-                       .arg(double(m_document.mapping().bones[std::size_t(joint)].confidence), 0, 'f', 2);
+                       .arg(typeText(type), m_document.jointLabel(joint),
+                            QString::number(double(m_document.mapping().bones[std::size_t(joint)].confidence), 'f', 2));
     const QStringList violations = m_review.violationsOf(joint);
     if (!violations.isEmpty())
         text += QLatin1Char('\n') + violations.join(QLatin1Char('\n'));
@@ -253,10 +253,10 @@ QMenu* BodyDiagram::buildCandidateMenu(HumanoidBoneType type, QWidget* parent)
     for (const MappingCandidate& candidate : candidates) {
         const int joint = candidate.joint;
         QAction* action = menu->addAction(tr("%1  (score %2)")
-                                              .arg(BoneMappingModel::withoutNamespace(m_document.jointName(joint)))
-                                              .arg(double(candidate.score), 0, 'f', 2));
+                                              .arg(BoneMappingModel::withoutNamespace(m_document.jointLabel(joint)),
+                                                   QString::number(double(candidate.score), 'f', 2)));
         action->setData(joint);
-        action->setToolTip(m_document.jointName(joint));
+        action->setToolTip(m_document.jointLabel(joint));
         connect(action, &QAction::triggered, this, [this, joint, type] {
             m_document.undoStack()->push(new AssignBoneType(m_document, joint, type));
             m_document.setSelectedJoint(joint);

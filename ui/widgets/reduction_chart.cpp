@@ -1,5 +1,7 @@
 #include "ui/widgets/reduction_chart.h"
 
+#include "core/common/printable_text.h"
+
 #include <QBarCategoryAxis>
 #include <QBarSet>
 #include <QChart>
@@ -92,10 +94,9 @@ void ReductionChart::showHovered(bool status, int index, QBarSet* set)
     const BoneKeyCounts& bone = m_bones[m_bones.size() - 1 - std::size_t(index)];
     Q_UNUSED(set);
     QToolTip::showText(QCursor::pos(), tr("%1: %2 → %3 keys over %4 tracks")
-                                           .arg(QString::fromStdString(bone.name))
-                                           .arg(bone.keysBefore)
-                                           .arg(bone.keysAfter)
-                                           .arg(bone.tracks));
+                                           .arg(printableText(QString::fromStdString(bone.name)),
+                                                QString::number(bone.keysBefore), QString::number(bone.keysAfter),
+                                                QString::number(bone.tracks)));
 }
 
 } // namespace rigscope::ui

@@ -66,7 +66,7 @@ void SecondTierCoverage::refresh()
             continue;
         }
         ++mapped;
-        QString line = tr("%1: %2").arg(name, BoneMappingModel::withoutNamespace(document.jointName(joint)));
+        QString line = tr("%1: %2").arg(name, BoneMappingModel::withoutNamespace(document.jointLabel(joint)));
         if (m_review.status(bone) == TypeStatus::LowConfidence)
             line += tr(" (low confidence)");
         lines << line;
