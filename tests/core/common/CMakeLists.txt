@@ -1,2 +1,3 @@
 rigscope_add_test(NAME test_common_result SOURCES test_result.cpp)
 rigscope_add_test(NAME test_common_json_writer SOURCES test_json_writer.cpp)
+rigscope_add_test(NAME test_common_printable_text SOURCES test_printable_text.cpp)
