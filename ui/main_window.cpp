@@ -99,10 +99,9 @@ MainWindow::MainWindow(std::unique_ptr<UserInteraction> interaction, QWidget* pa
                 // The bar stays in its busy mode and the stage is written out: QProgressBar::setValue repaints
                 // synchronously, which with the viewport in the window cost 75-400 ms of the GUI thread per
                 // stage under software OpenGL (measured with tests/benchmarks/gui/bench_gui_stalls).
-                m_statusLabel->setText(
-                    tr("Opening %1: %2 (step %3 of %4)…")
-                        .arg(printableText(QFileInfo(path).fileName()), what, QString::number(stage),
-                             QString::number(stages)));
+                m_statusLabel->setText(tr("Opening %1: %2 (step %3 of %4)…")
+                                           .arg(printableText(QFileInfo(path).fileName()), what, QString::number(stage),
+                                                QString::number(stages)));
             });
     const auto idle = [this] {
         m_openProgress->setVisible(false);
@@ -323,8 +322,7 @@ void MainWindow::reportReload(const QString& path)
         return;
     }
     m_statusLabel->setText(tr("Reloaded %1; %2 mapping edits kept, %3 dropped (their bones are gone)")
-                               .arg(name, QString::number(report.kept.size()),
-                                    QString::number(report.dropped.size())));
+                               .arg(name, QString::number(report.kept.size()), QString::number(report.dropped.size())));
     m_interaction->showMessage(
         tr("Reloaded %1").arg(name),
         tr("%1 was reloaded. These mapping edits were dropped because "
@@ -527,7 +525,8 @@ void MainWindow::writeRecentFiles(const QStringList& files)
 
 void MainWindow::updateTitle()
 {
-    const QString name = m_document->hasCharacter() ? printableText(QFileInfo(m_document->filePath()).fileName()) : tr("no character");
+    const QString name =
+        m_document->hasCharacter() ? printableText(QFileInfo(m_document->filePath()).fileName()) : tr("no character");
     setWindowTitle(QStringLiteral("%1[*] — RigScope").arg(name));
     setWindowModified(m_document->isDirty());
 }

@@ -304,13 +304,12 @@ int runBounds(const QStringList& arguments)
     if (!bounds.finite) {
         const auto bad = std::find_if(bounds.frames.begin(), bounds.frames.end(),
                                       [](const FrameBounds& frame) { return !frame.finite; });
-        printError(
-            QStringLiteral("%1: %2 at t=%3 s: skinned or attached vertices are not finite (a position, joint "
-                           "transform or key overflows); no bounds can be given")
-                .arg(fileLabel(request.file),
-                     clip ? QStringLiteral("clip '") + QString::fromStdString(clip->name) + QLatin1Char('\'')
-                          : QStringLiteral("rest pose"),
-                     QString::number(double(bad->time))));
+        printError(QStringLiteral("%1: %2 at t=%3 s: skinned or attached vertices are not finite (a position, joint "
+                                  "transform or key overflows); no bounds can be given")
+                       .arg(fileLabel(request.file),
+                            clip ? QStringLiteral("clip '") + QString::fromStdString(clip->name) + QLatin1Char('\'')
+                                 : QStringLiteral("rest pose"),
+                            QString::number(double(bad->time))));
         return ExitInvalidInput;
     }
 
@@ -360,14 +359,14 @@ int runBounds(const QStringList& arguments)
     }
 
     const std::size_t meshCount = selection->empty() ? meshData.size() : selection->size();
-    const QString pose = clip ? QStringLiteral("clip '%1' (%2 s)")
-                                    .arg(printable(clip->name), QString::number(double(clip->duration())))
-                              : QStringLiteral("rest pose");
-    QString out = QStringLiteral("%1: %2, %3 sample%4, %5 skinned mesh%6 (%7 vertices)\n")
-                      .arg(printable(request.file), pose, QString::number(bounds.frames.size()),
-                           bounds.frames.size() == 1 ? QString() : QStringLiteral("s"), QString::number(meshCount),
-                           meshCount == 1 ? QString() : QStringLiteral("es"),
-                           QString::number(evaluator.selectedVertexCount()));
+    const QString pose =
+        clip ? QStringLiteral("clip '%1' (%2 s)").arg(printable(clip->name), QString::number(double(clip->duration())))
+             : QStringLiteral("rest pose");
+    QString out =
+        QStringLiteral("%1: %2, %3 sample%4, %5 skinned mesh%6 (%7 vertices)\n")
+            .arg(printable(request.file), pose, QString::number(bounds.frames.size()),
+                 bounds.frames.size() == 1 ? QString() : QStringLiteral("s"), QString::number(meshCount),
+                 meshCount == 1 ? QString() : QStringLiteral("es"), QString::number(evaluator.selectedVertexCount()));
     for (const FrameBounds& frame : bounds.frames)
         out += QStringLiteral("t=%1 s: %2, %3% outside the bind-pose box\n    character: %4\n")
                    .arg(double(frame.time), 0, 'g', 7)

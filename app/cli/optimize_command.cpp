@@ -102,8 +102,7 @@ QString table(const FileStats& stats, const QString& file, OptimizeMode mode)
     QString out = QStringLiteral("%1 (mode %2)\n").arg(printable(file), QString::fromLatin1(toString(mode)));
     for (std::size_t c = 0; c < stats.clips.size(); ++c) {
         const ClipStats& clip = stats.clips[c];
-        const QString name =
-            clip.name.empty() ? QStringLiteral("animations[%1]").arg(c) : printable(clip.name);
+        const QString name = clip.name.empty() ? QStringLiteral("animations[%1]").arg(c) : printable(clip.name);
         out += QStringLiteral("clip '%1'\n").arg(name);
         out += QStringLiteral("  %1 %2 %3 %4 %5 %6 %7 %8 %9 %10\n")
                    .arg(QStringLiteral("node"), -28)

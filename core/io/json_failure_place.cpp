@@ -37,7 +37,8 @@ public:
         m_failure.token = token;
         m_failure.numberOutOfRange = failure.id == 406;
         // A number is reported after its last digit has been read: point at its first.
-        m_failure.byte = m_failure.numberOutOfRange && position >= token.size() ? position + 1 - token.size() : position;
+        m_failure.byte =
+            m_failure.numberOutOfRange && position >= token.size() ? position + 1 - token.size() : position;
         return false;
     }
 

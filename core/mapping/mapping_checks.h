@@ -66,8 +66,7 @@ std::string missingTypesFinding(const std::vector<HumanoidBoneType>& missing);
 // `findings` without their "missing types:" lines, which go stale once the mapping changes (a profile
 // applied, the file's own mapping used, an edit), followed by the line for `mapping` as it stands (none
 // when all 21 are mapped): so a listing of findings and of `mapping.missingTypes()` always agree.
-std::vector<std::string> withCurrentMissingTypes(const std::vector<std::string>& findings,
-                                                 const BoneMapping& mapping);
+std::vector<std::string> withCurrentMissingTypes(const std::vector<std::string>& findings, const BoneMapping& mapping);
 
 // The second tier's coverage in one line: "second tier: 30 of 34 mapped; missing: upper-chest jaw eye-left eye-right",
 // "second tier: all 34 mapped", or "second tier: none mapped (fingers, eyes, jaw, upper chest)". Never fails.

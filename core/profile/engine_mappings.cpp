@@ -31,6 +31,19 @@ QByteArray hexEscape(char prefix, std::uint32_t c, int digits)
     return QByteArray(1, '\\') + prefix + QByteArray::number(uint(c), 16).rightJustified(digits, '0');
 }
 
+// The backslash escapes YAML's and Godot's double-quoted strings share; empty for any other character.
+QByteArray sharedEscape(std::uint32_t c)
+{
+    switch (c) {
+    case '"': return "\\\"";
+    case '\\': return "\\\\";
+    case '\n': return "\\n";
+    case '\t': return "\\t";
+    case '\r': return "\\r";
+    default: return {};
+    }
+}
+
 // YAML (1.1, as Unity reads it; valid UTF-8 only): plain when the text reads back unchanged that way,
 // single-quoted ('' for ') when it only needs quoting, double-quoted with escapes when it holds a character
 // the other styles cannot carry (a newline, a control, a line separator).
@@ -47,14 +60,8 @@ QByteArray yamlScalar(const std::string& text)
         for (std::size_t i = 0; i < text.size();) {
             std::uint32_t c = 0;
             const std::size_t length = decodeUtf8(text, i, c);
-            if (c == '"' || c == '\\')
-                out += '\\' + QByteArray(1, char(c));
-            else if (c == '\n')
-                out += "\\n";
-            else if (c == '\t')
-                out += "\\t";
-            else if (c == '\r')
-                out += "\\r";
+            if (const QByteArray escaped = sharedEscape(c); !escaped.isEmpty())
+                out += escaped;
             else if (needsYamlEscape(c))
                 out += c < 0x100 ? hexEscape('x', c, 2) : hexEscape('u', c, 4);
             else
@@ -80,14 +87,8 @@ QByteArray godotString(const std::string& text)
     QByteArray out = "\"";
     for (char c : text) {
         const unsigned char u = static_cast<unsigned char>(c);
-        if (c == '"' || c == '\\')
-            out += '\\' + QByteArray(1, c);
-        else if (c == '\n')
-            out += "\\n";
-        else if (c == '\t')
-            out += "\\t";
-        else if (c == '\r')
-            out += "\\r";
+        if (const QByteArray escaped = sharedEscape(u); !escaped.isEmpty())
+            out += escaped;
         else if (u < 0x20)
             out += hexEscape('u', u, 4);
         else
@@ -241,8 +242,8 @@ struct QuotedStyle {
     bool yaml;               // \N, \_, \L, \P, "\ " and "\/"; an unknown escape is an error (else: the character)
 };
 
-constexpr char kYamlEscapes[] = {'0', '\0', 'a', '\a', 'b',  '\b', 't', '\t', '\t', '\t',
-                                 'n', '\n', 'v', '\v', 'f', '\f', 'r',  '\r', 'e', '\x1b'};
+constexpr char kYamlEscapes[] = {'0', '\0', 'a', '\a', 'b', '\b', 't', '\t', '\t', '\t',
+                                 'n', '\n', 'v', '\v', 'f', '\f', 'r', '\r', 'e',  '\x1b'};
 constexpr QuotedStyle kYamlStyle{{kYamlEscapes, sizeof kYamlEscapes}, 2, 8, true};
 constexpr char kGodotEscapes[] = {'b', '\b', 't', '\t', 'n', '\n', 'f', '\f', 'r', '\r'};
 constexpr QuotedStyle kGodotStyle{{kGodotEscapes, sizeof kGodotEscapes}, 0, 6, false};
@@ -327,7 +328,7 @@ std::string godotBoneName(const std::string& name)
 }
 
 EngineMappingText serializeUnityHumanTemplate(const Character& character, const BoneMapping& mapping,
-                                             const std::string& name)
+                                              const std::string& name)
 {
     EngineMappingText result;
     QByteArray& out = result.text;

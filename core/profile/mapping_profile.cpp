@@ -85,7 +85,8 @@ std::string skippedJointsFinding(const Character& character, int skin, const std
         else if (shared.find("'" + name + "'") == std::string::npos)
             shared += (shared.empty() ? "'" : ", '") + name + "'";
     }
-    std::string text = "exported profile: " + std::to_string(skipped.size()) + " joints without a unique name were left out";
+    std::string text =
+        "exported profile: " + std::to_string(skipped.size()) + " joints without a unique name were left out";
     if (!shared.empty())
         text += " (names shared by several joints: " + shared + ")";
     if (unnamed > 0)

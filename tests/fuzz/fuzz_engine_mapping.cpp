@@ -57,8 +57,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     Character character;
     BoneMapping mapping;
     rigOf(*profile, character, mapping);
-    const EngineMappingText written = godot ? serializeGodotBoneMap(character, mapping)
-                                            : serializeUnityHumanTemplate(character, mapping, "fuzz");
+    const EngineMappingText written =
+        godot ? serializeGodotBoneMap(character, mapping) : serializeUnityHumanTemplate(character, mapping, "fuzz");
     Result<MappingProfile> again =
         godot ? parseGodotBoneMap(written.text, "written.tres") : parseUnityHumanTemplate(written.text, "written.ht");
     if (!again)

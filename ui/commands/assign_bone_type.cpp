@@ -40,7 +40,8 @@ AssignBoneType::AssignBoneType(CharacterDocument& document, int joint, std::opti
         setText(QCoreApplication::translate("AssignBoneType", "Move %1 from %2 to %3")
                     .arg(typeText, document.jointLabel(m_change.displacedJoint), document.jointLabel(joint)));
     else
-        setText(QCoreApplication::translate("AssignBoneType", "Set %1 to %2").arg(document.jointLabel(joint), typeText));
+        setText(
+            QCoreApplication::translate("AssignBoneType", "Set %1 to %2").arg(document.jointLabel(joint), typeText));
 }
 
 void AssignBoneType::redo()

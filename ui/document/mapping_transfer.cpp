@@ -170,8 +170,9 @@ TransferOutcome MappingTransfer::write(MappingFormat format, const QString& path
         return {};
     }
     m_document.markSaved();
-    TransferOutcome outcome{
-        true, tr("Mapping written as %1 to %2").arg(QString::fromLatin1(toString(format)), printableText(QFileInfo(path).fileName()))};
+    TransferOutcome outcome{true,
+                            tr("Mapping written as %1 to %2")
+                                .arg(QString::fromLatin1(toString(format)), printableText(QFileInfo(path).fileName()))};
     if (!written->empty())
         outcome.status += tr(" (notes: %1)").arg(printableText(QString::fromStdString(written->front()))) +
                           (written->size() > 1 ? tr(" and %1 more").arg(written->size() - 1) : QString());
@@ -200,10 +201,10 @@ TransferOutcome MappingTransfer::importFrom()
     if (!m_interaction.confirmProfileApply(describeProfileApply(report, imported->profile, m_document, name)))
         return {false, tr("Mapping %1 not applied").arg(name)};
     m_document.undoStack()->push(command.release());
-    return {true, tr("%1 (%2): %3 bones applied, %4 unmatched, %5 conflicts (see Findings)")
-                      .arg(name, QString::fromLatin1(toString(imported->format)),
-                           QString::number(report.applied.size()), QString::number(report.unmatched.size()),
-                           QString::number(report.conflicts.size()))};
+    return {true,
+            tr("%1 (%2): %3 bones applied, %4 unmatched, %5 conflicts (see Findings)")
+                .arg(name, QString::fromLatin1(toString(imported->format)), QString::number(report.applied.size()),
+                     QString::number(report.unmatched.size()), QString::number(report.conflicts.size()))};
 }
 
 } // namespace rigscope::ui

@@ -35,7 +35,8 @@ QVariant ClipListModel::data(const QModelIndex& index, int role) const
     if (role != Qt::DisplayRole)
         return {};
     switch (index.column()) {
-    case NameColumn: return clip.name.empty() ? tr("(clip %1)").arg(index.row()) : printableText(QString::fromStdString(clip.name));
+    case NameColumn:
+        return clip.name.empty() ? tr("(clip %1)").arg(index.row()) : printableText(QString::fromStdString(clip.name));
     case DurationColumn: return QString::number(double(clip.duration()), 'f', 2);
     case ChannelsColumn: return static_cast<qulonglong>(clip.channels.size());
     case KeysColumn: {

@@ -106,7 +106,8 @@ QVariant OptimizeStatsModel::data(const QModelIndex& index, int role) const
     if (index.internalId() == kClipRow) {
         const ClipStats& clip = m_stats.clips[std::size_t(index.row())];
         if (index.column() == NameColumn)
-            return clip.name.empty() ? tr("(clip %1)").arg(index.row()) : printableText(QString::fromStdString(clip.name));
+            return clip.name.empty() ? tr("(clip %1)").arg(index.row())
+                                     : printableText(QString::fromStdString(clip.name));
         if (index.column() == PathColumn)
             return tr("%n track(s)", nullptr, int(clip.totals.tracks));
         return totalsData(clip, index.column(), m_rotationAsDistance);

@@ -93,10 +93,10 @@ void ReductionChart::showHovered(bool status, int index, QBarSet* set)
     }
     const BoneKeyCounts& bone = m_bones[m_bones.size() - 1 - std::size_t(index)];
     Q_UNUSED(set);
-    QToolTip::showText(QCursor::pos(), tr("%1: %2 → %3 keys over %4 tracks")
-                                           .arg(printableText(QString::fromStdString(bone.name)),
-                                                QString::number(bone.keysBefore), QString::number(bone.keysAfter),
-                                                QString::number(bone.tracks)));
+    QToolTip::showText(QCursor::pos(),
+                       tr("%1: %2 → %3 keys over %4 tracks")
+                           .arg(printableText(QString::fromStdString(bone.name)), QString::number(bone.keysBefore),
+                                QString::number(bone.keysAfter), QString::number(bone.tracks)));
 }
 
 } // namespace rigscope::ui

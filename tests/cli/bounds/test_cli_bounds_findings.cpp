@@ -53,7 +53,8 @@ private Q_SLOTS:
 
         const CliRun json = runCli({QStringLiteral("bounds"), rig, QStringLiteral("--json")});
         QVERIFY2(json.finished && json.exitCode == 0, json.err.constData());
-        const QJsonArray findings = QJsonDocument::fromJson(json.out).object().value(QStringLiteral("findings")).toArray();
+        const QJsonArray findings =
+            QJsonDocument::fromJson(json.out).object().value(QStringLiteral("findings")).toArray();
         if (finding.isEmpty()) {
             QCOMPARE(findings.size(), 0);
         } else {

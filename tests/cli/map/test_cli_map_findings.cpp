@@ -81,8 +81,7 @@ private Q_SLOTS:
         QFETCH(QStringList, expected);
         const QString profilePath = m_dir.filePath(QStringLiteral("profile.json"));
         QFile::remove(profilePath);
-        const CliRun exported =
-            runCli({QStringLiteral("map"), m_rig, QStringLiteral("--export-profile"), profilePath});
+        const CliRun exported = runCli({QStringLiteral("map"), m_rig, QStringLiteral("--export-profile"), profilePath});
         QVERIFY2(exported.exitCode == 0, exported.err.constData());
         QFile file(profilePath);
         QVERIFY(file.open(QIODevice::ReadOnly));
@@ -106,8 +105,8 @@ private Q_SLOTS:
         QCOMPARE(missingLine(out), expected);
         QCOMPARE(missingFinding(out), expected);
 
-        const CliRun json = runCli(
-            {QStringLiteral("map"), m_rig, QStringLiteral("--profile"), profilePath, QStringLiteral("--json")});
+        const CliRun json =
+            runCli({QStringLiteral("map"), m_rig, QStringLiteral("--profile"), profilePath, QStringLiteral("--json")});
         QVERIFY2(json.exitCode == 0, json.err.constData());
         const QJsonObject root = QJsonDocument::fromJson(json.out).object();
         QStringList missing;

@@ -15,11 +15,15 @@ private Q_SLOTS:
         QTest::addColumn<QByteArray>("text");
         QTest::addColumn<QByteArray>("shown");
         QTest::newRow("plain") << QByteArray("mixamorig:Hips %1") << QByteArray("mixamorig:Hips %1");
-        QTest::newRow("ESC, CR, BEL, LF") << QByteArray("a\x1b[2Jb\rc\x07\n") << QByteArray("a\\x1b[2Jb\\x0dc\\x07\\x0a");
+        QTest::newRow("ESC, CR, BEL, LF")
+            << QByteArray("a\x1b[2Jb\rc\x07\n") << QByteArray("a\\x1b[2Jb\\x0dc\\x07\\x0a");
         QTest::newRow("NUL and DEL") << QByteArray("a\0b\x7f", 4) << QByteArray("a\\x00b\\x7f");
-        QTest::newRow("C1 control (CSI, NEL)") << QByteArray("\xc2\x9b" "31m\xc2\x85") << QByteArray("\\u009b31m\\u0085");
-        QTest::newRow("bidi override and isolates")
-            << QByteArray("x\xe2\x80\xae" "y\xe2\x81\xa6z\xe2\x81\xa9") << QByteArray("x\\u202ey\\u2066z\\u2069");
+        QTest::newRow("C1 control (CSI, NEL)") << QByteArray("\xc2\x9b"
+                                                             "31m\xc2\x85")
+                                               << QByteArray("\\u009b31m\\u0085");
+        QTest::newRow("bidi override and isolates") << QByteArray("x\xe2\x80\xae"
+                                                                  "y\xe2\x81\xa6z\xe2\x81\xa9")
+                                                    << QByteArray("x\\u202ey\\u2066z\\u2069");
         QTest::newRow("marks and line separator")
             << QByteArray("\xe2\x80\x8e\xe2\x80\x8f\xd8\x9c\xe2\x80\xa8") << QByteArray("\\u200e\\u200f\\u061c\\u2028");
         QTest::newRow("other non-ASCII kept") << QByteArray("\xc3\x9cn\xc3\xaf \xe9\xaa\xa8 \xf0\x9f\x98\x80")
@@ -44,8 +48,14 @@ private Q_SLOTS:
     // A long value is cut between characters and escapes, never inside one.
     void cutsWholeCharacters()
     {
-        QCOMPARE(printableText("ab\x1b" "cd", 4), std::string("ab..."));
-        QCOMPARE(printableText("ab\xc3\x9c" "cd", 3), std::string("ab..."));
+        QCOMPARE(printableText("ab\x1b"
+                               "cd",
+                               4),
+                 std::string("ab..."));
+        QCOMPARE(printableText("ab\xc3\x9c"
+                               "cd",
+                               3),
+                 std::string("ab..."));
         QCOMPARE(printableText("abc", 3), std::string("abc"));
     }
 };

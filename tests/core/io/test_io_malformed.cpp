@@ -78,13 +78,13 @@ private Q_SLOTS:
         QTest::newRow("infinite normal") << "normal_infinite.gltf"
                                          << "meshes[0].primitives[0].attributes.NORMAL"
                                          << "normal 2 is not finite";
-        QTest::newRow("number beyond a double") << "number_beyond_double.gltf"
-                                                << "nodes[0].translation[1]"
-                                                << "number 1e400 out of range (beyond a double) at line 19, column 5 (byte 179)";
-        QTest::newRow("VRM 1.0 node 2^32 (tinygltf: node 0)")
-            << "vrm1_node_wraps_to_valid.gltf"
-            << "extensions.VRMC_vrm.humanoid.humanBones.hips.node"
-            << "node 4294967296 is not in the file (1 nodes)";
+        QTest::newRow("number beyond a double")
+            << "number_beyond_double.gltf"
+            << "nodes[0].translation[1]"
+            << "number 1e400 out of range (beyond a double) at line 19, column 5 (byte 179)";
+        QTest::newRow("VRM 1.0 node 2^32 (tinygltf: node 0)") << "vrm1_node_wraps_to_valid.gltf"
+                                                              << "extensions.VRMC_vrm.humanoid.humanBones.hips.node"
+                                                              << "node 4294967296 is not in the file (1 nodes)";
         QTest::newRow("VRM 0.x node 2^31 (tinygltf: INT_MIN)") << "vrm0_node_past_int_max.gltf"
                                                                << "extensions.VRM.humanoid.humanBones[0].node"
                                                                << "node 2147483648 is not in the file (1 nodes)";
@@ -188,7 +188,8 @@ private Q_SLOTS:
 
     void sceneRootListedTwiceIsOneRoot()
     {
-        Result<Character> loaded = loadCharacter(corpusFile(QStringLiteral("scene_root_listed_twice.gltf")).toStdString());
+        Result<Character> loaded =
+            loadCharacter(corpusFile(QStringLiteral("scene_root_listed_twice.gltf")).toStdString());
         QVERIFY2(loaded.ok(), loaded.ok() ? "" : loaded.error().toString().c_str());
         QCOMPARE(loaded->sceneRoots, std::vector<int>{0});
         QCOMPARE(loaded->warnings.size(), std::size_t(1));

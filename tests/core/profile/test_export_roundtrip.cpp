@@ -142,8 +142,9 @@ private Q_SLOTS:
         QTest::newRow("profile JSON") << MappingFormat::Profile << "out.json"
                                       << QStringList{QStringLiteral("index-proximal-left"),
                                                      QStringLiteral("index-proximal-right")}
-                                      << QStringList{QStringLiteral("2 joints without a unique name were left out (names shared by "
-                                                                    "several joints: 'finger')")};
+                                      << QStringList{QStringLiteral(
+                                             "2 joints without a unique name were left out (names shared by "
+                                             "several joints: 'finger')")};
     }
 
     void namesReadBackExactly()
@@ -200,7 +201,8 @@ private Q_SLOTS:
         const Result<GltfDocument> document = readGltfDocument(path);
         QVERIFY2(document.ok(), document.ok() ? "" : document.error().toString().c_str());
         const Result<std::optional<VrmHumanoid>> humanoid = readVrmHumanoid(*document);
-        QVERIFY2(humanoid.ok() && humanoid->has_value(), humanoid.ok() ? "no humanoid" : humanoid.error().toString().c_str());
+        QVERIFY2(humanoid.ok() && humanoid->has_value(),
+                 humanoid.ok() ? "no humanoid" : humanoid.error().toString().c_str());
         std::map<HumanBone, int> nodes;
         for (const VrmHumanBoneEntry& entry : (*humanoid)->bones)
             nodes[entry.bone] = entry.node;
