@@ -1,5 +1,6 @@
 #include "core/io/gltf_document.h"
 
+#include "core/common/printable_text.h"
 #include "core/io/atomic_write.h"
 #include "core/io/empty_objects.h"
 #include "core/io/glb_container.h"
@@ -141,7 +142,7 @@ Result<GltfDocument> parse(const std::string& path, std::span<const unsigned cha
     } catch (const std::bad_alloc&) {
         return fileError(path, {}, "out of memory while parsing");
     } catch (const std::exception& e) {
-        return fileError(path, {}, std::string("parser failed: ") + e.what());
+        return fileError(path, {}, "parser failed: " + printableText(e.what()));
     } catch (...) {
         return fileError(path, {}, "parser failed");
     }
@@ -171,7 +172,7 @@ Result<GltfDocument> readGltfDocument(const std::string& path, const ReadOptions
     } catch (const std::bad_alloc&) {
         return fileError(path, {}, "out of memory");
     } catch (const std::exception& e) {
-        return fileError(path, {}, std::string("unexpected failure: ") + e.what());
+        return fileError(path, {}, "unexpected failure: " + printableText(e.what()));
     }
 }
 
@@ -183,7 +184,7 @@ Result<GltfDocument> parseGltfDocument(const std::string& path, const std::vecto
     } catch (const std::bad_alloc&) {
         return fileError(path, {}, "out of memory");
     } catch (const std::exception& e) {
-        return fileError(path, {}, std::string("unexpected failure: ") + e.what());
+        return fileError(path, {}, "unexpected failure: " + printableText(e.what()));
     }
 }
 
