@@ -433,15 +433,17 @@ bool MainWindow::writeExtras()
     if (path.isEmpty())
         return false;
     if (QFileInfo(path).absoluteFilePath() == source.absoluteFilePath()) {
-        m_interaction->showError(tr("Could not write extras"),
-                                 tr("%1: refusing to overwrite the open file; choose another name").arg(path));
+        m_interaction->showError(
+            tr("Could not write extras"),
+            tr("%1: refusing to overwrite the open file; choose another name").arg(printableText(path)));
         return false;
     }
     // The file's own document, as opened: everything the extras do not change is written back as it was.
     const OpenedCharacterPtr opened = m_document->opened();
     if (!opened || !opened->hasFile()) {
-        m_interaction->showError(tr("Could not write extras"),
-                                 tr("%1: this character was not opened from a glTF file").arg(m_document->filePath()));
+        m_interaction->showError(
+            tr("Could not write extras"),
+            tr("%1: this character was not opened from a glTF file").arg(printableText(m_document->filePath())));
         return false;
     }
     const Result<void> written = writeMappingExtras(opened->file, m_document->mapping(), path.toStdString());

@@ -115,7 +115,7 @@ TransferOutcome MappingTransfer::exportAs()
     const std::optional<MappingFormat> format = formatOf(selected, path);
     if (!format) {
         m_interaction.showError(tr("Could not export the mapping"),
-                                tr("%1: unknown file type; choose one of the listed types").arg(path));
+                                tr("%1: unknown file type; choose one of the listed types").arg(printableText(path)));
         return {};
     }
     return write(*format, path);
@@ -142,13 +142,14 @@ TransferOutcome MappingTransfer::write(MappingFormat format, const QString& path
     if (writesModelCopy(format)) {
         // A copy of the model: everything the mapping does not change is written back as the file had it.
         if (!opened || !opened->hasFile()) {
-            m_interaction.showError(title, tr("%1: this character was not opened from a glTF file; %2 needs its file")
-                                               .arg(m_document.filePath(), QString::fromLatin1(toString(format))));
+            m_interaction.showError(
+                title, tr("%1: this character was not opened from a glTF file; %2 needs its file")
+                           .arg(printableText(m_document.filePath()), QString::fromLatin1(toString(format))));
             return {};
         }
         if (QFileInfo(path).absoluteFilePath() == QFileInfo(m_document.filePath()).absoluteFilePath()) {
-            m_interaction.showError(title,
-                                    tr("%1: refusing to overwrite the open file; choose another name").arg(path));
+            m_interaction.showError(
+                title, tr("%1: refusing to overwrite the open file; choose another name").arg(printableText(path)));
             return {};
         }
     }
