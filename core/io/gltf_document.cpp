@@ -142,7 +142,7 @@ Result<GltfDocument> parse(const std::string& path, std::span<const unsigned cha
     } catch (const std::bad_alloc&) {
         return fileError(path, {}, "out of memory while parsing");
     } catch (const std::exception& e) {
-        return fileError(path, {}, "parser failed: " + printableText(e.what()));
+        return fileError(path, {}, "parser failed: " + printableText(std::string_view(e.what())));
     } catch (...) {
         return fileError(path, {}, "parser failed");
     }
@@ -172,7 +172,7 @@ Result<GltfDocument> readGltfDocument(const std::string& path, const ReadOptions
     } catch (const std::bad_alloc&) {
         return fileError(path, {}, "out of memory");
     } catch (const std::exception& e) {
-        return fileError(path, {}, "unexpected failure: " + printableText(e.what()));
+        return fileError(path, {}, "unexpected failure: " + printableText(std::string_view(e.what())));
     }
 }
 
@@ -184,7 +184,7 @@ Result<GltfDocument> parseGltfDocument(const std::string& path, const std::vecto
     } catch (const std::bad_alloc&) {
         return fileError(path, {}, "out of memory");
     } catch (const std::exception& e) {
-        return fileError(path, {}, "unexpected failure: " + printableText(e.what()));
+        return fileError(path, {}, "unexpected failure: " + printableText(std::string_view(e.what())));
     }
 }
 
