@@ -26,8 +26,7 @@ const char* const kCommand = "optimize";
 QString nodeLabel(const TrackStats& track)
 {
     // Names are what artists recognise; an unnamed node is named by its place in the file.
-    return track.nodeName.empty() ? QStringLiteral("nodes[%1]").arg(track.node)
-                                  : QString::fromStdString(track.nodeName);
+    return track.nodeName.empty() ? QStringLiteral("nodes[%1]").arg(track.node) : printable(track.nodeName);
 }
 
 // The counts TrackStats and ReductionTotals share, under the names the JSON gives them.
@@ -113,11 +112,10 @@ QString totalsLine(const QString& label, const ReductionTotals& t)
 
 QString table(const FileStats& stats, const QString& file, OptimizeMode mode, const std::vector<std::string>& warnings)
 {
-    QString out = QStringLiteral("%1 (mode %2)\n").arg(file, QString::fromLatin1(toString(mode)));
+    QString out = QStringLiteral("%1 (mode %2)\n").arg(printable(file), QString::fromLatin1(toString(mode)));
     for (std::size_t c = 0; c < stats.clips.size(); ++c) {
         const ClipStats& clip = stats.clips[c];
-        const QString name =
-            clip.name.empty() ? QStringLiteral("animations[%1]").arg(c) : QString::fromStdString(clip.name);
+        const QString name = clip.name.empty() ? QStringLiteral("animations[%1]").arg(c) : printable(clip.name);
         out += QStringLiteral("clip '%1'\n").arg(name);
         out += QStringLiteral("  %1 %2 %3 %4 %5 %6 %7 %8 %9 %10 %11\n")
                    .arg(QStringLiteral("node"), -28)
@@ -132,8 +130,9 @@ QString table(const FileStats& stats, const QString& file, OptimizeMode mode, co
                    .arg(QStringLiteral("bytes"), 17)
                    .arg(QStringLiteral("maxError"), 10);
         for (const TrackStats& t : clip.tracks) {
-            out += QStringLiteral("  %1 %2 %3 %4 %5 %6 %7 %8 %9 %10 %11\n")
-                       .arg(nodeLabel(t).left(28), -28)
+            // The name is joined, not substituted: one holding "%2" would take the next argument.
+            out += QStringLiteral("  ") + nodeLabel(t).left(28).leftJustified(28) +
+                   QStringLiteral(" %1 %2 %3 %4 %5 %6 %7 %8 %9 %10\n")
                        .arg(QString::fromLatin1(toString(t.path)), -11)
                        .arg(QString::fromLatin1(toString(t.interpolation)), -11)
                        .arg(t.keysBefore, 7)
@@ -156,7 +155,7 @@ QString table(const FileStats& stats, const QString& file, OptimizeMode mode, co
                .arg(stats.timeAccessorsAfter);
     // What the reduction did not touch (an untargeted channel, an image not found) is said, not dropped.
     for (const std::string& warning : warnings)
-        out += QStringLiteral("  warning: %1\n").arg(QString::fromStdString(warning));
+        out += QStringLiteral("  warning: ") + printable(warning) + QLatin1Char('\n');
     return out;
 }
 

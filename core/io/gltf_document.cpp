@@ -1,5 +1,6 @@
 #include "core/io/gltf_document.h"
 
+#include "core/common/printable_text.h"
 #include "core/io/atomic_write.h"
 #include "core/io/empty_objects.h"
 #include "core/io/empty_values.h"
@@ -10,6 +11,7 @@
 #include "core/io/lenient_rules.h"
 #include "core/io/parse_failure.h"
 #include "core/io/safe_fs.h"
+#include "core/io/special_file.h"
 #include "core/io/structural_validation.h"
 #include "core/io/untargeted_channels.h"
 
@@ -57,10 +59,8 @@ Result<FileBytes> readModelFile(const std::string& path, const ReadOptions& opti
         return fileError(path, {}, "file name contains a NUL byte");
     if (!info.exists())
         return fileError(path, {}, "no such file");
-    if (info.isDir())
-        return fileError(path, {}, "is a directory, not a glTF file");
-    if (!info.isFile())
-        return fileError(path, {}, "is not a regular file");
+    if (std::string special = io::specialFileReason(path); !special.empty())
+        return fileError(path, {}, std::move(special));
     if (std::uint64_t(info.size()) > options.maxFileBytes)
         return fileError(path, {},
                          "file of " + std::to_string(info.size()) + " bytes is larger than the limit of " +
@@ -147,7 +147,7 @@ Result<GltfDocument> parse(const std::string& path, std::span<const unsigned cha
     } catch (const std::bad_alloc&) {
         return fileError(path, {}, "out of memory while parsing");
     } catch (const std::exception& e) {
-        return fileError(path, {}, std::string("parser failed: ") + e.what());
+        return fileError(path, {}, "parser failed: " + printableText(std::string_view(e.what())));
     } catch (...) {
         return fileError(path, {}, "parser failed");
     }
@@ -180,7 +180,7 @@ Result<GltfDocument> readGltfDocument(const std::string& path, const ReadOptions
     } catch (const std::bad_alloc&) {
         return fileError(path, {}, "out of memory");
     } catch (const std::exception& e) {
-        return fileError(path, {}, std::string("unexpected failure: ") + e.what());
+        return fileError(path, {}, "unexpected failure: " + printableText(std::string_view(e.what())));
     }
 }
 
@@ -192,7 +192,7 @@ Result<GltfDocument> parseGltfDocument(const std::string& path, const std::vecto
     } catch (const std::bad_alloc&) {
         return fileError(path, {}, "out of memory");
     } catch (const std::exception& e) {
-        return fileError(path, {}, std::string("unexpected failure: ") + e.what());
+        return fileError(path, {}, "unexpected failure: " + printableText(std::string_view(e.what())));
     }
 }
 

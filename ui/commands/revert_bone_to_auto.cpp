@@ -36,7 +36,7 @@ RevertBoneToAuto::RevertBoneToAuto(CharacterDocument& document, int joint, QUndo
     const QString typeText = bone ? QString::fromLatin1(toString(*bone).data(), qsizetype(toString(*bone).size()))
                                   : QCoreApplication::translate("RevertBoneToAuto", "none");
     setText(QCoreApplication::translate("RevertBoneToAuto", "Revert %1 to auto (%2)")
-                .arg(document.jointName(joint), typeText));
+                .arg(document.jointLabel(joint), typeText));
 }
 
 void RevertBoneToAuto::redo()

@@ -1,5 +1,6 @@
 #include "ui/document/mapping_transfer.h"
 
+#include "core/common/printable_text.h"
 #include "ui/commands/apply_mapping_profile.h"
 #include "ui/document/character_document.h"
 #include "ui/document/profile_preview.h"
@@ -29,7 +30,7 @@ QString tr(const char* text)
 
 QString oneLine(const Error& error)
 {
-    return QString::fromStdString(error.toString());
+    return printableText(QString::fromStdString(error.toString()));
 }
 
 bool writesModelCopy(MappingFormat format)
@@ -114,7 +115,7 @@ TransferOutcome MappingTransfer::exportAs()
     const std::optional<MappingFormat> format = formatOf(selected, path);
     if (!format) {
         m_interaction.showError(tr("Could not export the mapping"),
-                                tr("%1: unknown file type; choose one of the listed types").arg(path));
+                                tr("%1: unknown file type; choose one of the listed types").arg(printableText(path)));
         return {};
     }
     return write(*format, path);
@@ -141,13 +142,14 @@ TransferOutcome MappingTransfer::write(MappingFormat format, const QString& path
     if (writesModelCopy(format)) {
         // A copy of the model: everything the mapping does not change is written back as the file had it.
         if (!opened || !opened->hasFile()) {
-            m_interaction.showError(title, tr("%1: this character was not opened from a glTF file; %2 needs its file")
-                                               .arg(m_document.filePath(), QString::fromLatin1(toString(format))));
+            m_interaction.showError(
+                title, tr("%1: this character was not opened from a glTF file; %2 needs its file")
+                           .arg(printableText(m_document.filePath()), QString::fromLatin1(toString(format))));
             return {};
         }
         if (QFileInfo(path).absoluteFilePath() == QFileInfo(m_document.filePath()).absoluteFilePath()) {
-            m_interaction.showError(title,
-                                    tr("%1: refusing to overwrite the open file; choose another name").arg(path));
+            m_interaction.showError(
+                title, tr("%1: refusing to overwrite the open file; choose another name").arg(printableText(path)));
             return {};
         }
         // Asked before the meta: a VRM whose licence forbids modification is refused whatever the meta says.
@@ -175,10 +177,11 @@ TransferOutcome MappingTransfer::write(MappingFormat format, const QString& path
         return {};
     }
     m_document.markSaved();
-    TransferOutcome outcome{
-        true, tr("Mapping written as %1 to %2").arg(QString::fromLatin1(toString(format)), QFileInfo(path).fileName())};
+    TransferOutcome outcome{true,
+                            tr("Mapping written as %1 to %2")
+                                .arg(QString::fromLatin1(toString(format)), printableText(QFileInfo(path).fileName()))};
     if (!written->empty())
-        outcome.status += tr(" (notes: %1)").arg(QString::fromStdString(written->front())) +
+        outcome.status += tr(" (notes: %1)").arg(printableText(QString::fromStdString(written->front()))) +
                           (written->size() > 1 ? tr(" and %1 more").arg(written->size() - 1) : QString());
     return outcome;
 }
@@ -199,17 +202,16 @@ TransferOutcome MappingTransfer::importFrom()
     }
     // The command computes the result without applying it: the artist sees it first, and Apply pushes it as one
     // undoable step; Cancel drops it and the mapping stays as it was.
-    const QString name = QFileInfo(path).fileName();
+    const QString name = printableText(QFileInfo(path).fileName());
     auto command = std::make_unique<ApplyMappingProfile>(m_document, imported->profile, name);
     const ProfileApplyReport report = command->report();
     if (!m_interaction.confirmProfileApply(describeProfileApply(report, imported->profile, m_document, name)))
         return {false, tr("Mapping %1 not applied").arg(name)};
     m_document.undoStack()->push(command.release());
-    return {true, tr("%1 (%2): %3 bones applied, %4 unmatched, %5 conflicts (see Findings)")
-                      .arg(name, QString::fromLatin1(toString(imported->format)))
-                      .arg(report.applied.size())
-                      .arg(report.unmatched.size())
-                      .arg(report.conflicts.size())};
+    return {true,
+            tr("%1 (%2): %3 bones applied, %4 unmatched, %5 conflicts (see Findings)")
+                .arg(name, QString::fromLatin1(toString(imported->format)), QString::number(report.applied.size()),
+                     QString::number(report.unmatched.size()), QString::number(report.conflicts.size()))};
 }
 
 } // namespace rigscope::ui
