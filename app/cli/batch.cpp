@@ -249,7 +249,8 @@ int runBatchable(const BatchCommand& command, const QStringList& arguments, cons
         return command.run(request.inputs.isEmpty() ? request.commandOptions : singleRunArguments(request));
 
     QList<BatchFile> files;
-    if (const int code = planBatch(command, request, files); code >= 0)
+    std::vector<ProtectedInputPtr> protectedInputs;
+    if (const int code = planBatch(command, request, files, protectedInputs); code >= 0)
         return code;
     const int jobs = request.jobs > 0 ? request.jobs : QThread::idealThreadCount();
     return runFiles(command, files, jobs, request.json);

@@ -4,10 +4,12 @@
 #include "app/cli/cli_output.h"
 #include "app/cli/command_streams.h"
 
+#include "core/io/gltf_document.h"
+#include "core/output/output_naming.h"
+
 #include <QDir>
 #include <QDirIterator>
 #include <QFileInfo>
-#include <QHash>
 
 #include <algorithm>
 
@@ -42,6 +44,58 @@ QStringList modelFilesIn(const QString& folder)
     }
     std::sort(found.begin(), found.end());
     return found;
+}
+
+struct BatchInput {
+    QString path;    // as found or given
+    QString below;   // its path below the folder argument, or its file name (core/output/output_naming.h)
+    QString folder;  // its folder, resolved: where the files it references can be
+    QString problem; // a folder argument without any model file
+};
+
+// The files of the run in input order: folders expanded (each file with its path below the folder), files
+// given directly as they are.
+std::vector<BatchInput> expandInputs(const QStringList& arguments)
+{
+    std::vector<BatchInput> inputs;
+    for (const QString& argument : arguments) {
+        if (!QFileInfo(argument).isDir()) {
+            inputs.push_back({argument, QFileInfo(argument).fileName(), QFileInfo(argument).absolutePath(), {}});
+            continue;
+        }
+        const QStringList found = modelFilesIn(argument);
+        if (found.isEmpty())
+            inputs.push_back({argument, {}, {}, QStringLiteral("%1: no .gltf or .glb file in this folder").arg(argument)});
+        const QDir base(QFileInfo(argument).absoluteFilePath());
+        for (const QString& path : found) {
+            const QFileInfo info(path);
+            inputs.push_back({path, base.relativeFilePath(info.absoluteFilePath()), info.absolutePath(), {}});
+        }
+    }
+    return inputs;
+}
+
+// An output that already exists may be a buffer or an image of another input, which can only lie in (or below)
+// that input's folder: those inputs are read now, so that their files are protected before any run writes.
+// Outputs in a fresh folder, the usual case, read nothing here.
+void protectReferencedFiles(const std::vector<BatchInput>& inputs, const std::vector<std::string>& outputs,
+                            std::vector<ProtectedInputPtr>& protectedInputs)
+{
+    std::vector<bool> read(inputs.size(), false);
+    for (const std::string& output : outputs) {
+        const QFileInfo info(QString::fromStdString(output));
+        if (!info.exists())
+            continue;
+        const QString resolved = info.canonicalFilePath();
+        for (std::size_t i = 0; i < inputs.size(); ++i) {
+            const QString folder = QFileInfo(inputs[i].folder).canonicalFilePath() + QLatin1Char('/');
+            if (read[i] || !inputs[i].problem.isEmpty() || !resolved.startsWith(folder))
+                continue;
+            read[i] = true;
+            if (Result<GltfDocument> document = readGltfDocument(inputs[i].path.toStdString()); document)
+                protectedInputs.push_back(document->protection);
+        }
+    }
 }
 
 const QStringList* outputNamesOf(const BatchCommand& command, const QString& name)
@@ -154,7 +208,8 @@ QStringList singleRunArguments(const BatchRequest& request)
     return arguments;
 }
 
-int planBatch(const BatchCommand& command, const BatchRequest& request, QList<BatchFile>& files)
+int planBatch(const BatchCommand& command, const BatchRequest& request, QList<BatchFile>& files,
+              std::vector<ProtectedInputPtr>& protectedInputs)
 {
     const bool writes = !request.outputs.isEmpty() || (command.firstOutputImplied && !request.outputDir.isEmpty());
     if (!request.outputs.isEmpty() && request.outputDir.isEmpty()) {
@@ -172,56 +227,59 @@ int planBatch(const BatchCommand& command, const BatchRequest& request, QList<Ba
     if (command.firstOutputImplied && outputs.isEmpty() && !request.outputDir.isEmpty())
         outputs.append({command.outputOptions.front().front(), QString()});
 
-    const QDir outputDir(request.outputDir);
-    QHash<QString, QString> writers; // output path -> input that writes it
-    QSet<QString> folders;           // to create once the plan is known to be valid
-    for (const QString& input : request.inputs) {
-        // Files found in a folder keep their path below it; a file given directly keeps its name.
-        QStringList found;
-        QDir base;
-        if (QFileInfo(input).isDir()) {
-            found = modelFilesIn(input);
-            base = QDir(input);
-            if (found.isEmpty())
-                files.append({input, {}, QStringLiteral("%1: no .gltf or .glb file in this folder").arg(input)});
-        } else {
-            found = {input};
-            base = QFileInfo(input).dir();
+    const std::vector<BatchInput> inputs = expandInputs(request.inputs);
+    std::vector<PlannedOutput> planned;
+    for (const BatchInput& input : inputs) {
+        if (!input.problem.isEmpty())
+            continue;
+        for (const OutputOption& output : outputs) {
+            const QString suffix = output.value.isEmpty() ? QFileInfo(input.path).suffix() : QFileInfo(output.value).suffix();
+            if (suffix.isEmpty()) {
+                printError(QStringLiteral("%1: --%2 '%3' has no extension; in a batch it gives the extension of "
+                                          "the written files (e.g. --%2 .%4)")
+                               .arg(command.name, output.name, output.value,
+                                    output.name == QLatin1String("export-profile") ? QStringLiteral("json")
+                                                                                   : QStringLiteral("glb")));
+                return ExitUsage;
+            }
+            planned.push_back({input.path.toStdString(), input.below.toStdString(), suffix.toStdString()});
         }
-        for (const QString& path : found) {
-            BatchFile file{path, request.commandOptions, {}};
-            const QFileInfo info(path);
-            const QString stem =
-                QFileInfo(base.relativeFilePath(path)).path() + QLatin1Char('/') + info.completeBaseName();
+    }
+    const Result<std::vector<std::string>> paths = planOutputPaths(request.outputDir.toStdString(), planned);
+    if (!paths) {
+        printError(command.name + QStringLiteral(": ") + QString::fromStdString(paths.error().toString()));
+        return ExitUsage;
+    }
+
+    // No output may replace any input of the run, nor a file one references: all are protected before the
+    // first file runs, and every output is checked before anything is written.
+    for (const BatchInput& input : inputs)
+        if (input.problem.isEmpty())
+            protectedInputs.push_back(protectInputFile(input.path.toStdString()));
+    protectReferencedFiles(inputs, *paths, protectedInputs);
+    for (std::size_t i = 0; i < paths->size(); ++i) {
+        if (Result<void> allowed = checkOutputDestination((*paths)[i]); !allowed) {
+            printError(QStringLiteral("%1: %2 (the output of %3)")
+                           .arg(command.name, QString::fromStdString(allowed.error().toString()),
+                                QString::fromStdString(planned[i].input)));
+            return ExitUsage;
+        }
+    }
+
+    QSet<QString> folders; // created once the plan is known to be valid
+    std::size_t next = 0;
+    for (const BatchInput& input : inputs) {
+        BatchFile file{input.path, {}, input.problem};
+        if (input.problem.isEmpty()) {
+            file.arguments = request.commandOptions;
             for (const OutputOption& output : outputs) {
-                const QString suffix = output.value.isEmpty() ? info.suffix() : QFileInfo(output.value).suffix();
-                if (suffix.isEmpty()) {
-                    printError(QStringLiteral("%1: --%2 '%3' has no extension; in a batch it gives the extension of "
-                                              "the written files (e.g. --%2 .%4)")
-                                   .arg(command.name, output.name, output.value,
-                                        output.name == QLatin1String("export-profile") ? QStringLiteral("json")
-                                                                                       : QStringLiteral("glb")));
-                    return ExitUsage;
-                }
-                const QString target = QDir::cleanPath(outputDir.filePath(stem + QLatin1Char('.') + suffix));
-                const QString absolute = QFileInfo(target).absoluteFilePath();
-                if (absolute == info.absoluteFilePath()) {
-                    printError(QStringLiteral("%1: %2 would be written over its input; choose another --output-dir")
-                                   .arg(command.name, target));
-                    return ExitUsage;
-                }
-                if (const auto other = writers.constFind(absolute); other != writers.cend()) {
-                    printError(
-                        QStringLiteral("%1: %2 and %3 would both write %4").arg(command.name, *other, path, target));
-                    return ExitUsage;
-                }
-                writers.insert(absolute, path);
+                const QString target = QString::fromStdString((*paths)[next++]);
                 folders.insert(QFileInfo(target).path());
                 file.arguments << spell(output.name) << target;
             }
-            file.arguments << QStringLiteral("--") << path;
-            files.append(file);
+            file.arguments << QStringLiteral("--") << input.path;
         }
+        files.append(file);
     }
     for (const QString& folder : folders)
         QDir().mkpath(folder); // a failure surfaces as the command's own write error, per file

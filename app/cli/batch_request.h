@@ -4,10 +4,14 @@
 
 #include "app/cli/batch.h"
 
+#include "core/output/input_protection.h"
+
 #include <QList>
 #include <QSet>
 #include <QString>
 #include <QStringList>
+
+#include <vector>
 
 namespace rigscope::cli {
 
@@ -43,9 +47,12 @@ int readBatchRequest(const BatchCommand& command, const QStringList& arguments, 
 // The arguments of a single run of one input (no batch): the options as given, then the input.
 QStringList singleRunArguments(const BatchRequest& request);
 
-// Expands folders and names the outputs of every file. On bad usage (outputs without --output-dir, two
-// inputs writing the same output, an output that is its own input) prints one line and returns ExitUsage;
-// otherwise returns -1 and fills `files` in input order.
-int planBatch(const BatchCommand& command, const BatchRequest& request, QList<BatchFile>& files);
+// Expands folders and names the outputs of every file inside --output-dir (core/output/output_naming.h), then
+// creates the folders they need. On bad usage (outputs without --output-dir, two inputs writing the same output,
+// an output that is an input of the run or a file one references) prints one line and returns ExitUsage before
+// anything is written; otherwise returns -1, fills `files` in input order and `protectedInputs` with every
+// input of the run, which stays protected from every output while the caller keeps it.
+int planBatch(const BatchCommand& command, const BatchRequest& request, QList<BatchFile>& files,
+              std::vector<ProtectedInputPtr>& protectedInputs);
 
 } // namespace rigscope::cli

@@ -5,6 +5,8 @@
 #include "app/cli/cli_command.h"
 #include "app/cli/cli_output.h"
 
+#include "core/output/temporary_files.h"
+
 #include <QCoreApplication>
 
 #include <cstdio>
@@ -50,7 +52,11 @@ int run(const QStringList& arguments)
         {QStringLiteral("info"), rigscope::cli::runInfo, {}, false},
         {QStringLiteral("map"),
          rigscope::cli::runMap,
-         {{QStringLiteral("export-profile")}, {QStringLiteral("write-extras")}},
+         {{QStringLiteral("export-profile")},
+          {QStringLiteral("write-extras")},
+          {QStringLiteral("write-vrm")},
+          {QStringLiteral("export-unity")},
+          {QStringLiteral("export-godot")}},
          false},
         {QStringLiteral("bounds"), rigscope::cli::runBounds, {}, false},
         {QStringLiteral("optimize"), rigscope::cli::runOptimize, {optimizeOutput}, true},
@@ -68,6 +74,8 @@ int run(const QStringList& arguments)
 
 int main(int argc, char** argv)
 {
+    // Before any thread starts: a stopped write leaves no temporary file, a closed pipe ends the run quietly.
+    rigscope::installInterruptCleanup(rigscope::PipeSignal::ExitQuietly);
     QCoreApplication app(argc, argv);
     QCoreApplication::setApplicationName(QStringLiteral("rigscope-cli"));
     QCoreApplication::setApplicationVersion(QStringLiteral(RIGSCOPE_VERSION));

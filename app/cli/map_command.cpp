@@ -7,6 +7,7 @@
 #include "core/io/character_import.h"
 #include "core/io/gltf_document.h"
 #include "core/mapping/bone_mapping.h"
+#include "core/output/input_protection.h"
 #include "core/profile/mapping_extras.h"
 #include "core/profile/mapping_formats.h"
 #include "core/profile/mapping_profile.h"
@@ -26,16 +27,6 @@ namespace {
 QString qs(std::string_view text)
 {
     return QString::fromUtf8(text.data(), static_cast<qsizetype>(text.size()));
-}
-
-// Paths compared after resolving symlinks and "..": an existing output that is the input under another
-// spelling must still be refused.
-bool samePath(const QString& a, const QString& b)
-{
-    const QFileInfo fa(a), fb(b);
-    if (fa.exists() && fb.exists())
-        return fa.canonicalFilePath() == fb.canonicalFilePath();
-    return fa.absoluteFilePath() == fb.absoluteFilePath();
 }
 
 double roundedConfidence(float confidence)
@@ -265,21 +256,13 @@ int runMap(const QStringList& arguments)
             printError(QStringLiteral("map: --%1 needs a file name").arg(name));
             return ExitUsage;
         }
-        if (option != &profileOption && parser.isSet(*option) && samePath(parser.value(*option), file)) {
-            printError(QStringLiteral("map: --%1 '%2' is the input file; write to another file")
-                           .arg(name, parser.value(*option)));
-            return ExitUsage;
-        }
-    }
-    if (!exportPath.isEmpty() && !extrasPath.isEmpty() && samePath(exportPath, extrasPath)) {
-        printError(QStringLiteral("map: --export-profile and --write-extras name the same file '%1'").arg(exportPath));
-        return ExitUsage;
     }
     const QStringList outputs = {exportPath, extrasPath, parser.value(vrmOption), parser.value(unityOption),
                                  parser.value(godotOption)};
     for (qsizetype a = 0; a < outputs.size(); ++a) {
         for (qsizetype b = a + 1; b < outputs.size(); ++b) {
-            if (!outputs[a].isEmpty() && !outputs[b].isEmpty() && samePath(outputs[a], outputs[b])) {
+            if (!outputs[a].isEmpty() && !outputs[b].isEmpty() &&
+                sameDestination(outputs[a].toStdString(), outputs[b].toStdString())) {
                 printError(QStringLiteral("map: two outputs name the same file '%1'").arg(outputs[a]));
                 return ExitUsage;
             }
@@ -298,6 +281,7 @@ int runMap(const QStringList& arguments)
         return ExitInvalidInput;
     }
     std::optional<MappingProfile> profile;
+    ProtectedInputPtr profileFile; // protected from the outputs until the run ends
     if (!profilePath.isEmpty()) {
         Result<ImportedMapping> imported = importMappingFile(profilePath.toStdString());
         if (!imported) {
@@ -305,6 +289,15 @@ int runMap(const QStringList& arguments)
             return ExitInvalidInput;
         }
         profile = std::move(imported->profile);
+        profileFile = imported->protection;
+    }
+    // Every output is checked against the inputs just read (the model, its buffers and images, the profile)
+    // before anything is written: naming an input is bad usage, like in every command.
+    for (const QString& output : outputs) {
+        if (Result<void> allowed = checkOutputDestination(output.toStdString()); !allowed) {
+            printError(allowed.error());
+            return ExitUsage;
+        }
     }
     Result<std::optional<VrmHumanoid>> ownHumanoid = readVrmHumanoid(*document);
     if (!ownHumanoid) {
@@ -375,7 +368,7 @@ int runMap(const QStringList& arguments)
             printError(namingFile(copy.error(), path));
             return ExitInvalidInput;
         }
-        if (Result<void> written = writeGltfDocument(*copy, extrasPath.toStdString()); !written) {
+        if (Result<void> written = writeGltfDocument(*copy, extrasPath.toStdString(), {}, &run.findings); !written) {
             printError(namingFile(written.error(), extrasPath.toStdString()));
             return ExitFailure;
         }

@@ -8,6 +8,7 @@
 #include "core/io/gltf_document.h"
 #include "core/optimize/keyframe_optimizer.h"
 #include "core/optimize/optimized_export.h"
+#include "core/output/input_protection.h"
 
 #include <QFileInfo>
 #include <QJsonArray>
@@ -253,20 +254,21 @@ int runOptimize(const QStringList& arguments)
                 QStringLiteral("%1: -o %2: the output must end in .glb or .gltf").arg(QLatin1String(kCommand), output));
             return ExitUsage;
         }
-        const QFileInfo in(file);
-        const QFileInfo out(output);
-        const bool same = out.exists() && in.exists() && in.canonicalFilePath() == out.canonicalFilePath();
-        if (same && !parser.isSet(forceOption)) {
-            printError(QStringLiteral("%1: -o %2 is the input file; refusing to overwrite it (add --force to allow)")
-                           .arg(QLatin1String(kCommand), output));
-            return ExitUsage;
-        }
     }
 
     Result<GltfDocument> document = readGltfDocument(file.toStdString());
     if (!document) {
         printError(document.error());
         return ExitInvalidInput;
+    }
+    // Checked against the files just read before anything is computed: naming an input is bad usage. --force
+    // allows FILE itself, never its buffers or images.
+    const std::string mayReplace = parser.isSet(forceOption) ? file.toStdString() : std::string();
+    if (Result<void> allowed = checkOutputDestination(output.toStdString(), mayReplace); !allowed) {
+        const bool forceAllows = checkOutputDestination(output.toStdString(), file.toStdString()).ok();
+        printError(QString::fromStdString(allowed.error().toString()) +
+                   (forceAllows ? QStringLiteral(" (add --force to allow)") : QString()));
+        return ExitUsage;
     }
     Result<Character> character = importCharacter(*document);
     if (!character) {
@@ -285,11 +287,13 @@ int runOptimize(const QStringList& arguments)
     if (!measured && !parser.isSet(outputOption))
         printError(measured.error());
 
+    std::vector<std::string> findings; // the writer's (images embedded for another folder)
     if (parser.isSet(outputOption)) {
         ExportOptions exportOptions;
         exportOptions.allowOverwritingSource = parser.isSet(forceOption);
         exportOptions.quantize = options.quantize;
-        if (Result<void> written = exportOptimizedDocument(*document, *character, output.toStdString(), exportOptions);
+        if (Result<void> written =
+                exportOptimizedDocument(*document, *character, output.toStdString(), exportOptions, &findings);
             !written) {
             Error error = written.error();
             if (error.file.empty())
@@ -299,10 +303,21 @@ int runOptimize(const QStringList& arguments)
         }
         stats.fileBytesAfter = static_cast<std::uint64_t>(QFileInfo(output).size()); // what was written
     }
-    if (parser.isSet(jsonOption))
-        printJson(toJson(stats, file, *mode));
-    else
-        printOut(table(stats, file, *mode));
+    if (parser.isSet(jsonOption)) {
+        QJsonObject json = toJson(stats, file, *mode);
+        if (!findings.empty()) {
+            QJsonArray lines;
+            for (const std::string& finding : findings)
+                lines.append(QString::fromStdString(finding));
+            json.insert(QStringLiteral("findings"), lines);
+        }
+        printJson(json);
+    } else {
+        QString text = table(stats, file, *mode);
+        for (const std::string& finding : findings)
+            text += QStringLiteral("finding: ") + QString::fromStdString(finding) + QLatin1Char('\n');
+        printOut(text);
+    }
     return ExitOk;
 }
 

@@ -1,6 +1,6 @@
 #include "core/io/gltf_document.h"
 
-#include "core/io/atomic_write.h"
+#include "core/io/document_files.h"
 #include "core/io/empty_objects.h"
 #include "core/io/glb_container.h"
 #include "core/io/image_passthrough.h"
@@ -90,7 +90,8 @@ bool startsLikeJson(const unsigned char* data, std::size_t size)
     return false;
 }
 
-Result<GltfDocument> parse(const std::string& path, std::span<const unsigned char> bytes, const ReadOptions& options)
+Result<GltfDocument> parse(const std::string& path, std::span<const unsigned char> bytes, const ReadOptions& options,
+                           bool modelRead)
 {
     const bool binary = io::hasGlbMagic(bytes.data(), bytes.size());
     std::string_view json;
@@ -157,6 +158,7 @@ Result<GltfDocument> parse(const std::string& path, std::span<const unsigned cha
                                  document.warnings);
     if (Result<void> r = io::validateGltfStructure(*document.model); !r)
         return fileError(path, r.error().place, r.error().message);
+    document.protection = io::protectDocumentFiles(path, modelRead, *document.model, fs.folder, fs.filesRead);
     return document;
 }
 
@@ -168,7 +170,7 @@ Result<GltfDocument> readGltfDocument(const std::string& path, const ReadOptions
         Result<FileBytes> bytes = readModelFile(path, options);
         if (!bytes)
             return bytes.error();
-        return parse(path, bytes->span(), options);
+        return parse(path, bytes->span(), options, true);
     } catch (const std::bad_alloc&) {
         return fileError(path, {}, "out of memory");
     } catch (const std::exception& e) {
@@ -180,7 +182,7 @@ Result<GltfDocument> parseGltfDocument(const std::string& path, const std::vecto
                                        const ReadOptions& options)
 {
     try {
-        return parse(path, bytes, options);
+        return parse(path, bytes, options, false);
     } catch (const std::bad_alloc&) {
         return fileError(path, {}, "out of memory");
     } catch (const std::exception& e) {

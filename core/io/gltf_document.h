@@ -18,6 +18,8 @@ class Model;
 
 namespace rigscope {
 
+class ProtectedInput; // core/output/input_protection.h
+
 struct ReadOptions {
     // External buffer URIs with "../" or absolute paths escape the model's folder; refused unless allowed.
     bool allowPathsOutsideFolder = false;
@@ -56,6 +58,9 @@ struct GltfDocument {
     std::string path;                  // as given by the caller
     GltfModel model;                   // never null in a successful Result
     std::vector<std::string> warnings; // what tinygltf warned about (e.g. an external image not found)
+    // The files it was read from (the model, its external buffers and images), which no output may replace
+    // while any copy of the document lives (core/output/input_protection.h). Null for a document made in memory.
+    std::shared_ptr<const ProtectedInput> protection;
 };
 
 // Reads and structurally checks a file (GLB chunk lengths, JSON depth, URIs, accessor/bufferView ranges).
@@ -69,8 +74,17 @@ Result<GltfDocument> readGltfDocument(const std::string& path, const ReadOptions
 Result<GltfDocument> parseGltfDocument(const std::string& path, const std::vector<unsigned char>& bytes,
                                        const ReadOptions& options = {});
 
+struct GltfWriteOptions {
+    bool binary = false;         // GLB whatever the suffix (a .vrm); otherwise GLB only when `path` ends in .glb
+    std::string mayReplaceInput; // WriteOptions::mayReplaceInput (core/output/atomic_write.h)
+};
+
 // Writes the document atomically through the one glTF writer (core/io/gltf_writer.h, which states the
-// contract): binary when `path` ends in .glb, else JSON .gltf with embedded (data-URI) buffers.
-Result<void> writeGltfDocument(const GltfDocument& document, const std::string& path);
+// contract): binary when `path` ends in .glb (or options.binary), else JSON .gltf with embedded (data-URI)
+// buffers. Written to another folder than document.path's, images referenced by relative URI are embedded
+// (core/io/image_embedding.h), and `findings`, when given, gets one line saying which. Refuses a `path` that
+// is an input or a file an input references (core/output/input_protection.h).
+Result<void> writeGltfDocument(const GltfDocument& document, const std::string& path,
+                               const GltfWriteOptions& options = {}, std::vector<std::string>* findings = nullptr);
 
 } // namespace rigscope

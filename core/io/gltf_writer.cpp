@@ -1,7 +1,9 @@
 #include "core/io/gltf_writer.h"
 
-#include "core/io/atomic_write.h"
+#include "core/output/atomic_write.h"
 #include "core/io/empty_objects.h"
+#include "core/io/image_embedding.h"
+#include "core/output/input_protection.h"
 
 #include "core/io/gltf_document.h"
 #include "core/io/image_passthrough.h"
@@ -17,6 +19,7 @@
 #include <cassert>
 #include <functional>
 #include <new>
+#include <optional>
 #include <sstream>
 #include <string_view>
 #include <unordered_map>
@@ -343,13 +346,32 @@ std::uint64_t gltfFileBytesOnDisk(const tinygltf::Model& model, const std::strin
 
 } // namespace io
 
-Result<void> writeGltfDocument(const GltfDocument& document, const std::string& path)
+Result<void> writeGltfDocument(const GltfDocument& document, const std::string& path, const GltfWriteOptions& options,
+                               std::vector<std::string>* findings)
 {
     assert(document.model);
-    Result<std::string> bytes = io::serializeGltfModel(*document.model, io::isBinaryGltfPath(path), path);
+    const bool binary = options.binary || io::isBinaryGltfPath(path);
+    // Checked first: a refused destination is not worth serialising a large model for.
+    if (Result<void> allowed = checkOutputDestination(path, options.mayReplaceInput); !allowed)
+        return allowed;
+    std::optional<GltfModel> embedded;
+    const bool relativeImages = std::any_of(document.model->images.begin(), document.model->images.end(),
+                                            [](const tinygltf::Image& image) {
+                                                return !image.uri.empty() && image.uri.rfind("data:", 0) != 0;
+                                            });
+    if (relativeImages && io::writtenToAnotherFolder(document.path, path)) {
+        embedded.emplace(*document.model); // a copy only when there is something to embed
+        const io::ImageEmbedding embedding = io::embedExternalImages(**embedded, binary);
+        if (embedding.embedded.empty() && embedding.missing.empty())
+            embedded.reset();
+        if (findings)
+            for (std::string& line : io::describeImageEmbedding(embedding))
+                findings->push_back(std::move(line));
+    }
+    Result<std::string> bytes = io::serializeGltfModel(embedded ? **embedded : *document.model, binary, path);
     if (!bytes)
         return bytes.error();
-    return writeFileAtomically(path, *bytes);
+    return writeFileAtomically(path, *bytes, {options.mayReplaceInput});
 }
 
 } // namespace rigscope

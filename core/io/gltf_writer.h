@@ -5,7 +5,7 @@
 //  - serializeGltfModel: the bytes of a .glb or an embedded-buffer .gltf, in memory (so a size can be known
 //    before anything is written);
 //  - writeGltfDocument (declared in gltf_document.h): serializeGltfModel, then writeFileAtomically
-//    (core/io/atomic_write.h), so a failure leaves the destination untouched and says the system's reason.
+//    (core/output/atomic_write.h), so a failure leaves the destination untouched and says the system's reason.
 // Internal to core (it includes tinygltf); other folders use it through gltf_document.h and the exporters.
 
 #include "core/common/result.h"

@@ -63,6 +63,7 @@ bool readWholeFile(std::vector<unsigned char>* out, std::string* err, const std:
             *err += "short read";
         return false;
     }
+    context->filesRead.push_back(path);
     return true;
 }
 

@@ -8,6 +8,7 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 namespace rigscope::io {
 
@@ -20,6 +21,7 @@ struct SafeFsContext {
     // directory, is refused like any other but not recorded: it would hide the reason with "does not exist".
     std::string refusedUri;
     std::string lastRefusal;
+    std::vector<std::string> filesRead; // every file read, as tinygltf named it: what the outputs must not replace
 };
 
 // Callbacks bound to `context`, which must outlive every tinygltf call that uses them. Writing is refused:

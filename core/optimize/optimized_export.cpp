@@ -1,5 +1,7 @@
 #include "core/optimize/optimized_export.h"
 
+#include "core/output/input_protection.h"
+
 #include "core/io/gltf_writer.h"
 #include "core/optimize/output_quantization.h"
 
@@ -8,7 +10,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
-#include <filesystem>
 #include <functional>
 #include <map>
 #include <set>
@@ -391,20 +392,21 @@ Result<void> measureExportBytes(const GltfDocument& source, const Character& opt
 }
 
 Result<void> exportOptimizedDocument(const GltfDocument& source, const Character& optimized,
-                                     const std::string& outputPath, const ExportOptions& options)
+                                     const std::string& outputPath, const ExportOptions& options,
+                                     std::vector<std::string>* findings)
 {
-    if (!options.allowOverwritingSource) {
-        std::error_code ec;
-        const bool same = std::filesystem::equivalent(source.path, outputPath, ec);
-        if (same && !ec)
-            return Error{outputPath, {}, "refusing to overwrite the input file"};
-    }
+    GltfWriteOptions write;
+    if (options.allowOverwritingSource)
+        write.mayReplaceInput = source.path;
+    // Refused before the optimized document is built: the writer checks again when it writes.
+    if (Result<void> allowed = checkOutputDestination(outputPath, write.mayReplaceInput); !allowed)
+        return allowed;
     ExportSettings settings;
     settings.quantize = options.quantize;
     Result<GltfDocument> document = buildOptimizedDocument(source, optimized, settings);
     if (!document)
         return document.error();
-    return writeGltfDocument(*document, outputPath);
+    return writeGltfDocument(*document, outputPath, write, findings);
 }
 
 } // namespace rigscope

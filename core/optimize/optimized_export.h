@@ -57,13 +57,16 @@ Result<void> measureExportBytes(const GltfDocument& source, const Character& opt
                                 const ExportSettings& settings = {});
 
 struct ExportOptions {
-    bool allowOverwritingSource = false; // writing onto the source file is refused unless set
+    bool allowOverwritingSource = false; // writing onto the source model file is refused unless set
     bool quantize = false;               // ExportSettings::quantize
 };
 
-// buildOptimizedDocument + the one writer (atomic; .glb binary, else .gltf). Refuses an output path that
-// names the source file (same file after resolving links) unless options.allowOverwritingSource.
+// buildOptimizedDocument + the one writer (atomic; .glb binary, else .gltf; images embedded when written to
+// another folder, with a line in `findings`). Refuses an output path that is an input or a file an input
+// references (core/output/input_protection.h); options.allowOverwritingSource allows the source model file
+// itself, never its buffers or images.
 Result<void> exportOptimizedDocument(const GltfDocument& source, const Character& optimized,
-                                     const std::string& outputPath, const ExportOptions& options = {});
+                                     const std::string& outputPath, const ExportOptions& options = {},
+                                     std::vector<std::string>* findings = nullptr);
 
 } // namespace rigscope

@@ -92,12 +92,13 @@ Result<GltfDocument> withMappingExtras(const GltfDocument& document, const BoneM
     return copy;
 }
 
-Result<void> writeMappingExtras(const GltfDocument& document, const BoneMapping& mapping, const std::string& path)
+Result<void> writeMappingExtras(const GltfDocument& document, const BoneMapping& mapping, const std::string& path,
+                                std::vector<std::string>* findings)
 {
     Result<GltfDocument> copy = withMappingExtras(document, mapping);
     if (!copy)
         return copy.error();
-    return writeGltfDocument(*copy, path);
+    return writeGltfDocument(*copy, path, {}, findings);
 }
 
 Result<std::vector<std::optional<HumanoidBoneType>>> readMappingExtras(const GltfDocument& document, int skin)

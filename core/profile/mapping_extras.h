@@ -25,8 +25,10 @@ Result<GltfDocument> withMappingExtras(const GltfDocument& document, const BoneM
 
 // withMappingExtras, written atomically to `path` (writeGltfDocument:
 // .glb binary, otherwise .gltf). `document` itself is not modified. Errors name `path` when writing
-// fails and the document's file when its content is the problem.
-Result<void> writeMappingExtras(const GltfDocument& document, const BoneMapping& mapping, const std::string& path);
+// fails and the document's file when its content is the problem. `findings`, when given, gets the writer's
+// (images embedded for an output in another folder).
+Result<void> writeMappingExtras(const GltfDocument& document, const BoneMapping& mapping, const std::string& path,
+                                std::vector<std::string>* findings = nullptr);
 
 // The "boneType" extras of the joints of `skin`, parallel to its joints (nullopt where a joint has none).
 // An unknown type string, a "boneType" that is not a string, or one that another joint of the skin also has, is an

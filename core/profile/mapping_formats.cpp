@@ -9,7 +9,7 @@
 #include <QFile>
 #include <QFileInfo>
 
-#include "core/io/atomic_write.h"
+#include "core/output/atomic_write.h"
 #include "core/profile/mapping_extras.h"
 
 namespace rigscope {
@@ -74,13 +74,20 @@ Result<ImportedMapping> fromGltf(const std::string& path)
     Result<std::optional<VrmHumanoid>> humanoid = readVrmHumanoid(*document);
     if (!humanoid)
         return humanoid.error();
-    if (!*humanoid)
-        return fromBoneTypeExtras(*document, *character, path);
+    if (!*humanoid) {
+        Result<ImportedMapping> extras = fromBoneTypeExtras(*document, *character, path);
+        if (extras)
+            extras->protection = document->protection; // the file's buffers and images stay protected too
+        return extras;
+    }
     ImportedMapping out;
     out.format = (*humanoid)->version == VrmVersion::V1 ? MappingFormat::Vrm1 : MappingFormat::Vrm0;
     out.profile = profileFromVrm(**humanoid, *character, path);
+    out.protection = document->protection;
     return out;
 }
+
+Result<ImportedMapping> readMappingFile(const std::string& path);
 
 } // namespace
 
@@ -133,7 +140,7 @@ Result<std::vector<std::string>> exportMapping(MappingFormat format, const GltfD
                            "'\"', '%' become '_')");
         return findings;
     case MappingFormat::GltfExtras:
-        if (Result<void> written = writeMappingExtras(document, mapping, path); !written)
+        if (Result<void> written = writeMappingExtras(document, mapping, path, &findings); !written)
             return written.error();
         return findings;
     }
@@ -141,6 +148,16 @@ Result<std::vector<std::string>> exportMapping(MappingFormat format, const GltfD
 }
 
 Result<ImportedMapping> importMappingFile(const std::string& path)
+{
+    Result<ImportedMapping> imported = readMappingFile(path);
+    if (imported && !imported->protection)
+        imported->protection = protectInputFile(path, InputFileRole::Mapping);
+    return imported;
+}
+
+namespace {
+
+Result<ImportedMapping> readMappingFile(const std::string& path)
 {
     QFile input(QString::fromStdString(path));
     if (QFileInfo(input).isDir())
@@ -157,7 +174,7 @@ Result<ImportedMapping> importMappingFile(const std::string& path)
         Result<MappingProfile> profile = parseGodotBoneMap(input.readAll(), path);
         if (!profile)
             return profile.error();
-        return ImportedMapping{std::move(*profile), MappingFormat::GodotBoneMap};
+        return ImportedMapping{std::move(*profile), MappingFormat::GodotBoneMap, {}};
     }
     if (start.startsWith("%YAML") || start.startsWith("HumanTemplate:") || head.contains("\nHumanTemplate:")) {
         if (input.size() > kMaxMappingProfileBytes)
@@ -165,7 +182,7 @@ Result<ImportedMapping> importMappingFile(const std::string& path)
         Result<MappingProfile> profile = parseUnityHumanTemplate(input.readAll(), path);
         if (!profile)
             return profile.error();
-        return ImportedMapping{std::move(*profile), MappingFormat::UnityHumanTemplate};
+        return ImportedMapping{std::move(*profile), MappingFormat::UnityHumanTemplate, {}};
     }
     if (start.startsWith('{')) {
         // Our profile names its format first; a glTF JSON file has an "asset" object and no "format".
@@ -174,12 +191,14 @@ Result<ImportedMapping> importMappingFile(const std::string& path)
         Result<MappingProfile> profile = importMappingProfile(path);
         if (!profile)
             return profile.error();
-        return ImportedMapping{std::move(*profile), MappingFormat::Profile};
+        return ImportedMapping{std::move(*profile), MappingFormat::Profile, {}};
     }
     return Error{path,
                  {},
                  "not a mapping file: expected a RigScope profile, a VRM/glTF file, a Unity HumanTemplate or a "
                  "Godot BoneMap"};
 }
+
+} // namespace
 
 } // namespace rigscope

@@ -7,6 +7,7 @@
 #include "core/common/result.h"
 #include "core/io/gltf_document.h"
 #include "core/mapping/bone_mapping.h"
+#include "core/output/input_protection.h"
 #include "core/profile/mapping_profile.h"
 #include "core/profile/vrm_humanoid.h"
 #include "core/rig/character.h"
@@ -37,6 +38,9 @@ Result<std::vector<std::string>> exportMapping(MappingFormat format, const GltfD
 struct ImportedMapping {
     MappingProfile profile; // names to bones, applied with applyMappingProfile
     MappingFormat format = MappingFormat::Profile;
+    // The file read (and a glTF file's buffers and images), protected from every output while this lives
+    // (core/output/input_protection.h).
+    ProtectedInputPtr protection;
 };
 
 // Reads a mapping from any supported file, told apart by content, not by name: a glTF/VRM file (binary magic

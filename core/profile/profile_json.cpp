@@ -1,6 +1,6 @@
 #include "core/profile/profile_json.h"
 
-#include "core/io/atomic_write.h"
+#include "core/output/atomic_write.h"
 
 #include <QFile>
 #include <QFileInfo>

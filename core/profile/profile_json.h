@@ -27,7 +27,7 @@ Result<MappingProfile> parseMappingProfile(const QByteArray& json, const std::st
 // Reads and parses a profile file. An unreadable or oversized file is an Error naming it.
 Result<MappingProfile> importMappingProfile(const std::string& path);
 
-// Validates the profile and writes it with writeFileAtomically (core/io/atomic_write.h: the old file, if
+// Validates the profile and writes it with writeFileAtomically (core/output/atomic_write.h: the old file, if
 // any, stays intact when writing fails; the error says the system's reason). Errors name `path`.
 Result<void> exportMappingProfile(const MappingProfile& profile, const std::string& path);
 

@@ -1,6 +1,6 @@
 #include "core/profile/vrm_humanoid.h"
 
-#include "core/io/atomic_write.h"
+#include "core/output/atomic_write.h"
 #include "core/io/gltf_writer.h"
 
 #include "core/mapping/skeleton_analysis.h"
@@ -216,10 +216,7 @@ Result<std::vector<std::string>> writeVrm(const GltfDocument& document, const Ch
     if (!vrm)
         return vrm.error();
     // Through the one glTF writer: a .vrm is a binary glTF whatever its suffix, written atomically.
-    const Result<std::string> bytes = io::serializeGltfModel(*vrm->document.model, true, path);
-    if (!bytes)
-        return bytes.error();
-    if (Result<void> written = writeFileAtomically(path, *bytes); !written)
+    if (Result<void> written = writeGltfDocument(vrm->document, path, {true, {}}, &vrm->findings); !written)
         return written.error();
     return vrm->findings;
 }

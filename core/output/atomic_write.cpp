@@ -1,9 +1,9 @@
-#include "core/io/atomic_write.h"
+#include "core/output/atomic_write.h"
+
+#include "core/output/input_protection.h"
+#include "core/output/temporary_files.h"
 
 #include <cerrno>
-#include <climits>
-#include <cstdio>
-#include <cstdlib>
 #include <cstring>
 #include <fcntl.h>
 #include <sys/stat.h>
@@ -59,67 +59,47 @@ std::string folderOf(const std::string& file)
 
 } // namespace
 
-Result<void> writeFileAtomically(const std::string& path, std::string_view bytes)
+Result<void> writeFileAtomically(const std::string& path, std::string_view bytes, const WriteOptions& options)
 {
     if (path.empty())
         return Error{path, {}, "cannot write: empty file name"};
     if (path.find('\0') != std::string::npos)
         return Error{path, {}, "cannot write: file name contains a NUL byte"};
+    if (Result<void> allowed = checkOutputDestination(path, options.mayReplaceInput); !allowed)
+        return allowed;
 
-    // Write through a symbolic link to its target, like QSaveFile: replacing the link itself would
-    // silently detach the file the user pointed at.
-    std::string target = path;
     mode_t mode = defaultFileMode();
-    struct stat status {};
-    if (::stat(path.c_str(), &status) == 0) {
-        if (S_ISDIR(status.st_mode))
+    struct stat entry {};
+    if (::lstat(path.c_str(), &entry) == 0) {
+        if (S_ISDIR(entry.st_mode))
             return Error{path, {}, "cannot write: is a directory"};
-        if (!S_ISREG(status.st_mode))
+        if (S_ISREG(entry.st_mode))
+            mode = entry.st_mode & 07777;
+        else if (!S_ISLNK(entry.st_mode))
             return Error{path, {}, "cannot write: not a regular file"};
-        mode = status.st_mode & 07777;
-        struct stat linkStatus {};
-        if (::lstat(path.c_str(), &linkStatus) == 0 && S_ISLNK(linkStatus.st_mode)) {
-            char resolved[PATH_MAX];
-            if (::realpath(path.c_str(), resolved) == nullptr)
-                return systemError(path, "cannot write", errno);
-            target = resolved;
-        }
+        // A symbolic link is replaced, not written through: its target may be anything, even another
+        // program's file; the checked guard above already refused a link to an input.
     } else if (errno != ENOENT) {
         return systemError(path, "cannot write", errno);
     }
 
-    std::string temporary = target + ".XXXXXX";
-    const int fd = ::mkstemp(temporary.data());
-    if (fd < 0)
+    Result<TemporaryFile> temporary = TemporaryFile::create(path);
+    if (!temporary)
+        return temporary.error();
+    if (::fchmod(temporary->fd(), mode) != 0 || !writeAll(temporary->fd(), bytes))
         return systemError(path, "cannot write", errno);
-    auto fail = [&](const char* step, int error) {
-        ::unlink(temporary.c_str());
-        return systemError(path, step, error);
-    };
-    if (::fchmod(fd, mode) != 0) {
-        const int error = errno;
-        ::close(fd);
-        return fail("cannot write", error);
-    }
-    if (!writeAll(fd, bytes)) {
-        const int error = errno;
-        ::close(fd);
-        return fail("cannot write", error);
-    }
     // Delayed allocation: on some filesystems a full disk is only reported by fsync or close.
-    if (::fsync(fd) != 0) {
-        const int error = errno;
-        ::close(fd);
-        return fail("cannot write", error);
-    }
-    if (::close(fd) != 0)
-        return fail("cannot write", errno);
-    if (::rename(temporary.c_str(), target.c_str()) != 0)
-        return fail("cannot write", errno);
+    if (::fsync(temporary->fd()) != 0)
+        return systemError(path, "cannot write", errno);
+    if (const int error = temporary->closeFd(); error != 0)
+        return systemError(path, "cannot write", error);
+    if (::rename(temporary->path().c_str(), path.c_str()) != 0)
+        return systemError(path, "cannot write", errno);
+    temporary->keep();
 
     // The rename itself is durable only once the folder is synced; the file is complete either way, so a
     // folder that cannot be synced (some network filesystems) is not an error.
-    const int folder = ::open(folderOf(target).c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+    const int folder = ::open(folderOf(path).c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
     if (folder >= 0) {
         ::fsync(folder);
         ::close(folder);
