@@ -46,7 +46,7 @@ endfunction()
 
 # Each concept folder owns its CMakeLists.txt and calls rigscope_add_test.
 foreach(dir core/common core/rig core/io core/animation core/mapping core/skinning core/bounds core/evaluation core/lod core/picking
-            core/optimize core/profile resources cli crosscheck app/common)
+            core/optimize core/profile core/output resources cli crosscheck app/common)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()

@@ -1,6 +1,6 @@
 #include "ui/window_screenshot.h"
 
-#include "core/io/atomic_write.h"
+#include "core/output/atomic_write.h"
 
 #include "ui/animation/animation_controller.h"
 #include "ui/document/character_document.h"

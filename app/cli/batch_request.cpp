@@ -213,8 +213,8 @@ int planBatch(const BatchCommand& command, const BatchRequest& request, QList<Ba
 {
     const bool writes = !request.outputs.isEmpty() || (command.firstOutputImplied && !request.outputDir.isEmpty());
     if (!request.outputs.isEmpty() && request.outputDir.isEmpty()) {
-        printError(QStringLiteral("%1: with several files, name an --output-dir DIR for --%2")
-                       .arg(command.name, request.outputs.front().name));
+        printError(QStringLiteral("%1: with several files, name an --output-dir DIR for %2")
+                       .arg(command.name, spell(request.outputs.front().name)));
         return ExitUsage;
     }
     if (!request.outputDir.isEmpty() && !writes) {

@@ -4,6 +4,7 @@
 // unknown clip or a time past its end), 3 the file could not be opened. Each error is one line on stderr.
 
 #include "core/common/bundled_sample.h"
+#include "core/output/temporary_files.h"
 #include "core/rig/clip_lookup.h"
 #include "ui/animation/animation_controller.h"
 #include "ui/document/character_document.h"
@@ -107,6 +108,8 @@ bool asksForInformationOnly(int argc, char* argv[])
 
 int main(int argc, char* argv[])
 {
+    // A stopped export leaves no temporary file; a closed pipe keeps its default meaning for the GUI.
+    rigscope::installInterruptCleanup(rigscope::PipeSignal::Default);
     QCoreApplication::setApplicationName(QStringLiteral("RigScope"));
     QCoreApplication::setOrganizationName(QStringLiteral("RigScope"));
     QCoreApplication::setApplicationVersion(QStringLiteral(RIGSCOPE_VERSION));

@@ -3,7 +3,7 @@
 add_library(rigscope_fuzz_support STATIC fuzz_support.cpp fuzz_support.h)
 target_link_libraries(rigscope_fuzz_support PUBLIC rigscope_core PRIVATE rigscope_warnings)
 
-foreach(name import pipeline profile)
+foreach(name import pipeline profile output_names)
   add_executable(rigscope_fuzz_${name} fuzz_${name}.cpp)
   target_link_libraries(rigscope_fuzz_${name} PRIVATE rigscope_fuzz_support rigscope_warnings)
   target_link_options(rigscope_fuzz_${name} PRIVATE -fsanitize=fuzzer)

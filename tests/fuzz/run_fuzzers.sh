@@ -6,7 +6,7 @@
 # SECONDS_PER_TARGET defaults to 60 (what CI uses); BUILD_DIR to build-fuzz, configured with
 #   cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++-14 \
 #         -DRIGSCOPE_BUILD_FUZZERS=ON -DRIGSCOPE_BUILD_TESTS=OFF -DRIGSCOPE_BUILD_GUI=OFF -DRIGSCOPE_BUILD_BENCHMARKS=OFF
-# (this script builds the targets). TARGETs: import pipeline profile (default: all three).
+# (this script builds the targets). TARGETs: import pipeline profile output_names (default: all four).
 # The working corpus of each target lives in BUILD_DIR/fuzz/<target>/corpus (kept between runs, seeded from
 # tests/fuzz/seeds, the malformed corpus tests/core/io/malformed and the profile golden files); crashes go
 # to BUILD_DIR/fuzz/<target>/artifacts. Exits 1 when any target found a crash, leak, timeout or OOM.
@@ -18,7 +18,7 @@ seconds="${1:-60}"
 build="${2:-build-fuzz}"
 shift 2 2>/dev/null || shift $#
 targets=("$@")
-[ ${#targets[@]} -eq 0 ] && targets=(import pipeline profile)
+[ ${#targets[@]} -eq 0 ] && targets=(import pipeline profile output_names)
 
 cmake --build "$build" --target $(printf 'rigscope_fuzz_%s ' "${targets[@]}") || exit 2
 
@@ -33,6 +33,8 @@ for target in "${targets[@]}"; do
   mkdir -p "$work/corpus" "$work/artifacts"
   if [ "$target" = profile ]; then
     cp -n tests/core/profile/data/*.json "$work/corpus/" 2>/dev/null
+  elif [ "$target" = output_names ]; then
+    cp -n tests/fuzz/seeds/output_names/* "$work/corpus/" 2>/dev/null
   else
     cp -n tests/fuzz/seeds/* tests/core/io/malformed/*.gl* "$work/corpus/" 2>/dev/null
   fi

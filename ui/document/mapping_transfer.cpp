@@ -145,11 +145,7 @@ TransferOutcome MappingTransfer::write(MappingFormat format, const QString& path
                                                .arg(m_document.filePath(), QString::fromLatin1(toString(format))));
             return {};
         }
-        if (QFileInfo(path).absoluteFilePath() == QFileInfo(m_document.filePath()).absoluteFilePath()) {
-            m_interaction.showError(title,
-                                    tr("%1: refusing to overwrite the open file; choose another name").arg(path));
-            return {};
-        }
+        // The open file, its buffers and images are refused by the writer itself (core/output/input_protection.h).
     }
     MappingExportOptions options;
     if (format == MappingFormat::Vrm1 || format == MappingFormat::Vrm0) {

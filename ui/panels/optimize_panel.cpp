@@ -310,14 +310,18 @@ bool OptimizePanel::writeOptimizedFile()
         m_interaction.askSaveFileName(tr("Write optimized file"), suggestion, tr("glTF characters (*.glb *.gltf)"));
     if (path.isEmpty())
         return false;
-    const Result<void> written = exportOptimizedDocument(opened->file, *m_optimized, path.toStdString());
+    std::vector<std::string> findings; // images embedded for another folder
+    const Result<void> written = exportOptimizedDocument(opened->file, *m_optimized, path.toStdString(), {}, &findings);
     if (!written.ok()) {
         m_interaction.showError(tr("Could not write the optimized file"),
                                 QString::fromStdString(written.error().toString()));
         return false;
     }
-    m_summary->setText(m_summary->text() +
-                       tr("\nWritten to %1 (%2 bytes)").arg(QFileInfo(path).fileName()).arg(QFileInfo(path).size()));
+    QString summary =
+        m_summary->text() + tr("\nWritten to %1 (%2 bytes)").arg(QFileInfo(path).fileName()).arg(QFileInfo(path).size());
+    for (const std::string& finding : findings)
+        summary += QLatin1Char('\n') + QString::fromStdString(finding);
+    m_summary->setText(summary);
     return true;
 }
 

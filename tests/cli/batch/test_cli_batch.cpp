@@ -251,7 +251,7 @@ private Q_SLOTS:
         QTest::newRow("output over its input")
             << QStringList{QStringLiteral("optimize"), QStringLiteral("--output-dir"), QStringLiteral("GOODDIR"),
                            QStringLiteral("GOOD"), QStringLiteral("OTHER")}
-            << QStringLiteral("would be written over its input");
+            << QStringLiteral("refusing to write: it is the input");
     }
     void usageErrors()
     {

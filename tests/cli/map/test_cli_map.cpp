@@ -137,14 +137,14 @@ private Q_SLOTS:
         QTest::newRow("empty extras name")
             << QStringList{rig, "--write-extras="} << "map: --write-extras needs a file name";
         QTest::newRow("profile onto the input")
-            << QStringList{rig, "--export-profile", rig} << "map: --export-profile '@RIG@' is the input file";
+            << QStringList{rig, "--export-profile", rig} << "@RIG@: refusing to write: it is the input '@RIG@'";
         QTest::newRow("extras onto the input")
-            << QStringList{rig, "--write-extras", rig} << "map: --write-extras '@RIG@' is the input file";
+            << QStringList{rig, "--write-extras", rig} << "@RIG@: refusing to write: it is the input '@RIG@'";
         QTest::newRow("extras onto the input, spelled otherwise")
-            << QStringList{rig, "--write-extras", "@DIR@/sub/../rig.glb"} << "is the input file";
+            << QStringList{rig, "--write-extras", "@DIR@/sub/../rig.glb"} << "refusing to write: it is the input";
         QTest::newRow("both outputs the same")
             << QStringList{rig, "--export-profile", "@DIR@/x", "--write-extras", "@DIR@/x"}
-            << "map: --export-profile and --write-extras name the same file";
+            << "map: two outputs name the same file";
     }
     void usageErrors()
     {

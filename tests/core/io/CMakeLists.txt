@@ -4,6 +4,6 @@ target_link_libraries(rigscope_io_fixtures PUBLIC rigscope_test_support PRIVATE 
 target_include_directories(rigscope_io_fixtures SYSTEM PUBLIC /usr/include/stb)
 set_target_properties(rigscope_io_fixtures PROPERTIES AUTOMOC OFF)
 
-foreach(name import validation hostile fuzz roundtrip real_characters writer malformed atomic_write shared_data)
+foreach(name import validation hostile fuzz roundtrip real_characters writer malformed shared_data)
   rigscope_add_test(NAME test_io_${name} SOURCES test_io_${name}.cpp LIBS rigscope_io_fixtures TinyGLTF::TinyGLTF)
 endforeach()

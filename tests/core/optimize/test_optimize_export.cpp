@@ -354,7 +354,7 @@ void TestOptimizeExport::refusesToOverwriteInput()
     QVERIFY(character.ok());
     const Result<void> refused = exportOptimizedDocument(*doc, *character, copy.toStdString());
     QVERIFY(!refused.ok());
-    QVERIFY(refused.error().message.find("overwrite") != std::string::npos);
+    QCOMPARE(refused.error().message, "refusing to write: it is the input '" + copy.toStdString() + "'");
     ExportOptions force;
     force.allowOverwritingSource = true;
     QVERIFY(exportOptimizedDocument(*doc, *character, copy.toStdString(), force).ok());

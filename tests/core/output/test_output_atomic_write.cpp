@@ -1,7 +1,9 @@
-// writeFileAtomically (core/io/atomic_write.h), the one writer behind every export: new files, replaced
-// files, every way the destination can be unwritable, and a disk that is really full (a 64 kB tmpfs, when
+// writeFileAtomically (core/output/atomic_write.h), the one writer behind every export: new files, replaced
+// files, a destination symlink replaced (not written through), the temporary file's name, every way the
+// destination can be unwritable, and a disk that is really full (a 64 kB tmpfs, when
 // the test may mount one). After a failure the destination is as it was and no temporary file is left.
-#include "core/io/atomic_write.h"
+#include "core/output/atomic_write.h"
+#include "core/output/temporary_files.h"
 #include "tests/core/io/small_tmpfs.h"
 #include "tests/core/io/file_checks.h"
 #include "tests/support/test_support.h"
@@ -28,7 +30,7 @@ mode_t modeOf(const QString& path)
 
 } // namespace
 
-class TestIoAtomicWrite : public QObject {
+class TestOutputAtomicWrite : public QObject {
     Q_OBJECT
 
 private Q_SLOTS:
@@ -56,7 +58,7 @@ private Q_SLOTS:
         QCOMPARE(entries(dir.path()), QStringList{QStringLiteral("old.bin")});
     }
 
-    void writesThroughASymbolicLink()
+    void replacesASymbolicLinkInsteadOfWritingThroughIt()
     {
         QTemporaryDir dir;
         const QString target = dir.filePath(QStringLiteral("target.bin"));
@@ -64,8 +66,48 @@ private Q_SLOTS:
         QVERIFY(writeFile(target, "old"));
         QVERIFY(QFile::link(target, link));
         QVERIFY(writeFileAtomically(link.toStdString(), "new").ok());
-        QVERIFY(QFileInfo(link).isSymLink());
-        QCOMPARE(readAll(target), QByteArray("new"));
+        QVERIFY(!QFileInfo(link).isSymLink());
+        QCOMPARE(readAll(link), QByteArray("new"));
+        QCOMPARE(readAll(target), QByteArray("old"));
+        QCOMPARE(entries(dir.path()), (QStringList{QStringLiteral("link.bin"), QStringLiteral("target.bin")}));
+    }
+
+    void replacesASymbolicLinkToNothing()
+    {
+        QTemporaryDir dir;
+        const QString link = dir.filePath(QStringLiteral("dangling.json"));
+        QVERIFY(QFile::link(dir.filePath(QStringLiteral("nowhere/x.json")), link));
+        QVERIFY(writeFileAtomically(link.toStdString(), "new").ok());
+        QVERIFY(!QFileInfo(link).isSymLink());
+        QCOMPARE(readAll(link), QByteArray("new"));
+    }
+
+    void temporaryFilesHaveTheDocumentedName_data()
+    {
+        QTest::addColumn<QString>("destination");
+        QTest::addColumn<QString>("temporary");
+        QTest::newRow("in a folder") << "out/model.glb"
+                                     << "out/.model.glb.rigscope-XXXXXX";
+        QTest::newRow("a bare name") << "model.glb"
+                                     << ".model.glb.rigscope-XXXXXX";
+        QTest::newRow("a name too long to take the marker")
+            << QString(250, QLatin1Char('n')) << QLatin1Char('.') + QString(238, QLatin1Char('n')) + ".rigscope-XXXXXX";
+    }
+
+    void temporaryFilesHaveTheDocumentedName()
+    {
+        QFETCH(QString, destination);
+        QFETCH(QString, temporary);
+        QCOMPARE(QString::fromStdString(temporaryNameTemplate(destination.toStdString())), temporary);
+    }
+
+    void aVeryLongNameIsStillWritten()
+    {
+        QTemporaryDir dir;
+        const QString path = dir.filePath(QString(250, QLatin1Char('n')));
+        QVERIFY(writeFileAtomically(path.toStdString(), "data").ok());
+        QCOMPARE(readAll(path), QByteArray("data"));
+        QCOMPARE(entries(dir.path()).size(), 1);
     }
 
     void unwritableDestinationsFailAndTouchNothing_data()
@@ -145,5 +187,5 @@ private Q_SLOTS:
     }
 };
 
-QTEST_GUILESS_MAIN(TestIoAtomicWrite)
-#include "test_io_atomic_write.moc"
+QTEST_GUILESS_MAIN(TestOutputAtomicWrite)
+#include "test_output_atomic_write.moc"
