@@ -10,9 +10,11 @@
 //  - with --json: one JSON object per line (JSON Lines), each with "file"; a file that failed gets a line
 //    with "file", "error" (the message) and "exitCode", and the other files still run;
 //  - a progress bar on stderr only when stderr is a terminal;
-//  - outputs (the command's output options) go to --output-dir DIR under the input's name: the path below
-//    the folder given for files found in a folder, the file name for files given directly; the extension
-//    is the one of the name given to the option (map --export-profile .json --write-extras .glb);
+//  - outputs (the command's output options) go to --output-dir DIR under the input's name, always inside DIR
+//    (core/output/output_naming.h): the path below the folder given for files found in a folder, the file
+//    name for files given directly; the extension is the one of the name given to the option (map
+//    --export-profile .json --write-extras .glb). The plan is checked before any file runs: two inputs writing
+//    one output, or an output that is an input of the run or a file one references, is bad usage;
 //  - the exit code is the worst (highest) of all files: 0 ok, 1 write failure, 2 usage, 3 invalid input.
 // One FILE without --output-dir runs the command exactly as a single run always did.
 //

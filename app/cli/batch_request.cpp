@@ -65,7 +65,8 @@ std::vector<BatchInput> expandInputs(const QStringList& arguments)
         }
         const QStringList found = modelFilesIn(argument);
         if (found.isEmpty())
-            inputs.push_back({argument, {}, {}, QStringLiteral("%1: no .gltf or .glb file in this folder").arg(argument)});
+            inputs.push_back(
+                {argument, {}, {}, QStringLiteral("%1: no .gltf or .glb file in this folder").arg(argument)});
         const QDir base(QFileInfo(argument).absoluteFilePath());
         for (const QString& path : found) {
             const QFileInfo info(path);
@@ -233,7 +234,8 @@ int planBatch(const BatchCommand& command, const BatchRequest& request, QList<Ba
         if (!input.problem.isEmpty())
             continue;
         for (const OutputOption& output : outputs) {
-            const QString suffix = output.value.isEmpty() ? QFileInfo(input.path).suffix() : QFileInfo(output.value).suffix();
+            const QString suffix =
+                output.value.isEmpty() ? QFileInfo(input.path).suffix() : QFileInfo(output.value).suffix();
             if (suffix.isEmpty()) {
                 printError(QStringLiteral("%1: --%2 '%3' has no extension; in a batch it gives the extension of "
                                           "the written files (e.g. --%2 .%4)")

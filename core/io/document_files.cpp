@@ -1,5 +1,6 @@
 #include "core/io/document_files.h"
 
+#include <algorithm>
 #include <optional>
 
 namespace rigscope::io {
@@ -62,18 +63,16 @@ ProtectedInputPtr protectDocumentFiles(const std::string& path, bool modelRead, 
         addReference(references, folder, buffer.uri, InputFileRole::Buffer);
     for (const tinygltf::Image& image : model.images)
         addReference(references, folder, image.uri, InputFileRole::Image);
+    const std::string prefix = folder + "/";
     for (const std::string& file : filesRead) {
         const std::optional<FileIdentity> identity = identityOf(file);
-        const Reference* named = nullptr;
-        for (const Reference& reference : references)
-            if (identity && reference.identity == identity && !named)
-                named = &reference;
-        const std::string prefix = folder + "/";
-        const std::string relative = file.rfind(prefix, 0) == 0 ? file.substr(prefix.size()) : file;
-        if (named)
+        const auto named = std::find_if(references.begin(), references.end(), [&](const Reference& reference) {
+            return identity && reference.identity == identity;
+        });
+        if (named != references.end())
             input->add(named->role, file, named->uri);
         else
-            input->add(InputFileRole::Referenced, file, relative);
+            input->add(InputFileRole::Referenced, file, file.rfind(prefix, 0) == 0 ? file.substr(prefix.size()) : file);
     }
     return input;
 }

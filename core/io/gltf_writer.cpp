@@ -355,10 +355,10 @@ Result<void> writeGltfDocument(const GltfDocument& document, const std::string& 
     if (Result<void> allowed = checkOutputDestination(path, options.mayReplaceInput); !allowed)
         return allowed;
     std::optional<GltfModel> embedded;
-    const bool relativeImages = std::any_of(document.model->images.begin(), document.model->images.end(),
-                                            [](const tinygltf::Image& image) {
-                                                return !image.uri.empty() && image.uri.rfind("data:", 0) != 0;
-                                            });
+    const bool relativeImages =
+        std::any_of(document.model->images.begin(), document.model->images.end(), [](const tinygltf::Image& image) {
+            return !image.uri.empty() && image.uri.rfind("data:", 0) != 0;
+        });
     if (relativeImages && io::writtenToAnotherFolder(document.path, path)) {
         embedded.emplace(*document.model); // a copy only when there is something to embed
         const io::ImageEmbedding embedding = io::embedExternalImages(**embedded, binary);

@@ -68,12 +68,6 @@ void ProtectedInput::add(InputFileRole role, const std::string& path, std::strin
     m_files.push_back({*identity, role, name.empty() ? path : std::move(name)});
 }
 
-std::vector<InputFile> ProtectedInput::files() const
-{
-    const std::lock_guard lock(registry().mutex);
-    return m_files;
-}
-
 ProtectedInputPtr protectInputFile(const std::string& path, InputFileRole role)
 {
     auto input = std::make_shared<ProtectedInput>(path);

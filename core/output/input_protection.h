@@ -61,7 +61,6 @@ public:
     void add(InputFileRole role, const std::string& path, std::string name = {});
 
     const std::string& input() const { return m_input; }
-    std::vector<InputFile> files() const;
 
 private:
     friend Result<void> checkOutputDestination(const std::string& destination, const std::string& mayReplace);

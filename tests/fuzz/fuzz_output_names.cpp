@@ -53,10 +53,11 @@ void checkInside(const std::string& dir, const std::string& path)
     }
     const QString cleanDir = QDir::cleanPath(QString::fromStdString(used));
     const QString cleanPath = QDir::cleanPath(QString::fromStdString(path));
-    const bool inside = cleanDir == QLatin1String(".")
-                            ? !cleanPath.startsWith(QLatin1String("../")) && cleanPath != QLatin1String("..") &&
-                                  !cleanPath.startsWith(QLatin1Char('/')) && cleanPath != QLatin1String(".")
-                            : cleanPath.startsWith(cleanDir == QLatin1String("/") ? cleanDir : cleanDir + QLatin1Char('/'));
+    const bool inside =
+        cleanDir == QLatin1String(".")
+            ? !cleanPath.startsWith(QLatin1String("../")) && cleanPath != QLatin1String("..") &&
+                  !cleanPath.startsWith(QLatin1Char('/')) && cleanPath != QLatin1String(".")
+            : cleanPath.startsWith(cleanDir == QLatin1String("/") ? cleanDir : cleanDir + QLatin1Char('/'));
     if (!inside)
         fuzz::defect("'" + path + "' cleans to '" + cleanPath.toStdString() + "', outside '" + cleanDir.toStdString() +
                      "'");

@@ -317,8 +317,8 @@ bool OptimizePanel::writeOptimizedFile()
                                 QString::fromStdString(written.error().toString()));
         return false;
     }
-    QString summary =
-        m_summary->text() + tr("\nWritten to %1 (%2 bytes)").arg(QFileInfo(path).fileName()).arg(QFileInfo(path).size());
+    QString summary = m_summary->text() +
+                      tr("\nWritten to %1 (%2 bytes)").arg(QFileInfo(path).fileName()).arg(QFileInfo(path).size());
     for (const std::string& finding : findings)
         summary += QLatin1Char('\n') + QString::fromStdString(finding);
     m_summary->setText(summary);

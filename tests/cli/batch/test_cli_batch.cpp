@@ -250,7 +250,7 @@ private Q_SLOTS:
             << QStringLiteral("would both write");
         QTest::newRow("output over its input")
             << QStringList{QStringLiteral("optimize"), QStringLiteral("--output-dir"), QStringLiteral("GOODDIR"),
-                           QStringLiteral("GOOD"), QStringLiteral("OTHER")}
+                           QStringLiteral("GOOD"), QStringLiteral("A")}
             << QStringLiteral("refusing to write: it is the input");
     }
     void usageErrors()

@@ -75,8 +75,9 @@ QHash<QString, QByteArray> snapshot(const QString& folder)
     while (it.hasNext()) {
         const QString path = it.next();
         const QFileInfo info(path);
-        files.insert(QDir(folder).relativeFilePath(path),
-                     info.isSymLink() ? "-> " + info.symLinkTarget().toUtf8() : info.isDir() ? "<dir>" : readAll(path));
+        files.insert(QDir(folder).relativeFilePath(path), info.isSymLink() ? "-> " + info.symLinkTarget().toUtf8()
+                                                          : info.isDir()   ? "<dir>"
+                                                                           : readAll(path));
     }
     return files;
 }
@@ -143,19 +144,20 @@ private Q_SLOTS:
             << QStringList{"map", "model.gltf", "--write-extras", "model.bin"} << buffer;
         QTest::newRow("--export-godot onto the buffer")
             << QStringList{"map", "model.gltf", "--export-godot", "model.bin"} << buffer;
-        QTest::newRow("--write-vrm onto the buffer") << QStringList{"map", "model.gltf", "--write-vrm", "model.bin"}
-                                                     << buffer;
+        QTest::newRow("--write-vrm onto the buffer")
+            << QStringList{"map", "model.gltf", "--write-vrm", "model.bin"} << buffer;
         QTest::newRow("--export-unity onto the texture")
             << QStringList{"map", "model.gltf", "--export-unity", "tex.png"} << "tex.png: refusing to write: " + image;
         QTest::newRow("--export-profile onto the model")
             << QStringList{"map", "model.gltf", "--export-profile", "model.gltf"} << model;
         QTest::newRow("a second output onto the buffer, the first not written")
-            << QStringList{"map", "model.gltf", "--export-profile", "new.json", "--export-godot", "model.bin"} << buffer;
+            << QStringList{"map", "model.gltf", "--export-profile", "new.json", "--export-godot", "model.bin"}
+            << buffer;
         QTest::newRow("a symbolic link to the buffer")
             << QStringList{"map", "model.gltf", "--export-profile", "link.bin"}
             << "link.bin: refusing to write: " + buffer + " (a symbolic link to it)";
-        QTest::newRow("a hard link to the buffer")
-            << QStringList{"map", "model.gltf", "--export-godot", "hard.bin"} << "hard.bin: refusing to write: " + buffer;
+        QTest::newRow("a hard link to the buffer") << QStringList{"map", "model.gltf", "--export-godot", "hard.bin"}
+                                                   << "hard.bin: refusing to write: " + buffer;
         QTest::newRow("the model through a subfolder's ..")
             << QStringList{"map", "model.gltf", "--write-extras", "sub/../model.gltf"} << model;
         QTest::newRow("the --profile file")
@@ -165,8 +167,8 @@ private Q_SLOTS:
             << QStringList{"optimize", "model.gltf", "-o", "link.gltf"} << model + " (a symbolic link to it)";
         QTest::newRow("optimize -o onto a hard link to the model")
             << QStringList{"optimize", "model.gltf", "-o", "hard.gltf"} << model;
-        QTest::newRow("optimize -o onto the model") << QStringList{"optimize", "model.gltf", "-o", "model.gltf"}
-                                                    << model + " (add --force to allow)";
+        QTest::newRow("optimize -o onto the model")
+            << QStringList{"optimize", "model.gltf", "-o", "model.gltf"} << model + " (add --force to allow)";
         QTest::newRow("--force never allows a link to the buffer")
             << QStringList{"optimize", "model.gltf", "-o", "buffer.glb", "--force"} << buffer;
     }
@@ -225,9 +227,10 @@ private Q_SLOTS:
     {
         QTest::addColumn<QStringList>("arguments");
         QTest::addColumn<QString>("option");
-        for (const char* option : {"--write-vrm", "--export-unity", "--export-godot", "--export-profile",
-                                   "--write-extras"})
-            QTest::newRow(option) << QStringList{"map", "a.glb", "b.glb", option, "out.x"} << QString::fromLatin1(option);
+        for (const char* option :
+             {"--write-vrm", "--export-unity", "--export-godot", "--export-profile", "--write-extras"})
+            QTest::newRow(option) << QStringList{"map", "a.glb", "b.glb", option, "out.x"}
+                                  << QString::fromLatin1(option);
         QTest::newRow("optimize -o") << QStringList{"optimize", "a.glb", "b.glb", "-o", "out.glb"} << "-o";
     }
 
@@ -296,9 +299,8 @@ private Q_SLOTS:
         QTest::newRow("an output is another input of the run")
             << QStringList{"optimize", "in", "out/x/a.glb", "--output-dir", "out"}
             << "out/x/a.glb: refusing to write: it is the input 'out/x/a.glb' (the output of in/x/a.glb)";
-        QTest::newRow("the same name from two folders")
-            << QStringList{"optimize", "in", "other", "--output-dir", "out"}
-            << "in/x/a.glb and other/x/a.glb would both write out/x/a.glb";
+        QTest::newRow("the same name from two folders") << QStringList{"optimize", "in", "other", "--output-dir", "out"}
+                                                        << "in/x/a.glb and other/x/a.glb would both write out/x/a.glb";
         QTest::newRow("a file given twice")
             << QStringList{"map", "in/x/a.glb", "in/x/a.glb", "--output-dir", "out", "--export-profile", ".json"}
             << "in/x/a.glb and in/x/a.glb would both write out/a.json";
@@ -324,7 +326,8 @@ private Q_SLOTS:
         for (const char* file : {"in/x/a.glb", "other/x/a.glb", "out/x/a.glb", "tex/tex.glb"})
             QVERIFY(QFile::copy(samplePath(), dir.filePath(QString::fromLatin1(file))));
         writeGltfWithResources(dir.filePath(QStringLiteral("res")), QStringLiteral("a"));
-        QVERIFY(QFile::rename(dir.filePath(QStringLiteral("res/a.gltf")), dir.filePath(QStringLiteral("res/model.gltf"))));
+        QVERIFY(
+            QFile::rename(dir.filePath(QStringLiteral("res/a.gltf")), dir.filePath(QStringLiteral("res/model.gltf"))));
         const QHash<QString, QByteArray> before = snapshot(dir.path());
         const CliRun run = runIn(dir.path(), arguments);
         QVERIFY(run.finished);
@@ -337,12 +340,12 @@ private Q_SLOTS:
     {
         QTest::addColumn<QStringList>("arguments"); // run in the temporary folder; the model is rel/model.gltf
         QTest::addColumn<QString>("output");
-        QTest::newRow("optimize to .gltf") << QStringList{"optimize", "rel/model.gltf", "-o", "elsewhere/x.gltf"}
-                                           << "elsewhere/x.gltf";
-        QTest::newRow("optimize to .glb") << QStringList{"optimize", "rel/model.gltf", "-o", "elsewhere/x.glb"}
-                                          << "elsewhere/x.glb";
-        QTest::newRow("map --write-extras") << QStringList{"map", "rel/model.gltf", "--write-extras", "elsewhere/x.glb"}
-                                            << "elsewhere/x.glb";
+        QTest::newRow("optimize to .gltf")
+            << QStringList{"optimize", "rel/model.gltf", "-o", "elsewhere/x.gltf"} << "elsewhere/x.gltf";
+        QTest::newRow("optimize to .glb")
+            << QStringList{"optimize", "rel/model.gltf", "-o", "elsewhere/x.glb"} << "elsewhere/x.glb";
+        QTest::newRow("map --write-extras")
+            << QStringList{"map", "rel/model.gltf", "--write-extras", "elsewhere/x.glb"} << "elsewhere/x.glb";
         QTest::newRow("map --write-vrm") << QStringList{"map", "rel/model.gltf", "--write-vrm", "elsewhere/x.vrm"}
                                          << "elsewhere/x.vrm";
         QTest::newRow("batch --output-dir")
@@ -388,7 +391,8 @@ private Q_SLOTS:
         const CliRun run = runIn(dir.path(), {"optimize", "model.gltf", "-o", "copy.gltf"});
         QCOMPARE(run.exitCode, 0);
         QVERIFY(!run.out.contains("embedded"));
-        QCOMPARE(gltfJson(dir.filePath(QStringLiteral("copy.gltf")))[QStringLiteral("images")].toArray()[0]
+        QCOMPARE(gltfJson(dir.filePath(QStringLiteral("copy.gltf")))[QStringLiteral("images")]
+                     .toArray()[0]
                      .toObject()[QStringLiteral("uri")]
                      .toString(),
                  QStringLiteral("tex.png"));
@@ -422,8 +426,9 @@ private Q_SLOTS:
         views.append(QJsonObject{{QStringLiteral("buffer"), 0},
                                  {QStringLiteral("byteOffset"), offset},
                                  {QStringLiteral("byteLength"), parts.bin.size() - offset}});
-        parts.json[QStringLiteral("images")] = QJsonArray{QJsonObject{
-            {QStringLiteral("bufferView"), views.size() - 1}, {QStringLiteral("mimeType"), QStringLiteral("image/png")}}};
+        parts.json[QStringLiteral("images")] =
+            QJsonArray{QJsonObject{{QStringLiteral("bufferView"), views.size() - 1},
+                                   {QStringLiteral("mimeType"), QStringLiteral("image/png")}}};
         parts.json[QStringLiteral("bufferViews")] = views;
         QJsonArray buffers = parts.json[QStringLiteral("buffers")].toArray();
         QJsonObject buffer = buffers[0].toObject();
@@ -449,8 +454,9 @@ private Q_SLOTS:
                 QThread::usleep(200);
         }
         QVERIFY2(seen, "the temporary file never appeared");
-        QVERIFY(temporaryFilesIn(dir.path()).front().endsWith(QLatin1String("/.out.glb.rigscope-") +
-                                                              temporaryFilesIn(dir.path()).front().right(6)));
+        QVERIFY(temporaryFilesIn(dir.path())
+                    .front()
+                    .endsWith(QLatin1String("/.out.glb.rigscope-") + temporaryFilesIn(dir.path()).front().right(6)));
         QCOMPARE(::kill(pid_t(process.processId()), signal), 0);
         QVERIFY(process.waitForFinished(60000));
         QCOMPARE(process.exitStatus(), QProcess::NormalExit);
@@ -467,11 +473,11 @@ private Q_SLOTS:
         for (int i = 0; i < 100; ++i)
             QVERIFY(QFile::copy(samplePath(), dir.filePath(QStringLiteral("many/c%1.glb").arg(i))));
         QProcess shell;
-        shell.start(QStringLiteral("bash"),
-                    {QStringLiteral("-c"), QStringLiteral("\"$0\" info --json --jobs 1 \"$1\" 2>\"$2\" | head -c 1 "
-                                                          ">/dev/null; echo \"${PIPESTATUS[0]}\""),
-                     QStringLiteral(RIGSCOPE_CLI), dir.filePath(QStringLiteral("many")),
-                     dir.filePath(QStringLiteral("err"))});
+        shell.start(QStringLiteral("bash"), {QStringLiteral("-c"),
+                                             QStringLiteral("\"$0\" info --json --jobs 1 \"$1\" 2>\"$2\" | head -c 1 "
+                                                            ">/dev/null; echo \"${PIPESTATUS[0]}\""),
+                                             QStringLiteral(RIGSCOPE_CLI), dir.filePath(QStringLiteral("many")),
+                                             dir.filePath(QStringLiteral("err"))});
         QVERIFY(shell.waitForFinished(120000));
         QCOMPARE(shell.readAllStandardOutput().trimmed(), QByteArray("1"));
         QCOMPARE(readAll(dir.filePath(QStringLiteral("err"))), QByteArray());

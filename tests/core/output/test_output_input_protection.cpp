@@ -60,9 +60,10 @@ private Q_SLOTS:
             << "refusing to write: it is the buffer 'my+buffer.bin' of the input '@DIR@/model.gltf' (a symbolic link "
                "to it)";
         QTest::newRow("a hard link to the image")
-            << "hard.png" << "refusing to write: it is the image 'tex.png' of the input '@DIR@/model.gltf'";
-        QTest::newRow("the model spelled through ..")
-            << "sub/../model.gltf" << "refusing to write: it is the input '@DIR@/model.gltf'";
+            << "hard.png"
+            << "refusing to write: it is the image 'tex.png' of the input '@DIR@/model.gltf'";
+        QTest::newRow("the model spelled through ..") << "sub/../model.gltf"
+                                                      << "refusing to write: it is the input '@DIR@/model.gltf'";
     }
 
     void everyFileOfAReadModelIsRefused()

@@ -102,9 +102,8 @@ private Q_SLOTS:
 
     void collisionsNameBothInputs()
     {
-        const Result<std::vector<std::string>> planned =
-            planOutputPaths("out", {{"in/a.glb", "a.glb", "glb"}, {"in/b.glb", "b.glb", "glb"},
-                                    {"other/a.glb", "a.glb", "glb"}});
+        const Result<std::vector<std::string>> planned = planOutputPaths(
+            "out", {{"in/a.glb", "a.glb", "glb"}, {"in/b.glb", "b.glb", "glb"}, {"other/a.glb", "a.glb", "glb"}});
         QVERIFY(!planned.ok());
         QCOMPARE(planned.error().message, std::string("in/a.glb and other/a.glb would both write out/a.glb"));
 
@@ -116,4 +115,4 @@ private Q_SLOTS:
 };
 
 QTEST_GUILESS_MAIN(TestOutputNaming)
-#include "test_output_output_naming.moc"
+#include "test_output_naming.moc"
