@@ -1,5 +1,7 @@
 #include "core/io/document_files.h"
 
+#include "core/io/json_preflight.h"
+
 #include <algorithm>
 #include <optional>
 
@@ -7,33 +9,12 @@ namespace rigscope::io {
 
 namespace {
 
-int hexDigit(char c)
+// A URI decoded as tinygltf 2.7 decodes it before opening the file, where '+' is a space too, so that the path
+// found here is the path it opened.
+std::string decodedAsTinygltf(std::string uri)
 {
-    if (c >= '0' && c <= '9')
-        return c - '0';
-    if (c >= 'a' && c <= 'f')
-        return c - 'a' + 10;
-    if (c >= 'A' && c <= 'F')
-        return c - 'A' + 10;
-    return 0;
-}
-
-// A URI decoded as tinygltf 2.7 decodes it before opening the file ('+' is a space; an invalid hex digit
-// counts as 0), so that the path found here is the path it opened.
-std::string decodedAsTinygltf(const std::string& uri)
-{
-    std::string out;
-    for (std::size_t i = 0; i < uri.size(); ++i) {
-        if (uri[i] == '+') {
-            out += ' ';
-        } else if (uri[i] == '%' && uri.size() > i + 2) {
-            out += char((hexDigit(uri[i + 1]) << 4) | hexDigit(uri[i + 2]));
-            i += 2;
-        } else {
-            out += uri[i];
-        }
-    }
-    return out;
+    std::replace(uri.begin(), uri.end(), '+', ' ');
+    return decodeUriPercent(uri);
 }
 
 struct Reference {

@@ -33,10 +33,11 @@ QString samplePath()
     return QStringLiteral(RIGSCOPE_SAMPLE);
 }
 
-CliRun runCli(const QStringList& arguments, int timeoutMs)
+CliRun runCli(const QStringList& arguments, int timeoutMs, const QString& workingFolder)
 {
     CliRun run;
     QProcess process;
+    process.setWorkingDirectory(workingFolder);
     process.setProgram(QStringLiteral(RIGSCOPE_CLI));
     process.setArguments(arguments);
     process.setStandardInputFile(QProcess::nullDevice());

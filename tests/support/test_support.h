@@ -33,8 +33,8 @@ struct CliRun {
     QByteArray err;
     bool finished = false; // false when it crashed or timed out
 };
-// Runs rigscope-cli with the arguments, no stdin, waits at most timeoutMs.
-CliRun runCli(const QStringList& arguments, int timeoutMs = 60000);
+// Runs rigscope-cli with the arguments, no stdin, waits at most timeoutMs; in `workingFolder` when given.
+CliRun runCli(const QStringList& arguments, int timeoutMs = 60000, const QString& workingFolder = {});
 
 // A GLB container around the given JSON and (optional) BIN chunk, padded as the spec requires.
 QByteArray makeGlb(const QByteArray& json, const QByteArray& bin = {});

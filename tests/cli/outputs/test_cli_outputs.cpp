@@ -96,16 +96,7 @@ QStringList temporaryFilesIn(const QString& folder)
 
 CliRun runIn(const QString& folder, const QStringList& arguments)
 {
-    QProcess process;
-    process.setWorkingDirectory(folder);
-    process.setStandardInputFile(QProcess::nullDevice());
-    process.start(QStringLiteral(RIGSCOPE_CLI), arguments);
-    CliRun run;
-    run.finished = process.waitForFinished(120000) && process.exitStatus() == QProcess::NormalExit;
-    run.exitCode = process.exitCode();
-    run.out = process.readAllStandardOutput();
-    run.err = process.readAllStandardError();
-    return run;
+    return runCli(arguments, 120000, folder);
 }
 
 void verifyOneLine(const CliRun& run, const QString& words)
