@@ -96,6 +96,7 @@ bool readWholeFile(std::vector<unsigned char>* out, std::string* err, const std:
             // Not kept: the next request reads the file again.
         }
     }
+    context->filesRead.push_back(path);
     return true;
 }
 

@@ -33,6 +33,7 @@ struct SafeFsContext {
     std::set<std::string> repeatedFiles;
     std::map<std::string, std::shared_ptr<const std::vector<unsigned char>>> readOnce;
     std::function<void(const std::string& path)> onDiskRead; // called before each read from disk (may be empty)
+    std::vector<std::string> filesRead; // every file read, as tinygltf named it: what the outputs must not replace
 };
 
 // Fills context.repeatedFiles from the buffers' and images' URIs in `json` (data: URIs aside; files that do

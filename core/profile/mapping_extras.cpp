@@ -99,12 +99,12 @@ Result<GltfDocument> withMappingExtras(const GltfDocument& document, const BoneM
 }
 
 Result<void> writeMappingExtras(const GltfDocument& document, const BoneMapping& mapping, const std::string& path,
-                                bool writeDespiteLicence)
+                                bool writeDespiteLicence, std::vector<std::string>* findings)
 {
     Result<GltfDocument> copy = withMappingExtras(document, mapping, writeDespiteLicence);
     if (!copy)
         return copy.error();
-    return writeGltfDocument(*copy, path);
+    return writeGltfDocument(*copy, path, {}, findings);
 }
 
 Result<std::vector<std::optional<HumanoidBoneType>>> readMappingExtras(const GltfDocument& document, int skin)

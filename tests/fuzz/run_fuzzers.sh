@@ -6,7 +6,8 @@
 # SECONDS_PER_TARGET defaults to 60 (what CI uses); BUILD_DIR to build-fuzz, configured with
 #   cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++-14 \
 #         -DRIGSCOPE_BUILD_FUZZERS=ON -DRIGSCOPE_BUILD_TESTS=OFF -DRIGSCOPE_BUILD_GUI=OFF -DRIGSCOPE_BUILD_BENCHMARKS=OFF
-# (this script builds the targets). TARGETs: import pipeline profile engine_mapping vrm_humanoid (default: all).
+# (this script builds the targets). TARGETs: import pipeline profile engine_mapping vrm_humanoid output_names
+# (default: all).
 # The working corpus of each target lives in BUILD_DIR/fuzz/<target>/corpus (kept between runs, seeded from
 # tests/fuzz/seeds, the malformed corpus tests/core/io/malformed, the profile golden files and the .ht/.tres
 # golden files of tests/cli/map); crashes go
@@ -19,7 +20,7 @@ seconds="${1:-60}"
 build="${2:-build-fuzz}"
 shift 2 2>/dev/null || shift $#
 targets=("$@")
-[ ${#targets[@]} -eq 0 ] && targets=(import pipeline profile engine_mapping vrm_humanoid)
+[ ${#targets[@]} -eq 0 ] && targets=(import pipeline profile engine_mapping vrm_humanoid output_names)
 
 cmake --build "$build" --target $(printf 'rigscope_fuzz_%s ' "${targets[@]}") || exit 2
 
@@ -39,6 +40,8 @@ for target in "${targets[@]}"; do
       "$work/corpus/" 2>/dev/null
   elif [ "$target" = vrm_humanoid ]; then
     cp -n tests/fuzz/seeds/*vrm* tests/core/io/malformed/vrm*.gltf "$work/corpus/" 2>/dev/null
+  elif [ "$target" = output_names ]; then
+    cp -n tests/fuzz/seeds/output_names/* "$work/corpus/" 2>/dev/null
   else
     cp -n tests/fuzz/seeds/* tests/core/io/malformed/*.gl* "$work/corpus/" 2>/dev/null
   fi

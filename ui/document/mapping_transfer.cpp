@@ -147,11 +147,7 @@ TransferOutcome MappingTransfer::write(MappingFormat format, const QString& path
                            .arg(printableText(m_document.filePath()), QString::fromLatin1(toString(format))));
             return {};
         }
-        if (QFileInfo(path).absoluteFilePath() == QFileInfo(m_document.filePath()).absoluteFilePath()) {
-            m_interaction.showError(
-                title, tr("%1: refusing to overwrite the open file; choose another name").arg(printableText(path)));
-            return {};
-        }
+        // The open file, its buffers and images are refused by the writer itself (core/output/input_protection.h).
         // Asked before the meta: a VRM whose licence forbids modification is refused whatever the meta says.
         if (const Result<std::optional<std::string>> licence = checkVrmModificationLicence(opened->file, false);
             !licence.ok()) {

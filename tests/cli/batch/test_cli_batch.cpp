@@ -250,8 +250,8 @@ private Q_SLOTS:
             << QStringLiteral("would both write");
         QTest::newRow("output over its input")
             << QStringList{QStringLiteral("optimize"), QStringLiteral("--output-dir"), QStringLiteral("GOODDIR"),
-                           QStringLiteral("GOOD"), QStringLiteral("OTHER")}
-            << QStringLiteral("would be written over its input");
+                           QStringLiteral("GOOD"), QStringLiteral("A")}
+            << QStringLiteral("refusing to write: it is the input");
     }
     void usageErrors()
     {
