@@ -387,7 +387,7 @@ Result<void> writeGltfDocument(const GltfDocument& document, const std::string& 
         });
     if (relativeImages && io::writtenToAnotherFolder(document.path, path)) {
         embedded.emplace(*document.model); // a copy only when there is something to embed
-        const io::ImageEmbedding embedding = io::embedExternalImages(**embedded, binary);
+        const io::ImageEmbedding embedding = io::embedExternalImages(**embedded, binary, document.path);
         if (embedding.embedded.empty() && embedding.missing.empty())
             embedded.reset();
         if (findings)

@@ -1,7 +1,15 @@
 #include "core/io/image_embedding.h"
 
+#include "core/io/json_preflight.h"
+#include "core/io/special_file.h"
+
 #include <QDir>
+#include <QFile>
 #include <QFileInfo>
+
+#include <map>
+#include <memory>
+#include <new>
 
 namespace rigscope::io {
 
@@ -60,32 +68,87 @@ bool writtenToAnotherFolder(const std::string& source, const std::string& output
     return from.isEmpty() || from != canonicalFolderOf(output);
 }
 
-ImageEmbedding embedExternalImages(tinygltf::Model& model, bool binary)
+namespace {
+
+struct ReadImage {
+    std::shared_ptr<const std::vector<unsigned char>> bytes; // null when the file could not be read
+    int bufferView = -1;                                      // .glb: the view holding them, once made
+};
+
+// The bytes of `uri` below `folder` (canonical), or null when the reader would not have read it either.
+std::shared_ptr<const std::vector<unsigned char>> readBelow(const QString& folder, const std::string& uri,
+                                                            std::uint64_t maxFileBytes, QString& canonical)
+{
+    const QFileInfo info(QDir(folder), QString::fromStdString(decodeUriPercent(uri)));
+    canonical = info.canonicalFilePath();
+    if (canonical.isEmpty() || !specialFileReason(canonical.toStdString()).empty() ||
+        !(canonical.startsWith(folder + QLatin1Char('/'))) || std::uint64_t(info.size()) > maxFileBytes)
+        return nullptr;
+    QFile file(canonical);
+    if (!file.open(QIODevice::ReadOnly))
+        return nullptr;
+    try {
+        auto bytes = std::make_shared<std::vector<unsigned char>>(std::size_t(file.size()));
+        if (!bytes->empty() && file.read(reinterpret_cast<char*>(bytes->data()), qint64(bytes->size())) != file.size())
+            return nullptr;
+        return bytes;
+    } catch (const std::bad_alloc&) {
+        return nullptr;
+    }
+}
+
+} // namespace
+
+ImageEmbedding embedExternalImages(tinygltf::Model& model, bool binary, const std::string& sourcePath,
+                                   std::uint64_t maxFileBytes)
 {
     ImageEmbedding embedding;
+    const QString folder = canonicalFolderOf(sourcePath);
+    std::map<QString, ReadImage> files; // by canonical path: each file read once
     for (tinygltf::Image& image : model.images) {
         if (image.uri.empty() || image.uri.rfind("data:", 0) == 0 || image.bufferView >= 0)
             continue;
+        ReadImage* read = nullptr;
+        ReadImage held;
         if (image.image.empty()) {
+            QString canonical;
+            std::shared_ptr<const std::vector<unsigned char>> bytes =
+                folder.isEmpty() ? nullptr : readBelow(folder, image.uri, maxFileBytes, canonical);
+            if (!canonical.isEmpty()) {
+                auto found = files.find(canonical);
+                if (found == files.end())
+                    found = files.emplace(canonical, ReadImage{std::move(bytes), -1}).first;
+                read = &found->second;
+            }
+        } else {
+            held.bytes = std::make_shared<const std::vector<unsigned char>>(std::move(image.image));
+            image.image.clear();
+            read = &held;
+        }
+        if (!read || !read->bytes) {
             embedding.missing.push_back(image.uri);
             continue;
         }
         embedding.embedded.push_back(image.uri);
+        image.image = *read->bytes; // for the mimeType, and in a .gltf for its data: URI (image_passthrough.h)
         image.mimeType = mimeTypeOf(image);
         image.uri.clear();
         if (!binary)
-            continue; // written back as a data: URI of the same bytes (image_passthrough.h)
-        if (model.buffers.empty())
-            model.buffers.emplace_back();
-        std::vector<unsigned char>& data = model.buffers[0].data;
-        data.resize((data.size() + 3) & ~std::size_t(3), 0);
-        tinygltf::BufferView view;
-        view.buffer = 0;
-        view.byteOffset = data.size();
-        view.byteLength = image.image.size();
-        data.insert(data.end(), image.image.begin(), image.image.end());
-        image.bufferView = int(model.bufferViews.size());
-        model.bufferViews.push_back(std::move(view));
+            continue;
+        if (read->bufferView < 0) {
+            if (model.buffers.empty())
+                model.buffers.emplace_back();
+            std::vector<unsigned char>& data = model.buffers[0].data;
+            data.resize((data.size() + 3) & ~std::size_t(3), 0);
+            tinygltf::BufferView view;
+            view.buffer = 0;
+            view.byteOffset = data.size();
+            view.byteLength = read->bytes->size();
+            data.insert(data.end(), read->bytes->begin(), read->bytes->end());
+            read->bufferView = int(model.bufferViews.size());
+            model.bufferViews.push_back(std::move(view));
+        }
+        image.bufferView = read->bufferView;
         image.image.clear();
     }
     return embedding;

@@ -7,6 +7,7 @@
 
 #include <tiny_gltf.h>
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -21,9 +22,14 @@ struct ImageEmbedding {
     std::vector<std::string> missing;  // URIs whose file was not read with the model: kept, they will not resolve
 };
 
-// Embeds every image given by a relative (non data:) URI whose bytes were read. For a bufferView the mimeType
-// is taken from the bytes (PNG, JPEG, WebP, KTX2), else from the URI's extension, else kept as the file said.
-ImageEmbedding embedExternalImages(tinygltf::Model& model, bool binary);
+// Embeds every image given by a relative (non data:) URI. An external image keeps only its URI after reading
+// (image_passthrough.h), so its bytes are read here from `sourcePath`'s folder, under the reader's rules: a regular
+// file inside that folder (after resolving links), at most `maxFileBytes`; each distinct file is read once, and in
+// a .glb the images naming one file share one bufferView. A file that cannot be read so is listed in `missing`.
+// For a bufferView the mimeType is taken from the bytes (PNG, JPEG, WebP, KTX2), else from the URI's extension,
+// else kept as the file said.
+ImageEmbedding embedExternalImages(tinygltf::Model& model, bool binary, const std::string& sourcePath,
+                                   std::uint64_t maxFileBytes = 2ull << 30);
 
 // The findings describing `embedding` (none when nothing was embedded or missing).
 std::vector<std::string> describeImageEmbedding(const ImageEmbedding& embedding);
