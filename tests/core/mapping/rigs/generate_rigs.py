@@ -159,9 +159,10 @@ def neck_points(r, n):
 
 # ---- conventions ------------------------------------------------------------------------------------------
 
-def mixamo():
-    r = Rig("mixamo", "Mixamo (mixamorig: namespace, nubs, 4-joint fingers)", 1.8, "T", "yup+z")
-    p = "mixamorig:"
+def mixamo(key="mixamo", convention="Mixamo (mixamorig: namespace, nubs, 4-joint fingers)", p="mixamorig:",
+           height=1.8, pose="T", eyes=False, palm=0.04, nub_weight=None):
+    """Mixamo's skeleton; Ready Player Me exports the same names without the namespace (see ready_player_me)."""
+    r = Rig(key, convention, height, pose, "yup+z")
     r.add(p + "Hips", None, r.v(0, 0.53, 0), "hips")
     sp = spine_points(r, 3)
     r.add(p + "Spine", p + "Hips", sp[0], "spine")
@@ -172,11 +173,14 @@ def mixamo():
     r.add(p + "HeadTop_End", p + "Head", r.v(0, 1.0, 0.01), "-", False)
     for s, L, side in SIDES:
         S = "Left" if s > 0 else "Right"
+        if eyes:
+            r.add(p + S + "Eye", p + "Head", r.v(s * 0.03, 0.93, 0.06), "eye-" + side)
         r.add(p + S + "Shoulder", p + "Spine2", r.v(s * 0.025, 0.8, 0.0), "shoulder-" + side)
         r.add(p + S + "Arm", p + S + "Shoulder", r.arm_point(s, 0), "upper-arm-" + side)
         r.add(p + S + "ForeArm", p + S + "Arm", r.arm_point(s, 0.165), "forearm-" + side)
         r.add(p + S + "Hand", p + S + "ForeArm", r.arm_point(s, 0.315), "hand-" + side)
-        r.fingers(s, p + S + "Hand", lambda f, k: "%s%sHand%s%d" % (p, S, f.capitalize(), k), nub=True)
+        r.fingers(s, p + S + "Hand", lambda f, k: "%s%sHand%s%d" % (p, S, f.capitalize(), k), nub=True, palm=palm,
+                  nub_weight=nub_weight)
         r.add(p + S + "UpLeg", p + "Hips", r.leg_point(s, "socket"), "thigh-" + side)
         r.add(p + S + "Leg", p + S + "UpLeg", r.leg_point(s, "knee"), "shin-" + side)
         r.add(p + S + "Foot", p + S + "Leg", r.leg_point(s, "ankle"), "foot-" + side)
@@ -186,33 +190,10 @@ def mixamo():
 
 
 def ready_player_me():
-    # Mixamo's names without the namespace, long palms (the knuckles 0.6 of a forearm from the wrist, as on Soldier)
-    # and four-bone digits whose tips carry a little weight: the tip is no phalanx.
-    r = Rig("ready_player_me", "Ready Player Me (Mixamo names, no namespace, weighted fingertips, long palms)", 1.75,
-            "A", "yup+z")
-    r.add("Hips", None, r.v(0, 0.53, 0), "hips")
-    sp = spine_points(r, 3)
-    r.add("Spine", "Hips", sp[0], "spine")
-    r.add("Spine1", "Spine", sp[1])
-    r.add("Spine2", "Spine1", sp[2], "chest")
-    r.add("Neck", "Spine2", neck_points(r, 1)[0], "neck")
-    r.add("Head", "Neck", r.v(0, 0.9, 0.01), "head")
-    r.add("HeadTop_End", "Head", r.v(0, 1.0, 0.01), "-", False)
-    for s, L, side in SIDES:
-        S = "Left" if s > 0 else "Right"
-        r.add(S + "Eye", "Head", r.v(s * 0.03, 0.93, 0.06), "eye-" + side)
-        r.add(S + "Shoulder", "Spine2", r.v(s * 0.025, 0.8, 0.0), "shoulder-" + side)
-        r.add(S + "Arm", S + "Shoulder", r.arm_point(s, 0), "upper-arm-" + side)
-        r.add(S + "ForeArm", S + "Arm", r.arm_point(s, 0.165), "forearm-" + side)
-        r.add(S + "Hand", S + "ForeArm", r.arm_point(s, 0.315), "hand-" + side)
-        r.fingers(s, S + "Hand", lambda f, k: "%sHand%s%d" % (S, f.capitalize(), k), nub=True, palm=0.093,
-                  nub_weight=0.02)
-        r.add(S + "UpLeg", "Hips", r.leg_point(s, "socket"), "thigh-" + side)
-        r.add(S + "Leg", S + "UpLeg", r.leg_point(s, "knee"), "shin-" + side)
-        r.add(S + "Foot", S + "Leg", r.leg_point(s, "ankle"), "foot-" + side)
-        r.add(S + "ToeBase", S + "Foot", r.leg_point(s, "ball"), "toe-" + side)
-        r.add(S + "Toe_End", S + "ToeBase", r.leg_point(s, "toe_end"), "-", False)
-    return r
+    # Mixamo's names without the namespace, eyes, long palms (the knuckles 0.6 of a forearm from the wrist, as on
+    # Soldier) and four-bone digits whose tips carry a little weight: the tip is no phalanx.
+    return mixamo("ready_player_me", "Ready Player Me (Mixamo names, no namespace, weighted fingertips, long palms)", "",
+                  1.75, "A", eyes=True, palm=0.093, nub_weight=0.02)
 
 
 def ue_leaf_tips():
